@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(adrc VERSION 0.1.0 LANGUAGES C CXX Fortran)
+
+option(ADRC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ADRC_EMBEDDED_CHECKS "Cross-compile the runtime core with avr-gcc and arm-none-eabi-gcc as tests" OFF)
+option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings are errors in everything the project compiles itself.
+set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+
+if(ADRC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(LAPACK REQUIRED)
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+
+# core: the runtime controller, header-only, no heap, no exceptions, no STL.
+add_library(adrc_core INTERFACE)
+target_include_directories(adrc_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
+add_library(adrc::core ALIAS adrc_core)
+
+add_subdirectory(src/design)
+add_subdirectory(src/io)
+add_subdirectory(apps/adrc)
+
+if(ADRC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+# One GoogleTest binary per layer; the folders mirror include/adrc/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(adrc_test_binary name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+  target_compile_options(${name} PRIVATE ${ADRC_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ADRC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+adrc_test_binary(test_core core adrc::core)
+adrc_test_binary(test_design design adrc::design)
+adrc_test_binary(test_io io adrc::io)
+
+if(ADRC_EMBEDDED_CHECKS)
+  add_subdirectory(embedded)
+endif()
