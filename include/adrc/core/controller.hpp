@@ -9,6 +9,7 @@
 // output (zero after reset) and raises a fault bit in the returned status.
 #pragma once
 
+#include "adrc/core/control_law.hpp"
 #include "adrc/core/gains.hpp"
 #include "adrc/core/scalar.hpp"
 #include "adrc/core/status.hpp"
@@ -77,18 +78,9 @@ class Controller {
         for (unsigned j = 0; j < NY; ++j) s += g.M[i][j] * nu[j];
       ec[i] = s;
     }
-    Status status = kOk;
-    T un[NU];
-    for (unsigned i = 0; i < NU; ++i) {
-      T s = T(0);
-      for (unsigned j = 0; j < NE; ++j) s -= g.F[i][j] * ec[j];
-      if (measured)
-        for (unsigned j = 0; j < NX; ++j) s -= g.G[i][j] * x[j];
-      if (!is_finite(s)) return hold(kStateFault, u);
-      const T v = clamp(s, g.u_min[i], g.u_max[i]);
-      if (v != s) status |= kSaturated;
-      un[i] = v;
-    }
+    T un[NU] = {};  // initialized for avr-gcc 5.4, which cannot see control_law fill it
+    const Status status = control_law<T, NX, NE, NU>(g.F, g.G, g.u_min, g.u_max, ec, measured ? x : nullptr, un);
+    if (status & kStateFault) return hold(kStateFault, u);
     T next[NE];  // e+ = Phi e_c + Gam u + Lp nu, fed with the applied u
     for (unsigned i = 0; i < NE; ++i) {
       T s = T(0);
