@@ -1,0 +1,579 @@
+// Scenario reader: TOML (toml++) to design::DesignSpec plus the Gamma cases.
+//
+// Layout: a Reader carries the source name and formats every error as
+//   <source>: <key path>: <what was expected>, got <value> (line N)
+// The top level and each table list their known keys; a key not listed is an
+// error. The top-level tables are parsed in the order of kSections (the plant
+// first: the other tables are checked against its dimensions), so adding a
+// table is one line there plus its parse function.
+#include "adrc/io/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "adrc/design/compensator.hpp"
+#include "adrc/design/error.hpp"
+#include "adrc/design/paper_plants.hpp"
+
+namespace adrc::io {
+namespace {
+
+using design::ComplexVector;
+using design::Matrix;
+using design::Vector;
+using Keys = std::initializer_list<std::string_view>;
+
+// ---------------------------------------------------------------- rendering
+
+std::string number_text(double v) { return fmt::format("{}", v); }
+
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    case toml::node_type::array: return "array";
+    case toml::node_type::table: return "table";
+    default: return "value";
+  }
+}
+
+// Compact text of a TOML value, elided beyond ~100 characters.
+std::string render(const toml::node& n) {
+  constexpr std::size_t kMax = 100;
+  std::string s;
+  if (const auto* str = n.as_string()) {
+    s = "\"" + str->get() + "\"";
+  } else if (const auto* i = n.as_integer()) {
+    s = std::to_string(i->get());
+  } else if (const auto* f = n.as_floating_point()) {
+    s = number_text(f->get());
+  } else if (const auto* b = n.as_boolean()) {
+    s = b->get() ? "true" : "false";
+  } else if (const auto* a = n.as_array()) {
+    s = "[";
+    for (std::size_t k = 0; k < a->size() && s.size() < kMax; ++k) s += (k ? ", " : "") + render(*a->get(k));
+    s += "]";
+  } else if (const auto* t = n.as_table()) {
+    s = "{";
+    bool first = true;
+    for (auto&& [key, value] : *t) {
+      if (s.size() >= kMax) break;
+      s += (first ? "" : ", ") + std::string(key.str());
+      first = false;
+      (void)value;
+    }
+    s += "}";
+  } else {
+    std::ostringstream o;
+    n.visit([&o](auto&& v) { o << v; });
+    s = o.str();
+  }
+  if (s.size() > kMax) s = s.substr(0, kMax) + "...";
+  return s;
+}
+
+// "string \"abc\"", "array [1, 2]": the type and the value.
+std::string describe(const toml::node& n) { return std::string(type_name(n)) + " " + render(n); }
+
+std::string join(Keys keys) {
+  std::string s;
+  for (auto k : keys) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
+
+std::string quoted_list(Keys keys) {
+  std::string s;
+  for (auto k : keys) s += (s.empty() ? "\"" : ", \"") + std::string(k) + "\"";
+  return s;
+}
+
+std::string shape_text(Eigen::Index rows, Eigen::Index cols) {
+  return std::to_string(rows) + "x" + std::to_string(cols);
+}
+
+// ------------------------------------------------------------------- reader
+
+struct Dims {
+  Eigen::Index n = 0, m = 0, q = 0, r = 0;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  const std::string& source() const { return source_; }
+
+  [[noreturn]] void fail(const std::string& key, const toml::node* at, const std::string& what) const {
+    std::string msg = source_ + ": " + key + ": " + what;
+    if (at && at->source().begin.line > 0) msg += " (line " + std::to_string(at->source().begin.line) + ")";
+    throw ScenarioError(msg);
+  }
+
+  // Every key of t must be one of known.
+  void check_keys(const toml::table& t, const std::string& table_path, Keys known) const {
+    for (auto&& [key, value] : t) {
+      const std::string_view k = key.str();
+      if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+      const std::string path = table_path.empty()
+                                   ? (value.is_table() ? "[" + std::string(k) + "]" : std::string(k))
+                                   : table_path + " " + std::string(k);
+      fail(path, &value,
+           std::string(table_path.empty() ? "unknown top-level key" : "unknown key") + " (= " + describe(value) +
+               "); known keys: " + join(known));
+    }
+  }
+
+  const toml::table& table(const toml::node& n, const std::string& path) const {
+    if (const auto* t = n.as_table()) return *t;
+    fail(path, &n, "expected a table, got " + describe(n));
+  }
+
+  const toml::node& required(const toml::table& t, std::string_view key, const std::string& table_path,
+                             const std::string& expected) const {
+    if (const toml::node* n = t.get(key)) return *n;
+    fail(table_path + " " + std::string(key), &t, "missing required key, expected " + expected);
+  }
+
+  std::string string(const toml::node& n, const std::string& path) const {
+    if (const auto* s = n.as_string()) return s->get();
+    fail(path, &n, "expected a string, got " + describe(n));
+  }
+
+  template <typename E>
+  E enumeration(const toml::node& n, const std::string& path,
+                std::initializer_list<std::pair<std::string_view, E>> values) const {
+    const std::string s = string(n, path);
+    std::string names;
+    for (const auto& [name, value] : values) {
+      if (s == name) return value;
+      names += (names.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    }
+    fail(path, &n, "expected one of " + names + ", got \"" + s + "\"");
+  }
+
+  // A number (integer or float). allow_inf: +-inf accepted (limits); nan never.
+  double number(const toml::node& n, const std::string& path, bool allow_inf = false,
+                const std::string& where = "") const {
+    const std::string prefix = where.empty() ? "" : where + ": ";
+    double v = 0;
+    if (const auto* i = n.as_integer()) {
+      v = static_cast<double>(i->get());
+    } else if (const auto* f = n.as_floating_point()) {
+      v = f->get();
+    } else {
+      fail(path, &n, prefix + "expected a number, got " + describe(n));
+    }
+    if (std::isnan(v) || (std::isinf(v) && !allow_inf))
+      fail(path, &n, prefix + (allow_inf ? "expected a number or +-inf, got " : "expected a finite number, got ") +
+                         number_text(v));
+    return v;
+  }
+
+  double positive(const toml::node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (!(v > 0)) fail(path, &n, "expected a number > 0, got " + number_text(v));
+    return v;
+  }
+
+  // An array of rows of numbers: [[1, 2], [3, 4]].
+  Matrix matrix(const toml::node& n, const std::string& path) const {
+    const auto* rows = n.as_array();
+    if (!rows)
+      fail(path, &n, "expected a matrix (an array of rows of numbers, e.g. [[1, 0], [0, 1]]), got " + describe(n));
+    if (rows->empty()) fail(path, &n, "expected a non-empty matrix (an array of rows of numbers), got []");
+    if (!rows->get(0)->is_array()) {
+      if (std::all_of(rows->begin(), rows->end(), [](const toml::node& e) { return e.is_number(); }))
+        fail(path, &n, "expected a matrix (an array of rows), got the 1-D array " + render(n) +
+                           "; write a row as [" + render(n) + "], a column as [[a], [b], ...]");
+      fail(path, rows->get(0), "row 0: expected an array of numbers, got " + describe(*rows->get(0)));
+    }
+    const std::size_t cols = rows->get(0)->as_array()->size();
+    Matrix M(static_cast<Eigen::Index>(rows->size()), static_cast<Eigen::Index>(cols));
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+      const std::string row = "row " + std::to_string(i);
+      const toml::node& rn = *rows->get(i);
+      const auto* r = rn.as_array();
+      if (!r) fail(path, &rn, row + ": expected an array of numbers, got " + describe(rn));
+      if (r->empty()) fail(path, &rn, row + ": expected a non-empty row of numbers, got []");
+      if (r->size() != cols)
+        fail(path, &rn, row + " has " + std::to_string(r->size()) + " entries, row 0 has " + std::to_string(cols) +
+                            " (rows must have equal length), got " + render(rn));
+      for (std::size_t j = 0; j < cols; ++j)
+        M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            number(*r->get(j), path, false, row + ", column " + std::to_string(j));
+    }
+    return M;
+  }
+
+  // A 1-D array of numbers.
+  Vector vector(const toml::node& n, const std::string& path, bool allow_inf = false) const {
+    const auto* a = n.as_array();
+    if (!a || a->empty()) fail(path, &n, "expected a non-empty array of numbers, e.g. [1, 2], got " + describe(n));
+    Vector v(static_cast<Eigen::Index>(a->size()));
+    for (std::size_t i = 0; i < a->size(); ++i)
+      v(static_cast<Eigen::Index>(i)) = number(*a->get(i), path, allow_inf, "entry " + std::to_string(i));
+    return v;
+  }
+
+  void require_shape(const Matrix& M, Eigen::Index rows, Eigen::Index cols, const std::string& path,
+                     const toml::node& n, const std::string& meaning) const {
+    if (M.rows() != rows || M.cols() != cols)
+      fail(path, &n, "expected a " + shape_text(rows, cols) + " matrix (" + meaning + "), got " +
+                         shape_text(M.rows(), M.cols()) + " " + render(n));
+  }
+
+ private:
+  std::string source_;
+};
+
+// ------------------------------------------------------------------- tables
+
+struct Context {
+  const Reader& in;
+  Scenario& s;
+  Dims dims;
+};
+
+void parse_name(Context& c, const toml::node& n) {
+  c.s.name = c.in.string(n, "name");
+  if (c.s.name.empty()) c.in.fail("name", &n, "expected a non-empty string, got \"\"");
+}
+
+void parse_description(Context& c, const toml::node& n) { c.s.description = c.in.string(n, "description"); }
+
+design::IwpParameters iwp_parameters(const Reader& in, const toml::node& node) {
+  const std::string path = "[plant.parameters]";
+  const toml::table& t = in.table(node, path);
+  static const std::pair<std::string_view, double design::IwpParameters::*> fields[] = {
+      {"m_b", &design::IwpParameters::m_b}, {"m_w", &design::IwpParameters::m_w},
+      {"l_b", &design::IwpParameters::l_b}, {"l", &design::IwpParameters::l},
+      {"C_b", &design::IwpParameters::C_b}, {"C_w", &design::IwpParameters::C_w},
+      {"I_b", &design::IwpParameters::I_b}, {"I_w", &design::IwpParameters::I_w},
+      {"g", &design::IwpParameters::g}};
+  in.check_keys(t, path, {"m_b", "m_w", "l_b", "l", "C_b", "C_w", "I_b", "I_w", "g"});
+  design::IwpParameters p;
+  for (const auto& [key, member] : fields)
+    if (const toml::node* v = t.get(key)) p.*member = in.number(*v, path + " " + std::string(key));
+  return p;
+}
+
+void parse_plant(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[plant]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"builtin", "parameters", "A", "B_u", "B_f", "C"});
+  design::PlantModel& p = c.s.spec.plant;
+
+  if (const toml::node* b = t.get("builtin")) {
+    const std::string name = in.string(*b, "[plant] builtin");
+    for (const char* k : {"A", "B_u", "B_f", "C"})
+      if (const toml::node* m = t.get(k))
+        in.fail(path + " " + k, m,
+                "give either builtin or the matrices A, B_u, C (and B_f), not both; builtin = \"" + name + "\"");
+    const toml::node* params = t.get("parameters");
+    if (name == "case_study") {
+      if (params) in.fail("[plant.parameters]", params, "only builtin = \"iwp\" takes parameters, got builtin = \"case_study\"");
+      p = design::case_study_model();
+    } else if (name == "iwp") {
+      const design::IwpParameters q = params ? iwp_parameters(in, *params) : design::IwpParameters{};
+      try {
+        p = design::iwp_model(q);
+      } catch (const design::DesignError& e) {
+        in.fail("[plant.parameters]", params, e.what());
+      }
+    } else {
+      in.fail("[plant] builtin", b,
+              "unknown builtin \"" + name + "\", expected one of " + quoted_list({"case_study", "iwp"}));
+    }
+    c.s.builtin = name;
+  } else {
+    if (const toml::node* params = t.get("parameters"))
+      in.fail("[plant.parameters]", params, "parameters need builtin = \"iwp\"; the plant here is given by matrices");
+    const std::string hint = "a matrix (or give builtin = \"case_study\" | \"iwp\")";
+    const toml::node& a = in.required(t, "A", path, hint);
+    p.A = in.matrix(a, "[plant] A");
+    if (p.A.rows() != p.A.cols())
+      in.fail("[plant] A", &a, "expected a square n x n matrix, got " + shape_text(p.A.rows(), p.A.cols()) + " " +
+                                   render(a));
+    const auto n = p.A.rows();
+    const toml::node& bu = in.required(t, "B_u", path, "the n x m input matrix B_u");
+    p.Bu = in.matrix(bu, "[plant] B_u");
+    if (p.Bu.rows() != n)
+      in.fail("[plant] B_u", &bu, "expected n = " + std::to_string(n) + " rows (n x m), got " +
+                                      shape_text(p.Bu.rows(), p.Bu.cols()) + " " + render(bu));
+    if (const toml::node* bf = t.get("B_f")) {
+      p.Bf = in.matrix(*bf, "[plant] B_f");
+      if (p.Bf.rows() != n)
+        in.fail("[plant] B_f", bf, "expected n = " + std::to_string(n) + " rows (n x q), got " +
+                                       shape_text(p.Bf.rows(), p.Bf.cols()) + " " + render(*bf));
+    } else {
+      p.Bf = Matrix::Identity(n, n);  // the paper's full form, eq. (3)
+    }
+    const toml::node& cn = in.required(t, "C", path, "the r x n output matrix C");
+    p.C = in.matrix(cn, "[plant] C");
+    if (p.C.cols() != n)
+      in.fail("[plant] C", &cn, "expected n = " + std::to_string(n) + " columns (r x n), got " +
+                                    shape_text(p.C.rows(), p.C.cols()) + " " + render(cn));
+    c.s.builtin.clear();
+  }
+  c.dims = {p.A.rows(), p.Bu.cols(), p.Bf.cols(), p.C.rows()};
+}
+
+void parse_lq(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[lq]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"Q", "R"});
+  const auto n = c.dims.n, m = c.dims.m;
+  const toml::node& q = in.required(t, "Q", path, "the n x n = " + shape_text(n, n) + " state weight Q >= 0 (eq. 8)");
+  c.s.spec.Q = in.matrix(q, "[lq] Q");
+  in.require_shape(c.s.spec.Q, n, n, "[lq] Q", q, "n x n, n = " + std::to_string(n));
+  const toml::node& r = in.required(t, "R", path, "the m x m = " + shape_text(m, m) + " input weight R > 0 (eq. 8)");
+  c.s.spec.R = in.matrix(r, "[lq] R");
+  in.require_shape(c.s.spec.R, m, m, "[lq] R", r, "m x m, m = " + std::to_string(m));
+}
+
+ComplexVector poles(const Reader& in, const toml::node& node, const std::string& path) {
+  const auto* a = node.as_array();
+  if (!a || a->empty())
+    in.fail(path, &node, "expected a non-empty array of poles (numbers, or [re, im] for a complex pole), got " +
+                             describe(node));
+  ComplexVector v(static_cast<Eigen::Index>(a->size()));
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string entry = "entry " + std::to_string(i);
+    if (const auto* pair = e.as_array()) {
+      if (pair->size() != 2)
+        in.fail(path, &e, entry + ": expected a number (real pole) or [re, im] (complex pole), got " + describe(e));
+      v(static_cast<Eigen::Index>(i)) = {in.number(*pair->get(0), path, false, entry + " re"),
+                                         in.number(*pair->get(1), path, false, entry + " im")};
+    } else if (e.is_number()) {
+      v(static_cast<Eigen::Index>(i)) = {in.number(e, path, false, entry), 0.0};
+    } else {
+      in.fail(path, &e, entry + ": expected a number (real pole) or [re, im] (complex pole), got " + describe(e));
+    }
+  }
+  return v;
+}
+
+void parse_observer(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[observer]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"poles", "bandwidth", "L"});
+  const auto ne = c.dims.n + c.dims.q, r = c.dims.r;
+  std::string given;
+  for (const char* k : {"poles", "bandwidth", "L"})
+    if (t.get(k)) given += (given.empty() ? "" : " and ") + std::string(k);
+  const int count = int(t.contains("poles")) + int(t.contains("bandwidth")) + int(t.contains("L"));
+  if (count != 1)
+    in.fail(path, &t, "expected exactly one of poles, bandwidth, L, got " + (count ? given : std::string("none")));
+  design::ObserverSpec& o = c.s.spec.observer;
+  o = {};
+  if (const toml::node* p = t.get("poles")) {
+    o.poles = poles(in, *p, "[observer] poles");
+    if (o.poles->size() != ne)
+      in.fail("[observer] poles", p, "expected n + q = " + std::to_string(ne) + " poles, got " +
+                                         std::to_string(o.poles->size()) + " " + render(*p));
+  } else if (const toml::node* b = t.get("bandwidth")) {
+    o.bandwidth = in.positive(*b, "[observer] bandwidth");
+  } else {
+    const toml::node& l = *t.get("L");
+    const auto* a = l.as_array();
+    if (a && !a->empty() && a->get(0)->is_number()) {  // 1-D: a column, needs r = 1
+      if (r != 1)
+        in.fail("[observer] L", &l, "a 1-D L is a column and needs r = 1 output, but C has r = " +
+                                        std::to_string(r) + " rows; give L as an (n+q) x r = " +
+                                        shape_text(ne, r) + " array of rows, got " + render(l));
+      o.gain = Matrix(in.vector(l, "[observer] L"));
+    } else {
+      o.gain = in.matrix(l, "[observer] L");
+    }
+    in.require_shape(*o.gain, ne, r, "[observer] L", l,
+                     "(n+q) x r, n + q = " + std::to_string(ne) + ", r = " + std::to_string(r));
+  }
+}
+
+void parse_compensator(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[compensator]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"acts_on", "Gamma"});
+  if (const toml::node* a = t.get("acts_on"))
+    c.s.spec.gamma_acts_on = in.enumeration<design::ActsOn>(
+        *a, "[compensator] acts_on", {{"estimate", design::ActsOn::estimate}, {"measured", design::ActsOn::measured}});
+  const toml::node& g = in.required(t, "Gamma", path, "one or more [[compensator.Gamma]] tables with name and value");
+  const auto* cases = g.as_array();
+  const std::string expected = "expected an array of tables [[compensator.Gamma]], each with name and value";
+  if (cases && cases->empty()) in.fail("[compensator] Gamma", &g, expected + " (at least one), got []");
+  if (!cases || !cases->is_array_of_tables()) in.fail("[compensator] Gamma", &g, expected + ", got " + describe(g));
+  const auto n = c.dims.n;
+  std::vector<const toml::node*> where;
+  for (std::size_t i = 0; i < cases->size(); ++i) {
+    const toml::table& e = *cases->get(i)->as_table();
+    const std::string item = "[[compensator.Gamma]][" + std::to_string(i) + "]";
+    in.check_keys(e, item, {"name", "value"});
+    GammaCase gc;
+    const toml::node& name = in.required(e, "name", item, "a string naming the case");
+    gc.name = in.string(name, item + " name");
+    if (gc.name.empty()) in.fail(item + " name", &name, "expected a non-empty string, got \"\"");
+    for (std::size_t k = 0; k < c.s.cases.size(); ++k)
+      if (c.s.cases[k].name == gc.name)
+        in.fail(item + " name", &name,
+                "names must be unique, got \"" + gc.name + "\" again (first at [[compensator.Gamma]][" +
+                    std::to_string(k) + "], line " + std::to_string(where[k]->source().begin.line) + ")");
+    const std::string vpath = item + " (\"" + gc.name + "\") value";
+    const toml::node& v = in.required(e, "value", item, "the n x n = " + shape_text(n, n) + " matrix Gamma >= 0");
+    gc.Gamma = in.matrix(v, vpath);
+    in.require_shape(gc.Gamma, n, n, vpath, v, "n x n, n = " + std::to_string(n));
+    try {
+      design::validate_gamma(gc.Gamma, n);  // Gamma >= 0 (eq. 7)
+    } catch (const design::DesignError& err) {
+      in.fail(vpath, &v, std::string(err.what()) + "; got " + render(v));
+    }
+    c.s.cases.push_back(std::move(gc));
+    where.push_back(&name);
+  }
+}
+
+void parse_limits(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[limits]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"u_min", "u_max"});
+  const toml::node* lo = t.get("u_min");
+  const toml::node* hi = t.get("u_max");
+  if (!lo && !hi) return;
+  if (!lo || !hi)
+    in.fail(lo ? "[limits] u_max" : "[limits] u_min", &t,
+            "missing; give both u_min and u_max (m entries each, -inf/inf for no bound) or neither");
+  const auto m = c.dims.m;
+  Vector& umin = c.s.spec.u_min;
+  Vector& umax = c.s.spec.u_max;
+  umin = in.vector(*lo, "[limits] u_min", true);
+  umax = in.vector(*hi, "[limits] u_max", true);
+  for (const auto& [key, v, nd] : {std::tuple{"[limits] u_min", &umin, lo}, std::tuple{"[limits] u_max", &umax, hi}})
+    if (v->size() != m)
+      in.fail(key, nd, "expected m = " + std::to_string(m) + " entries, got " + std::to_string(v->size()) + " " +
+                           render(*nd));
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (!(umin(i) < umax(i)))
+      in.fail("[limits] u_min", lo, "expected u_min(" + std::to_string(i) + ") < u_max(" + std::to_string(i) +
+                                        "), got " + number_text(umin(i)) + " and " + number_text(umax(i)));
+}
+
+void parse_sampling(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[sampling]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path, {"Ts", "discretization", "form"});
+  c.s.spec.Ts = in.positive(in.required(t, "Ts", path, "the sample period in seconds, > 0"), "[sampling] Ts");
+  if (const toml::node* d = t.get("discretization"))
+    c.s.spec.discretization = in.enumeration<design::EsoDiscretization>(
+        *d, "[sampling] discretization",
+        {{"euler", design::EsoDiscretization::euler},
+         {"zoh", design::EsoDiscretization::zoh},
+         {"matched", design::EsoDiscretization::matched}});
+  if (const toml::node* f = t.get("form"))
+    c.s.spec.form = in.enumeration<core::EsoForm>(
+        *f, "[sampling] form", {{"predictor", core::EsoForm::predictor}, {"current", core::EsoForm::current}});
+}
+
+// The known top-level keys, parsed in this order. Add a table here.
+struct Section {
+  std::string_view key;
+  bool required;
+  void (*parse)(Context&, const toml::node&);
+};
+constexpr Section kSections[] = {
+    {"name", true, parse_name},
+    {"description", false, parse_description},
+    {"plant", true, parse_plant},
+    {"lq", true, parse_lq},
+    {"observer", true, parse_observer},
+    {"compensator", true, parse_compensator},
+    {"limits", false, parse_limits},
+    {"sampling", false, parse_sampling},
+};
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
+  Reader in(source);
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    throw ScenarioError(source + ": invalid TOML at line " + std::to_string(at.line) + ", column " +
+                        std::to_string(at.column) + ": " + std::string(e.description()));
+  }
+  for (auto&& [key, value] : root) {
+    const std::string_view k = key.str();
+    if (std::none_of(std::begin(kSections), std::end(kSections), [&](const Section& s) { return s.key == k; })) {
+      std::string known;
+      for (const Section& s : kSections) known += (known.empty() ? "" : ", ") + std::string(s.key);
+      in.fail(value.is_table() ? "[" + std::string(k) + "]" : std::string(k), &value,
+              "unknown top-level key (= " + describe(value) + "); known keys: " + known);
+    }
+  }
+  Scenario s;
+  s.source = source;
+  Context c{in, s, {}};
+  for (const Section& sec : kSections) {
+    const toml::node* n = root.get(sec.key);
+    if (n)
+      sec.parse(c, *n);
+    else if (sec.required)
+      in.fail(sec.key == "name" ? "name" : "[" + std::string(sec.key) + "]", nullptr,
+              sec.key == "name" ? "missing required key, expected a string" : "missing required table");
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ScenarioError(path + ": cannot open scenario: no such file");
+  if (fs::is_directory(path, ec)) throw ScenarioError(path + ": cannot open scenario: is a directory");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ScenarioError(path + ": cannot open scenario for reading");
+  std::ostringstream text;
+  text << f.rdbuf();
+  if (f.bad()) throw ScenarioError(path + ": error reading the scenario");
+  return parse_scenario(text.str(), path);
+}
+
+design::Design design_case(const Scenario& s, const GammaCase& c) {
+  design::DesignSpec spec = s.spec;
+  spec.Gamma = c.Gamma;
+  try {
+    return design::design(spec);
+  } catch (const design::DesignError& e) {
+    throw ScenarioError(s.source + ": Gamma case \"" + c.name + "\": " + e.what());
+  }
+}
+
+std::vector<design::Design> design_all(const Scenario& s) {
+  std::vector<design::Design> out;
+  out.reserve(s.cases.size());
+  for (const GammaCase& c : s.cases) out.push_back(design_case(s, c));
+  return out;
+}
+
+}  // namespace adrc::io

@@ -1,0 +1,17 @@
+# CLI tests: run the adrc binary on the shipped scenarios and on bad input,
+# checking exit codes, stdout and stderr (cli_test.py; /usr/bin/python3, no
+# third-party modules).
+find_program(ADRC_PYTHON3 NAMES python3 HINTS /usr/bin)
+if(NOT ADRC_PYTHON3)
+  message(WARNING "python3 not found: the Cli.* tests are not added")
+  return()
+endif()
+
+set(ADRC_CLI_CHECKS
+  CaseStudyText IwpText CaseStudyJson IwpJson
+  MissingFile BadScenario BadDesignJson Usage Help Version)
+foreach(check IN LISTS ADRC_CLI_CHECKS)
+  add_test(NAME Cli.${check}
+    COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
+      $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${check} ${PROJECT_VERSION})
+endforeach()
