@@ -16,9 +16,7 @@
 
 // The project version (CMakeLists.txt project(VERSION)); a CLI test checks
 // that the two agree.
-#ifndef ADRC_VERSION
-#define ADRC_VERSION "0.1.0"
-#endif
+// ADRC_VERSION comes from the project version (apps/adrc/CMakeLists.txt).
 
 namespace {
 

@@ -60,12 +60,14 @@ Design design(const DesignSpec& s) {
   // Assumption 1 (first half) and Assumption 2.
   if (!is_controllable(p.A, p.Bu))
     detail::fail("plant", "(A, B_u) must be controllable (Assumption 1), got rank(ctrb) = " +
-                              std::to_string(rank(ctrb(p.A, p.Bu))) + " < n = " + std::to_string(n));
+                              std::to_string(rank(ctrb(p.A, p.Bu))) + " < n = " + std::to_string(n) +
+                              " with A = " + detail::format(p.A) + ", B_u = " + detail::format(p.Bu));
   d.checks.push_back("(A, B_u) controllable");
   if (!is_observable(d.aug.A, d.aug.C))
     detail::fail("plant", "(A~, C~) must be observable (Assumption 1), got rank(obsv) = " +
                               std::to_string(rank(obsv(d.aug.A, d.aug.C))) + " < n + q = " +
-                              std::to_string(d.aug.A.rows()));
+                              std::to_string(d.aug.A.rows()) + " with A~ = " + detail::format(d.aug.A) +
+                              ", C~ = " + detail::format(d.aug.C));
   d.checks.push_back("(A~, C~) observable");
   d.Pi = compensator_pi(p.Bu);
   d.checks.push_back("B_u'B_u invertible");
