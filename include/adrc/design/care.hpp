@@ -1,0 +1,34 @@
+// Algebraic Riccati equations, solved with SLICOT SB02OD (generalized Schur
+// method on the extended pencil), names and conventions as python-control.
+//
+//   continuous (eq. 8):  A'X + XA - XBR^{-1}B'X + Q = 0
+//   discrete:            A'XA - X - A'XB(R + B'XB)^{-1}B'XA + Q = 0
+//
+// Every solution is verified before it is returned: relative residual,
+// symmetry, and a stable closed loop (A - BG Hurwitz, or Schur for the DARE).
+// If SB02OD's residual is above 1e-13 (badly scaled or nearly unstabilizable
+// data), X is first refined by up to four Newton steps (Kleinman / Hewer,
+// Lyapunov or Stein equations by SLICOT SB03MD), each kept only if it lowers
+// the residual. A failed check throws DesignError; a wrong matrix is never
+// returned. (A, B) stabilizable is checked (PBH) when the solve fails: a
+// verified stabilizing solution proves it.
+#pragma once
+
+#include "adrc/design/types.hpp"
+
+namespace adrc::design {
+
+struct RiccatiSolution {
+  Matrix X;              // stabilizing solution, symmetric
+  ComplexVector poles;   // closed-loop eigenvalues of A - B G
+  Matrix G;              // gain: R^{-1}B'X (CARE), (R + B'XB)^{-1}B'XA (DARE)
+  double residual = 0;   // ||Riccati(X)||_F / (sum of the terms' norms)
+};
+
+// Relative residual below which a solution is accepted.
+inline constexpr double kRiccatiResidualTol = 1e-8;
+
+RiccatiSolution care(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R);
+RiccatiSolution dare(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R);
+
+}  // namespace adrc::design

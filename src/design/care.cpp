@@ -1,0 +1,279 @@
+#include "adrc/design/care.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "adrc/design/ctrb.hpp"
+#include "check.hpp"
+#include "slicot.hpp"
+#include "solvers_internal.hpp"
+
+namespace adrc::design {
+namespace {
+
+using fortran::Int;
+using fortran::Logical;
+using MapM = Eigen::Map<Matrix>;
+
+// Newton refinement: tried when SB02OD's residual exceeds kRefineAbove, at
+// most kNewtonSteps steps, each kept only if it lowers the residual. The
+// acceptance test stays residual <= kRiccatiResidualTol.
+constexpr double kRefineAbove = 1e-13;
+constexpr int kNewtonSteps = 4;
+
+// SB02OD's and SB03MD's arrays and the verification's temporaries live in one
+// buffer per thread, grown on demand: after the first call of a given size
+// the solver part allocates nothing (the input checks, the closed-loop
+// eigenvalues and the returned matrices still use Eigen's heap).
+struct Workspace {
+  std::vector<double> d;
+  std::vector<Int> i;
+  std::vector<Logical> l;
+  double* next = nullptr;
+
+  void reserve(std::size_t doubles, std::size_t ints, std::size_t logicals) {
+    if (d.size() < doubles) d.resize(doubles);
+    if (i.size() < ints) i.resize(ints);
+    if (l.size() < logicals) l.resize(logicals);
+    next = d.data();
+  }
+  double* take(std::size_t count) {
+    if (next + count > d.data() + d.size()) throw std::logic_error("adrc: Riccati workspace undersized (bug)");
+    double* p = next;
+    next += count;
+    return p;
+  }
+  MapM mat(Eigen::Index rows, Eigen::Index cols) {
+    return MapM(take(static_cast<std::size_t>(rows * cols)), rows, cols);
+  }
+};
+
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
+std::string info_meaning(Int info) {
+  switch (info) {
+    case 1: return "the extended matrix pencil is singular (possibly due to rounding errors)";
+    case 2: return "the QZ (or QR) algorithm failed to converge";
+    case 3: return "reordering of the generalized eigenvalues failed";
+    case 4:
+      return "after reordering, rounding errors changed some complex eigenvalues so that the leading "
+             "ones no longer satisfy the stability condition (possibly due to scaling)";
+    case 5:
+      return "the number of stable eigenvalues found is not n: the pencil has eigenvalues on the "
+             "stability boundary (typically a mode on the imaginary axis or unit circle that is "
+             "unobservable from Q or uncontrollable)";
+    case 6: return "a singular matrix was met while computing X (U11 is singular)";
+    default: return "unknown INFO value";
+  }
+}
+
+// Throws if (A, B) is not stabilizable; called only after the solver or a
+// check failed, because a verified solution (A - BG stable) proves it.
+void require_stabilizable(const char* who, bool discrete, const Matrix& A, const Matrix& B) {
+  const auto region = discrete ? detail::PbhRegion::outside_open_disk : detail::PbhRegion::closed_right_half;
+  if (const auto z = detail::uncontrollable_mode(A, B, region, kRankRtol))
+    detail::fail(who, std::string("(A, B) must be stabilizable, but the eigenvalue ") + detail::format_complex(*z) +
+                          " of A (" + (discrete ? "|lambda| >= 1" : "Re >= 0") +
+                          ") is uncontrollable (PBH: rank [A - lambda I, B] < n = " + std::to_string(A.rows()) +
+                          "); A = " + detail::format(A) + ", B = " + detail::format(B));
+}
+
+}  // namespace
+
+namespace detail {
+
+RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, const Matrix& B, const Matrix& Q,
+                              const Matrix& R) {
+  require_square(who, "A", A);
+  require_finite(who, "A", A);
+  const Eigen::Index n = A.rows(), m = B.cols();
+  if (m == 0) fail(who, "B must have at least one column, got " + shape(B));
+  require_shape(who, "B", B, n, m);
+  require_finite(who, "B", B);
+  require_shape(who, "Q", Q, n, n);
+  require_finite(who, "Q", Q);
+  require_psd(who, "Q", Q);
+  require_shape(who, "R", R, m, m);
+  require_finite(who, "R", R);
+  require_pd(who, "R", R);
+
+  // One buffer for everything, sizes as documented (see slicot.hpp):
+  //   SB02OD (JOBB = 'B'): A, B, Q, R copies, X, L (1), ALFAR/ALFAI/BETA (2n
+  //     each), S and T ((2n+m)^2 each), U ((2n)^2), DWORK;
+  //   verification: B'X or B'XA (m x n), gain G (m x n), XB (n x m), three
+  //     Riccati terms and the residual (n x n each), A - BG (n x n), R or
+  //     R + B'XB (m x m);
+  //   Newton refinement (SB03MD, JOB = 'X', FACT = 'N'): trial X, U and the
+  //     right-hand side (n x n each), WR/WI (n each), DWORK max(n^2, 3n).
+  const Int N = static_cast<Int>(n), M = static_cast<Int>(m), P = 0, one = 1;
+  const Int nm = 2 * N + M, n2 = 2 * N;
+  const Int ldwork = std::max({7 * (2 * N + 1) + 16, 16 * N, 2 * N + M, 3 * M});
+  const Int ldwork_lyap = std::max(N * N, 3 * N);
+  const auto sz = [](Int k) { return static_cast<std::size_t>(k); };
+  Workspace& ws = workspace();
+  ws.reserve(sz(N * N) * 3 + sz(N * M) + sz(M * M) + 1 + sz(3 * n2) + sz(nm * nm) * 2 + sz(n2 * n2) +
+                 sz(ldwork) + sz(3 * M * N + 5 * N * N + M * M) + sz(3 * N * N + 2 * N) + sz(ldwork_lyap),
+             sz(std::max({Int(1), M, n2})), sz(n2));
+  MapM a = ws.mat(n, n), b = ws.mat(n, m), q = ws.mat(n, n), r = ws.mat(m, m), x = ws.mat(n, n);
+  a = A;
+  b = B;
+  // check.hpp accepted Q and R as symmetric to rounding; SB02OD reads the
+  // upper triangles (UPLO = 'U').
+  q = Q;
+  r = R;
+  double* l = ws.take(1);
+  *l = 0;
+  double* alfar = ws.take(sz(n2));
+  double* alfai = ws.take(sz(n2));
+  double* beta = ws.take(sz(n2));
+  double* s = ws.take(sz(nm * nm));
+  double* t = ws.take(sz(nm * nm));
+  double* u = ws.take(sz(n2 * n2));
+  double* dwork = ws.take(sz(ldwork));
+  double rcond = 0;
+  const double tol = 0;  // SB02OD's default rank tolerance for compressing the pencil
+  Int info = 0;
+  sb02od_(discrete ? "D" : "C", "B", "N", "U", "Z", "S", &N, &M, &P, a.data(), &N, b.data(), &N, q.data(), &N,
+          r.data(), &M, l, &one, &rcond, x.data(), &N, alfar, alfai, beta, s, &nm, t, &nm, u, &n2, &tol,
+          ws.i.data(), dwork, &ldwork, ws.l.data(), &info, 1, 1, 1, 1, 1, 1);
+  if (info < 0)
+    fail(who, "internal error: SB02OD rejected its argument " + std::to_string(-info) + " as illegal");
+  if (info > 0) {
+    require_stabilizable(who, discrete, A, B);
+    fail(who, std::string("SB02OD failed with INFO = ") + std::to_string(info) + ": " + info_meaning(info) +
+                  "; A = " + format(A) + ", B = " + format(B) + ", Q = " + format(Q) + ", R = " + format(R));
+  }
+
+  // Symmetry of X as computed, then symmetrize.
+  const double asym = (x - x.transpose()).norm();
+  if (!x.allFinite() || asym > kRiccatiResidualTol * x.norm()) {
+    require_stabilizable(who, discrete, A, B);
+    fail(who, "the Riccati solution is not symmetric: ||X - X'||_F / ||X||_F = " +
+                  format_number(asym / x.norm()) + " > " + format_number(kRiccatiResidualTol) +
+                  " (SB02OD rcond " + format_number(rcond) + ")");
+  }
+  x = 0.5 * (x + x.transpose());
+
+  // Gain, residual matrix and relative residual (care.hpp) of a symmetric X:
+  //   CARE: res = A'X + XA - (B'X)' G + Q,   G = R^{-1} B'X
+  //   DARE: res = A'XA - X - (B'XA)' G + Q,  G = (R + B'XB)^{-1} B'XA
+  // Returns +inf if the DARE's R + B'XB is not positive definite.
+  MapM btx = ws.mat(m, n), g = ws.mat(m, n), t1 = ws.mat(n, n), t2 = ws.mat(n, n), t3 = ws.mat(n, n),
+       res = ws.mat(n, n), acl = ws.mat(n, n), rr = ws.mat(m, m), xb = ws.mat(n, m);
+  const auto evaluate = [&](const MapM& X) -> double {
+    double denom = 0;
+    rr = R;
+    if (!discrete) {
+      btx.noalias() = B.transpose() * X;
+      t1.noalias() = A.transpose() * X;  // A'X; XA = (A'X)'
+    } else {
+      t2.noalias() = X * A;               // XA
+      t1.noalias() = A.transpose() * t2;  // A'XA
+      btx.noalias() = B.transpose() * t2; // B'XA
+      xb.noalias() = X * B;
+      rr.noalias() += B.transpose() * xb;
+    }
+    Eigen::LLT<Eigen::Ref<Matrix>> llt(rr);  // R passed require_pd
+    if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+    g = btx;
+    llt.solveInPlace(g);
+    t3.noalias() = btx.transpose() * g;
+    if (!discrete) {
+      res = t1 + t1.transpose() - t3 + Q;
+      denom = 2 * t1.norm() + t3.norm() + Q.norm();
+    } else {
+      res = t1 - X - t3 + Q;
+      denom = t1.norm() + X.norm() + t3.norm() + Q.norm();
+    }
+    const double num = res.norm();
+    return denom > 0 ? num / denom : num;
+  };
+  double residual = evaluate(x);
+
+  // SB02OD's Schur vectors can be ill-conditioned (badly scaled or nearly
+  // unstabilizable data, CAREX 2.1, 2.2, 4.1). If its residual is above
+  // kRefineAbove, refine X by Newton's method on the Riccati equation
+  // (Kleinman for the CARE, Hewer for the DARE) in correction form: with
+  // A_k = A - B G,
+  //   CARE: A_k' D + D A_k = -res,   DARE: A_k' D A_k - D = -res,
+  // solved by SLICOT SB03MD, X <- X + D; keep a step only if it lowers the
+  // residual.
+  bool refined = false, gain_of_x = true;  // g and res belong to x
+  if (std::isfinite(residual) && residual > kRefineAbove) {
+    refined = true;
+    MapM xt = ws.mat(n, n), uu = ws.mat(n, n), c = ws.mat(n, n);
+    double* wr = ws.take(sz(N));
+    double* wi = ws.take(sz(N));
+    double* lwork = ws.take(sz(ldwork_lyap));
+    for (int step = 0; step < kNewtonSteps && residual > kRefineAbove; ++step) {
+      acl = A;
+      acl.noalias() -= B * g;
+      c = -0.5 * (res + res.transpose());
+      double scale = 1, sep = 0, ferr = 0;
+      Int linfo = 0;
+      sb03md_(discrete ? "D" : "C", "X", "N", "N", &N, acl.data(), &N, uu.data(), &N, c.data(), &N, &scale, &sep,
+              &ferr, wr, wi, ws.i.data(), lwork, &ldwork_lyap, &linfo, 1, 1, 1, 1);
+      if (linfo != 0 || !(scale > 0)) break;
+      xt = x + c / scale;
+      xt = 0.5 * (xt + xt.transpose());
+      const double trial = evaluate(xt);
+      gain_of_x = trial < residual;
+      if (!gain_of_x) break;  // rejected: x stays, g and res are the trial's
+      x = xt;
+      residual = trial;
+    }
+  }
+  if (!(residual <= kRiccatiResidualTol)) {
+    require_stabilizable(who, discrete, A, B);
+    if (std::isinf(residual))
+      fail(who, "the Riccati solution failed verification: R + B'XB is not positive definite for the computed X "
+                "(SB02OD rcond " + format_number(rcond) + ")");
+    fail(who, "the Riccati solution failed verification: relative residual " + format_number(residual) + " > " +
+                  format_number(kRiccatiResidualTol) + (refined ? " after Newton refinement" : "") +
+                  " (SB02OD rcond " + format_number(rcond) + "); A = " + format(A) + ", B = " + format(B) +
+                  ", Q = " + format(Q) + ", R = " + format(R));
+  }
+  if (!gain_of_x) evaluate(x);
+
+  // Closed loop A - B G. (Eigen's solver beats LAPACK's DGEEV on small
+  // matrices and needs no workspace bookkeeping.)
+  acl = A;
+  acl.noalias() -= B * g;
+  const Eigen::EigenSolver<Matrix> eig(acl, false);
+  if (eig.info() != Eigen::Success) fail(who, "internal error: the eigenvalues of A - B G did not converge");
+  RiccatiSolution sol;
+  sol.poles = eig.eigenvalues();
+  const bool stable =
+      discrete ? (sol.poles.cwiseAbs().array() < 1).all() : (sol.poles.real().array() < 0).all();
+  if (!stable) {
+    require_stabilizable(who, discrete, A, B);
+    fail(who, std::string("the Riccati solution failed verification: A - B G is not ") +
+                  (discrete ? "Schur stable" : "Hurwitz") + ", eigenvalues " + format(sol.poles) +
+                  " (SB02OD rcond " + format_number(rcond) + ")");
+  }
+  sol.X = x;
+  sol.G = g;
+  sol.residual = residual;
+  return sol;
+}
+
+}  // namespace detail
+
+RiccatiSolution care(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+  return detail::solve_riccati("care", false, A, B, Q, R);
+}
+
+RiccatiSolution dare(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+  return detail::solve_riccati("dare", true, A, B, Q, R);
+}
+
+}  // namespace adrc::design

@@ -1,0 +1,206 @@
+#include "adrc/design/place.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adrc/design/ctrb.hpp"
+#include "check.hpp"
+#include "slicot.hpp"
+#include "solvers_internal.hpp"
+
+namespace adrc::design {
+namespace {
+
+using fortran::Int;
+using cplx = std::complex<double>;
+
+// Requested poles closer than this (relative to the scale) count as one
+// multiple pole when the verification tolerance is chosen.
+constexpr double kClusterRtol = 1e-3;
+// A complex pole's partner must be its conjugate to this relative accuracy.
+constexpr double kConjugateRtol = 1e-12;
+
+struct RealPoles {
+  std::vector<double> wr, wi;  // conjugate pairs consecutive, +imag first
+};
+
+void validate(const char* who, const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+  detail::require_square(who, "A", A);
+  detail::require_finite(who, "A", A);
+  const Eigen::Index n = A.rows();
+  if (B.cols() == 0) detail::fail(who, "B must have at least one column, got " + detail::shape(B));
+  detail::require_shape(who, "B", B, n, B.cols());
+  detail::require_finite(who, "B", B);
+  if (poles.size() != n)
+    detail::fail(who, "poles must have n = " + std::to_string(n) + " entries (one per state), got " +
+                          std::to_string(poles.size()) + ": poles = " + detail::format(poles));
+  if (!poles.allFinite()) detail::fail(who, "poles must be finite, got poles = " + detail::format(poles));
+}
+
+RealPoles split_conjugates(const char* who, const ComplexVector& poles) {
+  const Eigen::Index n = poles.size();
+  RealPoles r;
+  r.wr.reserve(static_cast<std::size_t>(n));
+  r.wi.reserve(static_cast<std::size_t>(n));
+  std::vector<bool> used(static_cast<std::size_t>(n), false);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (used[std::size_t(i)]) continue;
+    used[std::size_t(i)] = true;
+    const cplx p = poles(i);
+    if (p.imag() == 0) {
+      r.wr.push_back(p.real());
+      r.wi.push_back(0);
+      continue;
+    }
+    Eigen::Index partner = -1;
+    for (Eigen::Index j = i + 1; j < n && partner < 0; ++j)
+      if (!used[std::size_t(j)] && std::abs(poles(j) - std::conj(p)) <= kConjugateRtol * std::abs(p)) partner = j;
+    if (partner < 0)
+      detail::fail(who, "poles must be closed under complex conjugation, got " + detail::format_complex(p) +
+                            " without its conjugate " + detail::format_complex(std::conj(p)) +
+                            ": poles = " + detail::format(poles));
+    used[std::size_t(partner)] = true;
+    const double re = 0.5 * (p.real() + poles(partner).real());
+    const double im = 0.5 * (std::abs(p.imag()) + std::abs(poles(partner).imag()));
+    r.wr.insert(r.wr.end(), {re, re});
+    r.wi.insert(r.wi.end(), {im, -im});
+  }
+  return r;
+}
+
+void require_controllable(const char* who, const Matrix& A, const Matrix& B) {
+  if (const auto z = detail::uncontrollable_mode(A, B, detail::PbhRegion::all, kRankRtol))
+    detail::fail(who, "(A, B) must be controllable, but the eigenvalue " + detail::format_complex(*z) +
+                          " of A is uncontrollable (PBH: rank [A - lambda I, B] < n = " + std::to_string(A.rows()) +
+                          "); A = " + detail::format(A) + ", B = " + detail::format(B));
+}
+
+// eig(A - BK) against the requested poles: repeatedly pair the closest
+// (requested, computed) couple, and check each distance against the
+// multiplicity-dependent tolerance of place.hpp.
+void verify(const char* who, const Matrix& A, const Matrix& B, const Matrix& K, const ComplexVector& poles) {
+  const Eigen::Index n = A.rows();
+  if (!K.allFinite()) detail::fail(who, "the computed gain is not finite: K = " + detail::format(K));
+  const ComplexVector lambda = Eigen::EigenSolver<Matrix>(A - B * K, false).eigenvalues();
+  const double scale = std::max({poles.cwiseAbs().maxCoeff(), A.norm(), std::numeric_limits<double>::min()});
+  std::vector<bool> done_p(std::size_t(n), false), done_l(std::size_t(n), false);
+  for (Eigen::Index step = 0; step < n; ++step) {
+    Eigen::Index bi = -1, bj = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (done_p[std::size_t(i)]) continue;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (done_l[std::size_t(j)]) continue;
+        const double d = std::abs(lambda(j) - poles(i));
+        if (d < best || bi < 0) {
+          best = d;
+          bi = i;
+          bj = j;
+        }
+      }
+    }
+    done_p[std::size_t(bi)] = done_l[std::size_t(bj)] = true;
+    int k = 0;
+    for (Eigen::Index j = 0; j < n; ++j) k += std::abs(poles(j) - poles(bi)) <= kClusterRtol * scale;
+    const double tol = scale * std::pow(kPlaceRtol, 1.0 / k);
+    if (!(best <= tol))
+      detail::fail(who, "verification failed: eig(A - B K) = " + detail::format(lambda) +
+                            " do not match the requested poles " + detail::format(poles) + ": pole " +
+                            detail::format_complex(poles(bi)) + " (multiplicity " + std::to_string(k) +
+                            ") is off by " + detail::format_number(best) + " > tolerance " +
+                            detail::format_number(tol) + "; K = " + detail::format(K));
+  }
+}
+
+std::string sb01bd_meaning(Int info) {
+  switch (info) {
+    case 1: return "the reduction of A to a real Schur form failed";
+    case 2:
+      return "a failure was detected during the ordering of the real Schur form of A, or in the iterative "
+             "process for reordering the eigenvalues of Z'(A + B F)Z along the diagonal";
+    case 3:
+      return "the number of eigenvalues to be assigned is less than the number of possibly assignable "
+             "eigenvalues";
+    case 4: return "an attempt was made to place a complex conjugate pair on the location of a real eigenvalue";
+    default: return "unknown INFO value";
+  }
+}
+
+}  // namespace
+
+Matrix place(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+  const char* who = "place";
+  validate(who, A, B, poles);
+  RealPoles p = split_conjugates(who, poles);
+  require_controllable(who, A, B);
+
+  const Int N = static_cast<Int>(A.rows()), M = static_cast<Int>(B.cols()), NP = N;
+  // Every eigenvalue of A must be assigned: SB01BD keeps those with
+  // Re < ALPHA fixed, so ALPHA goes below the smallest real part.
+  const ComplexVector eigA = Eigen::EigenSolver<Matrix>(A, false).eigenvalues();
+  const double min_re = eigA.real().minCoeff();
+  const double alpha = min_re - std::max(1.0, std::abs(min_re));
+  Matrix a = A, b = B, f(M, N), z(N, N);
+  const Int ldwork = std::max({Int(1), 5 * M, 5 * N, 2 * N + 4 * M});
+  std::vector<double> dwork(static_cast<std::size_t>(ldwork));
+  const double tol = 0;  // SB01BD's default controllability tolerance
+  Int nfp = 0, nap = 0, nup = 0, iwarn = 0, info = 0;
+  sb01bd_("C", &N, &M, &NP, &alpha, a.data(), &N, b.data(), &N, p.wr.data(), p.wi.data(), &nfp, &nap, &nup,
+          f.data(), &M, z.data(), &N, &tol, dwork.data(), &ldwork, &iwarn, &info, 1);
+  if (info < 0)
+    detail::fail(who, "internal error: SB01BD rejected its argument " + std::to_string(-info) + " as illegal");
+  if (nup > 0)
+    detail::fail(who, "(A, B) must be controllable, but SB01BD found " + std::to_string(nup) +
+                          " uncontrollable eigenvalue(s) of A; A = " + detail::format(A) +
+                          ", B = " + detail::format(B));
+  if (info > 0)
+    detail::fail(who, "SB01BD failed with INFO = " + std::to_string(info) + ": " + sb01bd_meaning(info) + " (" +
+                          std::to_string(nap) + " of " + std::to_string(N) + " poles assigned)");
+  if (nap != N || nfp != 0)
+    detail::fail(who, "SB01BD assigned " + std::to_string(nap) + " of " + std::to_string(N) + " poles (" +
+                          std::to_string(nfp) + " kept fixed)");
+  const Matrix K = -f;  // SB01BD: eig(A + B F) = poles; u = -K x
+  verify(who, A, B, K, poles);
+  return K;
+}
+
+Matrix acker(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+  const char* who = "acker";
+  validate(who, A, B, poles);
+  if (B.cols() != 1) detail::fail(who, "B must have a single column (SISO), got " + detail::shape(B));
+  split_conjugates(who, poles);
+  require_controllable(who, A, B);
+  const Eigen::Index n = A.rows();
+
+  // Desired characteristic polynomial s^n + c(1) s^(n-1) + ... + c(n): real
+  // for conjugate-closed poles.
+  Eigen::VectorXcd c = Eigen::VectorXcd::Zero(n + 1);
+  c(0) = 1;
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (Eigen::Index j = k + 1; j >= 1; --j) c(j) -= poles(k) * c(j - 1);
+  // phi(A) by Horner.
+  Matrix phi = Matrix::Identity(n, n);
+  for (Eigen::Index j = 1; j <= n; ++j) {
+    phi = phi * A;
+    phi.diagonal().array() += c(j).real();
+  }
+  // K = e_n' ctrb^{-1} phi(A): solve ctrb' y = e_n, then K = y' phi(A).
+  const Matrix C = ctrb(A, B);
+  const Eigen::PartialPivLU<Matrix> lu(C.transpose());
+  const double rc = lu.rcond();
+  if (!(rc > std::numeric_limits<double>::epsilon()))
+    detail::fail(who, "ctrb(A, B) is numerically singular (reciprocal condition " + detail::format_number(rc) +
+                          "): use place for this pair; A = " + detail::format(A) + ", B = " + detail::format(B));
+  const Vector y = lu.solve(Vector::Unit(n, n - 1));
+  const Matrix K = y.transpose() * phi;
+  verify(who, A, B, K, poles);
+  return K;
+}
+
+}  // namespace adrc::design
