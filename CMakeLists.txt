@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(LAPACK REQUIRED)
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+find_package(Boost REQUIRED)
 
 # core: the runtime controller, header-only, no heap, no exceptions, no STL.
 add_library(adrc_core INTERFACE)
@@ -32,8 +33,14 @@ target_include_directories(adrc_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
 add_library(adrc::core ALIAS adrc_core)
 
 add_subdirectory(src/design)
+add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(apps/adrc)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
 
 if(ADRC_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,7 @@ endfunction()
 adrc_test_binary(test_core core adrc::core)
 adrc_test_binary(test_design design adrc::design)
 adrc_test_binary(test_io io adrc::io)
+adrc_test_binary(test_sim sim adrc::sim)
 
 if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)

@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark): adrc's simulator against a hand-written C
+# loop of the same closed loop. Not a test; run build/.../bench/bench_sim.
+add_library(adrc_bench_baseline STATIC baseline_case_study.c)
+target_compile_options(adrc_bench_baseline PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(adrc_bench_baseline PRIVATE m)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE adrc::sim adrc_bench_baseline benchmark::benchmark)
+target_compile_options(bench_sim PRIVATE ${ADRC_WARNINGS})

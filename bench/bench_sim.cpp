@@ -1,0 +1,134 @@
+// adrc's simulator against the hand-written C loop (baseline_case_study.c) on
+// the identical problem: the case study, eq. (15), continuous GESO (poles
+// -400 x3), LQ (Q = diag(20, 1), R = 100), Gamma = diag(1, 10), |u| <= 10,
+// true gain 10.5, d = 2 sin t, RK4, h = 1e-4, T = 10 (1e5 steps), recording off.
+//
+// Each benchmark iteration is one whole run. Repetitions are interleaved at
+// random (the machine is shared; a slow spell then hits both), and the ratio
+// of the two median times per step is printed at the end, with both IAEs.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "adrc/design/design.hpp"
+#include "adrc/design/observer.hpp"
+#include "adrc/design/paper_plants.hpp"
+#include "adrc/sim/plants/case_study.hpp"
+#include "adrc/sim/simulator.hpp"
+#include "baseline_case_study.h"
+
+namespace {
+
+using namespace adrc;
+
+constexpr double kH = 1e-4, kT = 10.0;
+constexpr long kSteps = 100000;
+
+design::Design the_design() {
+  design::DesignSpec s;
+  s.plant = design::case_study_model();
+  s.Q = (design::Matrix(2, 2) << 20, 0, 0, 1).finished();
+  s.R = design::Matrix::Constant(1, 1, 100);
+  s.observer.poles = design::bandwidth_poles(400, 3);
+  s.Gamma = (design::Matrix(2, 2) << 1, 0, 0, 10).finished();
+  s.u_min = design::Vector::Constant(1, -10);
+  s.u_max = design::Vector::Constant(1, 10);
+  return design::design(s);
+}
+
+cs_params c_params(const design::Design& d) {
+  cs_params p{};
+  for (int j = 0; j < 3; ++j) {
+    p.F[j] = d.F(0, j);
+    p.L[j] = d.L(j, 0);
+  }
+  p.a21 = d.aug.A(1, 0);
+  p.a22 = d.aug.A(1, 1);
+  p.b0 = d.aug.Bu(1, 0);
+  p.b = 10.5;
+  p.umax = 10;
+  return p;
+}
+
+using Sim = sim::Simulator<sim::plants::CaseStudy, 2, 1>;
+
+Sim make_sim(const design::Design& d) {
+  sim::SimOptions o;
+  o.T = kT;
+  o.h = kH;
+  o.disturbance = {sim::Signal::sine(2, 1)};
+  return Sim(sim::plants::CaseStudy{}, d, o);
+}
+
+// Seconds per RK4 step (printed with an SI prefix, e.g. 80n).
+benchmark::Counter per_step() {
+  return benchmark::Counter(static_cast<double>(kSteps),
+                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_CLoop(benchmark::State& state) {
+  const cs_params p = c_params(the_design());
+  for (auto _ : state) {
+    double iae = baseline_case_study(&p, kH, kSteps);
+    benchmark::DoNotOptimize(iae);
+  }
+  state.counters["s_per_step"] = per_step();
+}
+
+void BM_Adrc(benchmark::State& state) {
+  const Sim s = make_sim(the_design());
+  for (auto _ : state) {
+    sim::Result r = s.run();
+    benchmark::DoNotOptimize(r.metrics.iae[0]);
+  }
+  state.counters["s_per_step"] = per_step();
+}
+
+// Console output plus the median real time of each benchmark.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // ns per run
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+
+BENCHMARK(BM_CLoop)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Adrc)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
+int main(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  args.push_back(interleave.data());
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+
+  const design::Design d = the_design();
+  const cs_params p = c_params(d);
+  const double iae_c = baseline_case_study(&p, kH, kSteps);
+  const double iae_adrc = make_sim(d).run().metrics.iae[0];
+  std::printf("IAE  C loop %.12e   adrc %.12e   rel. diff %.2e\n", iae_c, iae_adrc,
+              std::abs(iae_adrc - iae_c) / iae_c);
+
+  MedianReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+  // Google Benchmark reports time in the benchmark's unit (ms here).
+  const auto c = rep.median_ns.find("BM_CLoop"), a = rep.median_ns.find("BM_Adrc");
+  if (c != rep.median_ns.end() && a != rep.median_ns.end()) {
+    const double c_ns = c->second * 1e6 / kSteps, a_ns = a->second * 1e6 / kSteps;
+    std::printf("median ns/step  C loop %.1f   adrc %.1f   ratio adrc/C %.3f (limit 1.3)\n", c_ns, a_ns,
+                a_ns / c_ns);
+  }
+  return 0;
+}

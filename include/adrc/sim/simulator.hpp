@@ -1,0 +1,518 @@
+// The closed-loop simulator: a continuous plant (plant.hpp concept) under the
+// runtime core's controller, integrated with Boost.Odeint.
+//
+// Continuous controller (the paper's case study): one ODE holds the plant
+// state, the ESO state and the metric integrals; at every RK stage
+// u = core::continuous_output(ESO stage state) and the ESO derivative is
+// core::eso_derivative(y + noise, u) with the applied, saturated u.
+//
+// Sampled controller: core::Controller::step() at every Ts (an integer
+// multiple of h) with a zero-order hold, optionally applied one sample late;
+// the ODE holds the plant state and the integrals.
+//
+// The sampled controller's scalar type is CtlScalar (double by default; float
+// reproduces a firmware build bit for bit in the controller's arithmetic, the
+// plant and the metrics stay double).
+//
+// With a measured-state design (ActsOn::measured, a G term) the controller is
+// given plant.measured_state(x) + state noise.
+//
+// The grid (grid.hpp) lands on every breakpoint of the signals; metrics are
+// integrated with the same RK stages (extra ODE states) or taken at the grid
+// points (options.hpp). Nothing allocates per step; a trace, if requested,
+// grows by push_back every record_every grid points.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "adrc/core/continuous.hpp"
+#include "adrc/core/controller.hpp"
+#include "adrc/design/design.hpp"
+#include "adrc/design/to_gains.hpp"
+#include "adrc/sim/error.hpp"
+#include "adrc/sim/grid.hpp"
+#include "adrc/sim/options.hpp"
+#include "adrc/sim/plant.hpp"
+#include "adrc/sim/signal.hpp"
+
+namespace adrc::sim {
+
+namespace detail {
+
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Fixed-step RK4 over one grid interval.
+template <class State>
+struct Rk4Advance {
+  boost::numeric::odeint::runge_kutta4<State> stepper;
+  template <class Sys>
+  void operator()(Sys sys, State& s, double t0, double t1, bool /*rhs_changed*/) {
+    stepper.do_step(sys, s, t0, t1 - t0);
+  }
+};
+
+// Error-controlled Dormand-Prince 5(4) from t0 to exactly t1; the step size
+// carries over between intervals. The FSAL derivative is dropped whenever the
+// right-hand side changed at t0 (a breakpoint or a new sample).
+template <class State>
+struct Dopri5Advance {
+  using Controlled =
+      boost::numeric::odeint::controlled_runge_kutta<boost::numeric::odeint::runge_kutta_dopri5<State>>;
+  Controlled stepper;
+  double dt;
+  Dopri5Advance(double atol, double rtol, double h)
+      : stepper(typename Controlled::error_checker_type(atol, rtol)), dt(h) {}
+  template <class Sys>
+  void operator()(Sys sys, State& s, double t0, double t1, bool rhs_changed) {
+    using boost::numeric::odeint::fail;
+    if (rhs_changed) stepper.reset();
+    const double span = t1 - t0;
+    double t = t0;
+    int rejects = 0;
+    for (;;) {
+      const double left = t1 - t;
+      const bool last = dt >= left;
+      double step = last ? left : dt;
+      if (stepper.try_step(sys, s, t, step) == fail) {
+        dt = step;
+        if (++rejects > 10000 || !(dt > 1e-12 * span))
+          throw SimError("dopri5: step size underflow at t = " + num(t) + " (dt = " + num(dt) + ")");
+        continue;
+      }
+      if (!last || step > dt) dt = step;  // a truncated last step must not shrink dt
+      if (last) break;
+    }
+  }
+};
+
+}  // namespace detail
+
+template <class Plant, unsigned NX, unsigned NQ, typename CtlScalar = double>
+class Simulator {
+  static_assert(is_plant_v<Plant>, "Plant must model the plant concept of sim/plant.hpp");
+
+ public:
+  static constexpr unsigned N = Plant::N, NU = Plant::NU, NY = Plant::NY, ND = Plant::ND,
+                            NM = Plant::NM, NE = NX + NQ;
+  static_assert(N >= 1 && NU >= 1 && NY >= 1 && ND >= 1 && NM >= 1 && NM <= N,
+                "plant dimensions must be >= 1 and NM <= N");
+  // Offsets of the metric integrals in the metric block of the ODE state.
+  static constexpr unsigned kIae = 0, kIse = NY, kItae = 2 * NY, kAbsU = 3 * NY, kU2 = 3 * NY + NU,
+                            kSat = 3 * NY + 2 * NU, NMET = kSat + 1;
+  using ContState = std::array<double, N + NE + NMET>;
+  using SampState = std::array<double, N + NMET>;
+  using ContGains = core::ContinuousGains<double, NX, NQ, NU, NY>;
+  using SampGains = core::Gains<CtlScalar, NX, NQ, NU, NY>;
+
+  Simulator(const Plant& plant, const design::Design& d, const SimOptions& o)
+      : plant_(plant), opt_(o) {
+    const auto bad = [](const std::string& m) { throw SimError("simulation: " + m); };
+    if (!(std::isfinite(o.h) && o.h > 0)) bad("h must be finite and > 0, got " + detail::num(o.h));
+    if (!(std::isfinite(o.T) && o.T > 0)) bad("T must be finite and > 0, got " + detail::num(o.T));
+    if (!(o.divergence_bound > 0)) bad("divergence_bound must be > 0");
+    if (o.integrator == Integrator::dopri5 && !(o.rtol > 0 && o.atol > 0))
+      bad("dopri5 needs rtol > 0 and atol > 0");
+
+    sampled_ = o.mode == ControllerMode::sampled ||
+               (o.mode == ControllerMode::automatic && d.eso.has_value());
+    if (sampled_) {
+      if (!d.eso) bad("sampled mode needs a design with Ts (DesignSpec::Ts)");
+      sg_ = design::to_gains<CtlScalar, NX, NQ, NU, NY>(d);
+      Ts_ = d.eso->Ts;
+      const double r = Ts_ / o.h;
+      const double k = std::round(r);
+      if (!(k >= 1) || std::abs(r - k) > 1e-9 * r)
+        bad("Ts = " + detail::num(Ts_) + " is not an integer multiple of h = " + detail::num(o.h));
+      ks_ = static_cast<std::uint64_t>(k);
+    }
+    cg_ = design::to_continuous_gains<double, NX, NQ, NU, NY>(d);
+    measured_ = cg_.use_measured_state;
+    if (measured_ && NM != NX)
+      bad("the design feeds back a measured state of size n = " + std::to_string(NX) +
+          ", the plant measures " + std::to_string(NM) + " states");
+
+    fill(x0_, o.x0, "x0");
+    fill(xhat0_, o.xhat0, "xhat0");
+    signals(dist_, o.disturbance, "disturbance", true);
+    has_ynoise_ = signals(ynoise_, o.output_noise, "output_noise", !sampled_);
+    has_xnoise_ = signals(xnoise_, o.state_noise, "state_noise", !sampled_);
+  }
+
+  bool sampled() const { return sampled_; }
+  double Ts() const { return Ts_; }
+  const ContGains& continuous_gains() const { return cg_; }
+  const SampGains& sampled_gains() const { return sg_; }
+
+  // One run from the initial state; repeatable (const).
+  Result run() const {
+    Result r;
+    r.sampled = sampled_;
+    r.Ts = sampled_ ? Ts_ : 0.0;
+    Trace* tr = opt_.record_every > 0 ? &r.trace : nullptr;
+    if (tr) {
+      tr->nx = N;
+      tr->ny = NY;
+      tr->ne = NE;
+      tr->nu = NU;
+      tr->nd = ND;
+      const std::size_t n = static_cast<std::size_t>(opt_.T / opt_.h) / opt_.record_every + 8 +
+                            breakpoints_.size();
+      tr->t.reserve(n);
+    }
+    if (sampled_) {
+      if (opt_.integrator == Integrator::rk4) {
+        detail::Rk4Advance<SampState> adv;
+        run_sampled(adv, r, tr);
+      } else {
+        detail::Dopri5Advance<SampState> adv(opt_.atol, opt_.rtol, opt_.h);
+        run_sampled(adv, r, tr);
+      }
+    } else {
+      if (opt_.integrator == Integrator::rk4) {
+        detail::Rk4Advance<ContState> adv;
+        run_continuous(adv, r, tr);
+      } else {
+        detail::Dopri5Advance<ContState> adv(opt_.atol, opt_.rtol, opt_.h);
+        run_continuous(adv, r, tr);
+      }
+    }
+    return r;
+  }
+
+ private:
+  // ---- setup ---------------------------------------------------------------
+  template <std::size_t K>
+  static void fill(std::array<double, K>& out, const std::vector<double>& in, const char* name) {
+    out.fill(0.0);
+    if (in.empty()) return;
+    if (in.size() != K)
+      throw SimError(std::string("simulation: ") + name + " has " + std::to_string(in.size()) +
+                     " entries, expected " + std::to_string(K));
+    for (std::size_t i = 0; i < K; ++i) {
+      if (!std::isfinite(in[i]))
+        throw SimError(std::string("simulation: ") + name + "[" + std::to_string(i) + "] is not finite");
+      out[i] = in[i];
+    }
+  }
+
+  // Copies, validates and collects the breakpoints; returns whether any is non-empty.
+  template <std::size_t K>
+  bool signals(std::array<Signal, K>& out, const std::vector<Signal>& in, const char* name,
+               bool breaks) {
+    if (!in.empty() && in.size() != K)
+      throw SimError(std::string("simulation: ") + name + " has " + std::to_string(in.size()) +
+                     " channels, expected " + std::to_string(K));
+    bool any = false;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      out[i] = in[i];
+      const std::string what = std::string(name) + "[" + std::to_string(i) + "]";
+      if (breaks) {
+        in[i].validate(opt_.h, what);
+        in[i].breakpoints(opt_.T, breakpoints_);
+        in[i].periodic_breakpoints(periods_);
+      } else {
+        in[i].validate(0.0, what);  // only sampled at the sample instants
+      }
+      any = any || !in[i].empty();
+    }
+    return any;
+  }
+
+  // ---- right-hand sides ------------------------------------------------------
+  void integrands(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
+                  double* dm) const {
+    for (unsigned i = 0; i < NY; ++i) {
+      const double a = std::abs(y[i]);
+      dm[kIae + i] = a;
+      dm[kIse + i] = y[i] * y[i];
+      dm[kItae + i] = t * a;
+    }
+    for (unsigned j = 0; j < NU; ++j) {
+      dm[kAbsU + j] = std::abs(u[j]);
+      dm[kU2 + j] = u[j] * u[j];
+    }
+    dm[kSat] = sat ? 1.0 : 0.0;
+  }
+
+  // u from the ESO state e and the plant state x at time t (noise at t_mid).
+  core::Status control(const double (&x)[N], const double (&e)[NE], double t, double tm,
+                       double (&u)[NU]) const {
+    for (unsigned j = 0; j < NU; ++j) u[j] = 0.0;
+    if (measured_) {
+      double xm[NM];
+      plant_.measured_state(x, xm);
+      if (has_xnoise_)
+        for (unsigned i = 0; i < NM; ++i) xm[i] += xnoise_[i].value_in_step(t, tm);
+      return core::continuous_output(cg_, e, xm, u);
+    }
+    return core::continuous_output(cg_, e, static_cast<const double*>(nullptr), u);
+  }
+
+  struct ContSys {
+    const Simulator* s;
+    double tm;
+    bool* fault;
+    void operator()(const ContState& z, ContState& dz, double t) const { s->cont_rhs(z, dz, t, tm, *fault); }
+  };
+
+  void cont_rhs(const ContState& z, ContState& dz, double t, double tm, bool& fault) const {
+    double x[N], e[NE];
+    for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+    for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
+    double y[NY];
+    plant_.output(x, y);
+    double u[NU];
+    const core::Status st = control(x, e, t, tm, u);
+    if (st & core::kStateFault) fault = true;
+    double d[ND];
+    for (unsigned i = 0; i < ND; ++i) d[i] = dist_[i].value_in_step(t, tm);
+    double dx[N];
+    plant_(t, x, u, d, dx);
+    double ym[NY];
+    for (unsigned i = 0; i < NY; ++i) ym[i] = has_ynoise_ ? y[i] + ynoise_[i].value_in_step(t, tm) : y[i];
+    double de[NE];
+    core::eso_derivative(cg_, e, ym, u, de);
+    for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
+    for (unsigned i = 0; i < NE; ++i) dz[N + i] = de[i];
+    integrands(t, y, u, (st & core::kSaturated) != 0, dz.data() + N + NE);
+  }
+
+  struct SampSys {
+    const Simulator* s;
+    double tm;
+    const double (*u)[NU];
+    bool sat;
+    void operator()(const SampState& z, SampState& dz, double t) const { s->samp_rhs(z, dz, t, tm, *u, sat); }
+  };
+
+  void samp_rhs(const SampState& z, SampState& dz, double t, double tm, const double (&u)[NU],
+                bool sat) const {
+    double x[N];
+    for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+    double y[NY];
+    plant_.output(x, y);
+    double d[ND];
+    for (unsigned i = 0; i < ND; ++i) d[i] = dist_[i].value_in_step(t, tm);
+    double dx[N];
+    plant_(t, x, u, d, dx);
+    for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
+    integrands(t, y, u, sat, dz.data() + N);
+  }
+
+  // ---- grid-point bookkeeping -----------------------------------------------
+  struct Accum {
+    double peak[NY] = {};
+    double settle_t[NY] = {};
+    bool pending[NY] = {};
+    double max_u[NU] = {};
+    std::size_t points = 0;
+  };
+
+  void check(const double* v, unsigned n, const char* what, double t) const {
+    for (unsigned i = 0; i < n; ++i)
+      if (!(std::abs(v[i]) <= opt_.divergence_bound))
+        throw SimError("simulation diverged at t = " + detail::num(t) + ": " + what + "[" +
+                       std::to_string(i) + "] = " + detail::num(v[i]) + " (bound " +
+                       detail::num(opt_.divergence_bound) + ")");
+  }
+
+  void observe(Accum& a, double t, const double (&x)[N], const double (&e)[NE], const double (&u)[NU],
+               bool sat, Trace* tr, bool last) const {
+    double y[NY];
+    plant_.output(x, y);
+    for (unsigned i = 0; i < NY; ++i) {
+      const double v = std::abs(y[i]);
+      if (v > a.peak[i]) a.peak[i] = v;
+      const double band = opt_.settle.absolute > 0 ? opt_.settle.absolute : opt_.settle.relative * a.peak[i];
+      if (v > band) {
+        a.pending[i] = true;
+      } else if (a.pending[i]) {
+        a.pending[i] = false;
+        a.settle_t[i] = t;
+      }
+    }
+    for (unsigned j = 0; j < NU; ++j) {
+      const double v = std::abs(u[j]);
+      if (v > a.max_u[j]) a.max_u[j] = v;
+    }
+    if (tr && (a.points % opt_.record_every == 0 || last)) {
+      tr->t.push_back(t);
+      for (unsigned i = 0; i < N; ++i) tr->x.push_back(x[i]);
+      for (unsigned i = 0; i < NY; ++i) tr->y.push_back(y[i]);
+      for (unsigned i = 0; i < NE; ++i) tr->ehat.push_back(e[i]);
+      for (unsigned j = 0; j < NU; ++j) tr->u.push_back(u[j]);
+      for (unsigned i = 0; i < ND; ++i) tr->d.push_back(dist_[i](t));
+      tr->saturated.push_back(sat ? 1 : 0);
+    }
+    ++a.points;
+  }
+
+  void finish(const Accum& a, const double* m, std::size_t steps, Result& r) const {
+    Metrics& M = r.metrics;
+    for (unsigned i = 0; i < NY; ++i) {
+      M.iae.push_back(m[kIae + i]);
+      M.ise.push_back(m[kIse + i]);
+      M.itae.push_back(m[kItae + i]);
+      M.peak_abs_e.push_back(a.peak[i]);
+      M.settled.push_back(a.pending[i] ? 0 : 1);
+      M.settling_time.push_back(a.pending[i] ? opt_.T : a.settle_t[i]);
+      M.settle_band.push_back(opt_.settle.absolute > 0 ? opt_.settle.absolute
+                                                       : opt_.settle.relative * a.peak[i]);
+    }
+    for (unsigned j = 0; j < NU; ++j) {
+      M.int_abs_u.push_back(m[kAbsU + j]);
+      M.int_u2.push_back(m[kU2 + j]);
+      M.max_abs_u.push_back(a.max_u[j]);
+    }
+    M.saturated_fraction = m[kSat] / opt_.T;
+    M.steps = steps;
+  }
+
+  Grid make_grid() const { return Grid(opt_.h, opt_.T, breakpoints_, periods_); }
+
+  // ---- the two loops ---------------------------------------------------------
+  template <class Advance>
+  void run_continuous(Advance& adv, Result& r, Trace* tr) const {
+    ContState z{};
+    for (unsigned i = 0; i < N; ++i) z[i] = x0_[i];
+    for (unsigned i = 0; i < NE; ++i) z[N + i] = xhat0_[i];
+    Grid grid = make_grid();
+    Accum acc;
+    bool fault = false;
+    std::size_t steps = 0;
+    bool changed = true;
+    const auto look = [&](double t, bool last) {
+      double x[N], e[NE], u[NU];
+      for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+      for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
+      const core::Status st = control(x, e, t, t, u);
+      observe(acc, t, x, e, u, (st & core::kSaturated) != 0, tr, last);
+    };
+    look(0.0, false);
+    while (!grid.done()) {
+      const double t0 = grid.current().t;
+      const GridPoint& g = grid.next();
+      adv(ContSys{this, 0.5 * (t0 + g.t), &fault}, z, t0, g.t, changed);
+      ++steps;
+      if (fault)
+        throw SimError("simulation diverged at t = " + detail::num(g.t) +
+                       ": the control law became non-finite");
+      check(z.data(), N, "x", g.t);
+      check(z.data() + N, NE, "xhat", g.t);
+      changed = g.breakpoint;
+      look(g.t, grid.done());
+    }
+    finish(acc, z.data() + N + NE, steps, r);
+  }
+
+  template <class Advance>
+  void run_sampled(Advance& adv, Result& r, Trace* tr) const {
+    SampState z{};
+    for (unsigned i = 0; i < N; ++i) z[i] = x0_[i];
+    core::Controller<CtlScalar, NX, NQ, NU, NY> ctl(sg_);
+    {
+      CtlScalar e0[NE], u0[NU] = {};
+      for (unsigned i = 0; i < NE; ++i) e0[i] = static_cast<CtlScalar>(xhat0_[i]);
+      ctl.reset(e0, u0);
+    }
+    Accum acc;
+    double u_applied[NU] = {}, u_next[NU] = {};
+    bool sat_applied = false, sat_next = false;
+    const auto sample = [&](double t) {
+      double x[N];
+      for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+      double y[NY];
+      plant_.output(x, y);
+      CtlScalar yc[NY];
+      for (unsigned i = 0; i < NY; ++i)
+        yc[i] = static_cast<CtlScalar>(has_ynoise_ ? y[i] + ynoise_[i](t) : y[i]);
+      CtlScalar uc[NU];
+      core::Status st;
+      if constexpr (NM == NX) {
+        if (measured_) {
+          double xm[NM];
+          plant_.measured_state(x, xm);
+          CtlScalar xc[NM];
+          for (unsigned i = 0; i < NM; ++i)
+            xc[i] = static_cast<CtlScalar>(has_xnoise_ ? xm[i] + xnoise_[i](t) : xm[i]);
+          st = ctl.step(yc, xc, uc);
+        } else {
+          st = ctl.step(yc, uc);
+        }
+      } else {
+        st = ctl.step(yc, uc);  // measured_ needs NM == NX (checked in the constructor)
+      }
+      if (core::is_fault(st))
+        throw SimError("simulation diverged at t = " + detail::num(t) +
+                       ": the sampled controller reported a fault (status " + std::to_string(st) + ")");
+      double eh[NE], u[NU];
+      for (unsigned i = 0; i < NE; ++i) eh[i] = static_cast<double>(ctl.state()[i]);
+      for (unsigned j = 0; j < NU; ++j) u[j] = static_cast<double>(uc[j]);
+      check(eh, NE, "xhat", t);
+      const bool sat = (st & core::kSaturated) != 0;
+      if (opt_.one_sample_delay) {
+        for (unsigned j = 0; j < NU; ++j) u_applied[j] = u_next[j];
+        sat_applied = sat_next;
+        for (unsigned j = 0; j < NU; ++j) u_next[j] = u[j];
+        sat_next = sat;
+      } else {
+        for (unsigned j = 0; j < NU; ++j) u_applied[j] = u[j];
+        sat_applied = sat;
+      }
+    };
+    const auto look = [&](double t, bool last) {
+      double x[N], e[NE];
+      for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+      for (unsigned i = 0; i < NE; ++i) e[i] = static_cast<double>(ctl.state()[i]);
+      observe(acc, t, x, e, u_applied, sat_applied, tr, last);
+    };
+    Grid grid = make_grid();
+    std::size_t steps = 0;
+    bool changed = true;
+    sample(0.0);
+    look(0.0, false);
+    while (!grid.done()) {
+      const double t0 = grid.current().t;
+      const GridPoint& g = grid.next();
+      adv(SampSys{this, 0.5 * (t0 + g.t), &u_applied, sat_applied}, z, t0, g.t, changed);
+      ++steps;
+      check(z.data(), N, "x", g.t);
+      changed = g.breakpoint;
+      if (!grid.done() && g.regular && g.k % ks_ == 0) {
+        sample(g.t);
+        changed = true;
+      }
+      look(g.t, grid.done());
+    }
+    finish(acc, z.data() + N, steps, r);
+  }
+
+  Plant plant_;
+  SimOptions opt_;
+  bool sampled_ = false, measured_ = false, has_ynoise_ = false, has_xnoise_ = false;
+  double Ts_ = 0;
+  std::uint64_t ks_ = 1;
+  ContGains cg_{};
+  SampGains sg_{};
+  std::array<double, N> x0_{};
+  std::array<double, NE> xhat0_{};
+  std::array<Signal, ND> dist_{};
+  std::array<Signal, NY> ynoise_{};
+  std::array<Signal, NM> xnoise_{};
+  std::vector<double> breakpoints_, periods_;
+};
+
+}  // namespace adrc::sim
