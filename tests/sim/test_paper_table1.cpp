@@ -1,40 +1,70 @@
+// Table 1 of the paper: IAE (eq. 19) of the case study (eq. 15, true gain
+// 10.5) under the continuous GESO + LQ + Gamma compensator, |u| <= 10,
+// T = 10, RK4 h = 1e-4, x0 = xhat0 = 0.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
-#include "adrc/design/design.hpp"
-#include "adrc/design/observer.hpp"
-#include "adrc/design/paper_plants.hpp"
 #include "adrc/sim/simulate.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 using namespace adrc;
 
-design::Design case_design(double g22, bool conventional) {
-  design::DesignSpec s;
-  s.plant = design::case_study_model();
-  s.Q = (design::Matrix(2, 2) << 20, 0, 0, 1).finished();
-  s.R = design::Matrix::Constant(1, 1, 100);
-  s.observer.poles = design::bandwidth_poles(400, 3);
-  s.Gamma = conventional ? design::Matrix::Zero(2, 2) : (design::Matrix(2, 2) << 1, 0, 0, g22).finished();
-  s.u_min = design::Vector::Constant(1, -10);
-  s.u_max = design::Vector::Constant(1, 10);
-  return design::design(s);
+// Conventional (Gamma = 0), then Gamma = diag(1, 1), diag(1, 10), diag(1, 100).
+constexpr double kG22[4] = {0, 1, 10, 100};
+
+sim::Metrics run(int column, const sim::Signal& d, sim::Integrator integ = sim::Integrator::rk4) {
+  const design::Design des = sim_test::case_study_design(kG22[column], column == 0);
+  sim::SimOptions o;  // T = 10, h = 1e-4, x0 = xhat0 = 0
+  o.mode = sim::ControllerMode::continuous;
+  o.integrator = integ;
+  o.disturbance = {d};
+  return sim::simulate_case_study(des, o, 10.5).metrics;
 }
 
-TEST(Table1, Probe) {
+TEST(Table1, SinColumnMatchesThePaper) {
+  // Paper, Table 1, d = 2 sin t.
+  constexpr double paper[4] = {1.845e-02, 1.592e-02, 6.447e-03, 9.459e-04};
+  // 5 %: the paper gives no integrator, step or saturation handling, and its
+  // K_LQ and L are printed to 3 and 7 digits; we reproduce -3.7 %, -4.1 %,
+  // -1.4 %. The smallest IAE is most sensitive to those details (the error
+  // there is of the order of the ESO's lag); we get +12 %, hence 15 %.
+  constexpr double tol[4] = {0.05, 0.05, 0.05, 0.15};
   for (int c = 0; c < 4; ++c) {
-    const double g22[] = {0, 1, 10, 100};
-    const auto d = case_design(g22[c], c == 0);
-    sim::SimOptions o;
-    o.disturbance = {sim::Signal::sine(2, 1)};
-    const auto r = sim::simulate_case_study(d, o);
-    o.disturbance = {sim::Signal::pulse(0.1, 0.5, 1)};
-    const auto r2 = sim::simulate_case_study(d, o);
-    std::printf("%g sin %.6e pulse %.6e  steps %zu maxu %g sat %g\n", g22[c], r.metrics.iae[0], r2.metrics.iae[0],
-                r.metrics.steps, r.metrics.max_abs_u[0], r.metrics.saturated_fraction);
+    const sim::Metrics m = run(c, sim::Signal::sine(2, 1));
+    EXPECT_NEAR(m.iae[0], paper[c], tol[c] * paper[c]) << "Gamma = diag(1, " << kG22[c] << ")";
+    EXPECT_EQ(m.steps, 100000u);
+  }
+}
+
+TEST(Table1, PulseColumnKeepsThePapersOrdering) {
+  // Paper, d = 1 on 0.1 < t < 0.5: 1.567e-03, 1.285e-03, 4.342e-04, 4.468e-05.
+  // Our values differ by up to 25 % (the paper's pulse edges and integrator
+  // are not given), so only the claim of the paper is checked: the IAE falls
+  // as Gamma grows, for both columns.
+  double prev_pulse = INFINITY, prev_sin = INFINITY;
+  for (int c = 0; c < 4; ++c) {
+    const double pulse = run(c, sim::Signal::pulse(0.1, 0.5, 1)).iae[0];
+    const double sine = run(c, sim::Signal::sine(2, 1)).iae[0];
+    EXPECT_LT(pulse, prev_pulse) << "Gamma = diag(1, " << kG22[c] << ")";
+    EXPECT_LT(sine, prev_sin) << "Gamma = diag(1, " << kG22[c] << ")";
+    EXPECT_GT(pulse, 0.0);
+    prev_pulse = pulse;
+    prev_sin = sine;
+  }
+}
+
+TEST(Table1, Dopri5AgreesWithRk4) {
+  // Both integrators are converged: RK4's error at h |lambda| = 0.04 is
+  // ~(h lambda)^4 / 120 = 2e-8 relative, dopri5 runs at rtol 1e-8 / atol 1e-10
+  // over the same grid. The saturation switches make u only Lipschitz, which
+  // costs each method a little order at the kinks; 1e-6 relative bounds both.
+  for (int c = 0; c < 4; c += 3) {
+    const double rk4 = run(c, sim::Signal::sine(2, 1)).iae[0];
+    const double dp5 = run(c, sim::Signal::sine(2, 1), sim::Integrator::dopri5).iae[0];
+    EXPECT_NEAR(dp5, rk4, 1e-6 * rk4) << "Gamma = diag(1, " << kG22[c] << ")";
   }
 }
 
