@@ -35,6 +35,7 @@ add_library(adrc::core ALIAS adrc_core)
 add_subdirectory(src/design)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
+add_subdirectory(src/report)
 add_subdirectory(apps/adrc)
 
 find_package(benchmark QUIET)

@@ -19,6 +19,7 @@ adrc_test_binary(test_core core adrc::core)
 adrc_test_binary(test_design design adrc::design)
 adrc_test_binary(test_io io adrc::io)
 adrc_test_binary(test_sim sim adrc::sim)
+adrc_test_binary(test_report report adrc::report)
 
 if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)

@@ -8,11 +8,17 @@
 
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "adrc/design/error.hpp"
 #include "adrc/io/design_report.hpp"
 #include "adrc/io/scenario.hpp"
+#include "adrc/report/reproduce.hpp"
+#include "adrc/report/run.hpp"
+#include "adrc/report/staged_dir.hpp"
+#include "adrc/report/tables.hpp"
+#include "adrc/report/traces.hpp"
 
 // The project version (CMakeLists.txt project(VERSION)); a CLI test checks
 // that the two agree.
@@ -38,6 +44,42 @@ int run_design(const std::string& file, bool json) {
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
+// Progress on stderr, one line per simulation (stdout stays the report).
+void progress(std::size_t done, std::size_t total, const std::string& what) {
+  if (what == "done")
+    std::cerr << "adrc: " << total << " simulations done\n";
+  else
+    std::cerr << "adrc: [" << done + 1 << "/" << total << "] " << what << "\n";
+}
+
+// `run FILE [--csv DIR] [--json]`: every Gamma case under every disturbance case.
+int run_run(const std::string& file, const std::string& csv_dir, bool json) {
+  adrc::io::Scenario s = adrc::io::load_scenario(file);
+  const bool record = !csv_dir.empty();
+  if (record && s.simulation && s.simulation->options.record_every == 0) s.simulation->options.record_every = 1;
+  std::optional<adrc::report::StagedDir> dir;  // checked before the runs
+  if (record) dir.emplace(csv_dir);
+  const adrc::report::ScenarioRun run = adrc::report::run_scenario(s, record, progress);
+  if (dir) {
+    for (const auto& c : run.cells) dir->write(adrc::report::trace_path(run, c), adrc::report::trace_csv(c.result.trace));
+    dir->commit();
+  }
+  const std::string out = json ? adrc::report::metrics_json(run).dump(2) + "\n" : adrc::report::metrics_text(run);
+  std::cout << out << std::flush;
+  if (record && !json) std::cout << "traces written to " << csv_dir << "\n" << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
+}
+
+// `reproduce [--json] [--out DIR] [--no-figures] [--scenarios DIR]`.
+int run_reproduce(const adrc::report::ReproduceOptions& o, bool json) {
+  const adrc::report::Reproduction r = adrc::report::reproduce(o);
+  std::string out = json ? r.json.dump(2) + "\n" : r.text;
+  if (!json && !o.out.empty()) out += "Report written to " + o.out + "/ (README.md, tables.json, traces/, " +
+                                      (o.figures ? "fig1.png, fig2.png, fig5.png)\n" : "no figures)\n");
+  std::cout << out << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,6 +98,30 @@ int main(int argc, char** argv) {
       "and warnings");
   design->add_option("FILE", file, "scenario file (TOML, see docs/scenarios.md)")->required();
   design->add_flag("--json", json, "print one JSON object instead of text");
+  std::string csv_dir;
+  bool run_json = false;
+  CLI::App* run = app.add_subcommand(
+      "run", "Simulate every Gamma case of a scenario under each disturbance of its [simulation] table and print "
+             "the metrics (IAE, ISE, ITAE, peak |e|, settling time, int |u|, int u^2, max |u|, saturation)");
+  run->add_option("FILE", file, "scenario file with a [simulation] table (docs/scenarios.md)")->required();
+  run->add_option("--csv", csv_dir, "write the traces (t, y, e, ehat, u, d, saturated) as CSV files into DIR");
+  run->add_flag("--json", run_json, "print the metrics as one JSON object");
+
+  adrc::report::ReproduceOptions repro;
+  repro.out = "adrc-report";
+  repro.progress = progress;
+  bool repro_json = false, no_figures = false, no_write = false;
+  CLI::App* reproduce = app.add_subcommand(
+      "reproduce",
+      "Reproduce the paper's Tables 1 and 3 and Figs. 1, 2 and 5: print the tables (paper, ours, difference) and "
+      "write a report folder");
+  reproduce->add_flag("--json", repro_json,
+                      "print {\"table1\": {\"sin\": ..., \"pulse\": ...}, \"table3\": ...} instead of the tables");
+  reproduce->add_option("--out", repro.out, "the report folder (written atomically)")->capture_default_str();
+  reproduce->add_flag("--no-figures", no_figures, "do not render the PNGs (no gnuplot needed)");
+  reproduce->add_flag("--no-write", no_write, "print only; write no report folder");
+  reproduce->add_option("--scenarios", repro.scenario_dir,
+                        "read paper_case_study.toml and paper_iwp.toml from DIR instead of the built-in copies");
 
   try {
     app.parse(argc, argv);
@@ -67,10 +133,18 @@ int main(int argc, char** argv) {
 
   try {
     if (design->parsed()) return run_design(file, json);
+    if (run->parsed()) return run_run(file, csv_dir, run_json);
+    if (reproduce->parsed()) {
+      repro.figures = !no_figures;
+      if (no_write) repro.out.clear();
+      return run_reproduce(repro, repro_json);
+    }
     return error("no subcommand given", kBadInput);
   } catch (const adrc::io::ScenarioError& e) {
     return error(e.what(), kBadInput);
   } catch (const adrc::design::DesignError& e) {
+    return error(e.what(), kBadInput);
+  } catch (const adrc::report::OutputError& e) {
     return error(e.what(), kBadInput);
   } catch (const std::exception& e) {
     return error(std::string("unexpected: ") + e.what(), kUnexpected);

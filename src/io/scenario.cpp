@@ -86,6 +86,7 @@ void parse_plant(Context& c, const toml::node& node) {
       p = design::case_study_model();
     } else if (name == "iwp") {
       const design::IwpParameters q = params ? iwp_parameters(in, *params) : design::IwpParameters{};
+      c.s.iwp = q;
       try {
         p = design::iwp_model(q);
       } catch (const design::DesignError& e) {
@@ -304,6 +305,8 @@ constexpr Section kSections[] = {
     {"compensator", true, parse_compensator},
     {"limits", false, parse_limits},
     {"sampling", false, parse_sampling},
+    {"simulation", false, detail::parse_simulation},
+    {"reference", false, detail::parse_reference},
 };
 
 }  // namespace

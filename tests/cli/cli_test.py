@@ -147,8 +147,8 @@ def check_missing_file():
 
 
 def check_bad_scenario():
-    path = write("bad_unknown_key.toml", GOOD + "[simulation]\nT = 1\n")
-    expect_bad_input(run("design", path), "bad_unknown_key.toml", "[simulation]", "unknown top-level key")
+    path = write("bad_unknown_key.toml", GOOD + "[simulate]\nT = 1\n")
+    expect_bad_input(run("design", path), "bad_unknown_key.toml", "[simulate]", "unknown top-level key")
     path = write("bad_syntax.toml", GOOD.replace("R = [[100]]", "R = [[100]"))
     expect_bad_input(run("design", "--json", path), "bad_syntax.toml", "invalid TOML at line 10")
     path = write("bad_nan.toml", GOOD.replace("[0.025, 0.025]", "[nan, 0.025]"))
@@ -190,6 +190,152 @@ def check_version():
            f"--version prints {p.stdout.strip()!r}, expected 'adrc {VERSION}' (CMake project version)")
 
 
+# ---------------------------------------------------------------- run / reproduce
+
+PAPER_T1 = {
+    "sin": {"conventional": 1.845e-02, "diag(1,1)": 1.592e-02, "diag(1,10)": 6.447e-03, "diag(1,100)": 9.459e-04},
+    "pulse": {"conventional": 1.567e-03, "diag(1,1)": 1.285e-03, "diag(1,10)": 4.342e-04, "diag(1,100)": 4.468e-05},
+}
+PAPER_T3 = {"conventional": 0.02755, "[1,20]": 0.01244, "[1,50]": 0.007699}
+
+
+def expect_progress(p):
+    expect(p.returncode == 0, f"exit code {p.returncode}, expected 0")
+    lines = [l for l in p.stderr.splitlines() if l]
+    expect(all(l.startswith("adrc: [") or l.endswith("simulations done") for l in lines),
+           f"stderr must hold only progress lines, got {p.stderr[:400]!r}")
+
+
+def check_run_json():
+    p = run("run", CASE_STUDY, "--json")
+    expect_progress(p)
+    j = load_json(p)
+    cases = {(c["Gamma"], c["disturbance"]): c for c in j["cases"]}
+    expect(len(cases) == 8, f"expected 4 Gamma x 2 disturbances, got {sorted(cases)}")
+    # Published values (Table 1, sin column): within 5% (15% for diag(1,100)), the
+    # agreement the simulation issue expects of a faithful reproduction.
+    for g, ref in PAPER_T1["sin"].items():
+        tol = 0.15 if g == "diag(1,100)" else 0.05
+        iae = cases[(g, "sin")]["iae"][0]
+        expect(near(iae, ref, tol), f"sin IAE {g}: {iae} vs paper {ref} (rtol {tol})")
+    for c in j["cases"]:
+        expect(c["max_abs_u"][0] <= 10.0, f"|u| <= 10 violated: {c['max_abs_u']}")
+        expect(c["steps"] >= 100000, f"expected >= T/h = 1e5 steps, got {c['steps']}")
+
+
+def check_run_text():
+    p = run("run", IWP)
+    expect_progress(p)
+    contains(p, "paper_iwp", "sampled at Ts = 0.001 s", "conventional", "[1,20]", "[1,50]", "IAE")
+
+
+def check_run_csv():
+    out = os.path.join(WORK, "csv")
+    subprocess.run(["rm", "-rf", out])
+    p = run("run", CASE_STUDY, "--csv", out)
+    expect_progress(p)
+    path = os.path.join(out, "traces", "paper_case_study", "diag_1_10__pulse.csv")
+    expect(os.path.isfile(path), f"missing {path}")
+    if os.path.isfile(path):
+        with open(path) as f:
+            rows = f.read().splitlines()
+        expect(rows[0] == "t,y,e,ehat1,ehat2,ehat3,u,d,saturated", f"header {rows[0]!r}")
+        # record_every = 10 at h = 1e-4: t = 0, 1 ms, ..., 10 s, plus the pulse edges are
+        # grid points of the regular grid (0.1 and 0.5 are multiples of 1 ms).
+        expect(len(rows) == 1 + 10001, f"expected 10001 data rows, got {len(rows) - 1}")
+        last = rows[-1].split(",")
+        expect(float(last[0]) == 10.0, f"last t {last[0]}")
+        d = {float(r.split(",")[0]): float(r.split(",")[7]) for r in rows[1:]}
+        expect(d.get(0.1) == 1.0 and d.get(0.499) == 1.0 and d.get(0.5) == 0.0 and d.get(0.099) == 0.0,
+               "d must be the pulse 1 on [0.1, 0.5)")
+
+
+def check_run_errors():
+    base = open(os.path.join(SOURCE, CASE_STUDY)).read()
+    no_sim = base.split("[simulation]")[0]
+    expect_bad_input(run("run", write("nosim.toml", no_sim)), "no [simulation] table")
+    wide = base.replace("h = 1e-4", "h = 0.5")
+    expect_bad_input(run("run", write("wide.toml", wide)), "[[simulation.disturbance]] 1 terms",
+                     "larger than the pulse width", "h = 0.5")
+    x0 = base.replace("record_every = 10 ", "x0 = [0.0, 0.0, 0.0]\nrecord_every = 10 ")
+    expect_bad_input(run("run", write("x0.toml", x0)), "[simulation] x0", "expected 2 entries", "line")
+    # A state beyond divergence_bound must stop the run with a message naming the
+    # time, never print a table; the ESO's e^3 tracks d = 2 sin t, beyond 1e-3 at once.
+    tight = base.replace("record_every = 10 ", "divergence_bound = 1e-3\nrecord_every = 10 ")
+    p = run("run", write("tight.toml", tight))
+    expect_bad_input_progress(p, "diverged at t =", "bound 0.001")
+    sampled = open(os.path.join(SOURCE, "scenarios/paper_case_study_sampled.toml")).read()
+    expect_bad_input(run("run", write("ts.toml", sampled.replace("h = 1e-4", "h = 3e-4"))),
+                     "integer multiple of h")
+
+
+def expect_bad_input_progress(p, *in_stderr):
+    expect(p.returncode == 2, f"exit code {p.returncode}, expected 2 (bad input)")
+    expect(p.stdout == "", f"stdout must be empty on error, got {p.stdout[:200]!r}")
+    expect("adrc: error: " in p.stderr, f"stderr lacks 'adrc: error: ': {p.stderr!r}")
+    for s in in_stderr:
+        expect(s in p.stderr, f"stderr lacks {s!r}")
+
+
+def check_reproduce():
+    out = os.path.join(WORK, "report")
+    subprocess.run(["rm", "-rf", out])
+    p = run("reproduce", "--json", "--out", out)
+    expect_progress(p)
+    j = load_json(p)
+    expect(sorted(j) == ["table1", "table3"], f"top-level keys {sorted(j)}")
+    for col, rows in PAPER_T1.items():
+        for g, ref in rows.items():
+            e = j["table1"][col][g]
+            expect(e["paper"] == ref, f"table1 {col} {g}: paper {e['paper']} != {ref}")
+            expect(near(e["diff_percent"], 100 * (e["ours"] - ref) / ref, 1e-9), f"diff of {col} {g}")
+        if col == "sin":
+            for g, ref in rows.items():
+                tol = 0.15 if g == "diag(1,100)" else 0.05
+                expect(near(j["table1"][col][g]["ours"], ref, tol), f"sin {g} not within {tol}")
+    expect(sorted(j["table3"]) == sorted(PAPER_T3), f"table3 rows {sorted(j['table3'])}")
+    # The pulse amplitude in paper_iwp.toml was calibrated to this published value;
+    # 0.1% covers the rounding of the amplitude to 5 digits.
+    expect(near(j["table3"]["conventional"]["ours"], PAPER_T3["conventional"], 1e-3), "IWP calibration")
+    expect("peak_tilt" in j["table3"]["[1,20]"], "table3 rows carry the peak tilt")
+    for f in ["README.md", "tables.json", "fig1.png", "fig2.png", "fig5.png", "figures.gp",
+              "traces/paper_iwp/1_20__pulse.csv"]:
+        path = os.path.join(out, f)
+        expect(os.path.isfile(path) and os.path.getsize(path) > 0, f"report lacks {f}")
+    for f in ["fig1.png", "fig2.png", "fig5.png"]:
+        with open(os.path.join(out, f), "rb") as fh:
+            expect(fh.read(8) == b"\x89PNG\r\n\x1a\n", f"{f} is not a PNG")
+    with open(os.path.join(out, "tables.json")) as fh:
+        expect(json.load(fh) == j, "tables.json differs from --json")
+    leftovers = [n for n in os.listdir(WORK) if n.startswith("report.")]
+    expect(not leftovers, f"staging folders left behind: {leftovers}")
+
+
+def check_reproduce_text():
+    p = run("reproduce", "--no-write")
+    expect_progress(p)
+    contains(p, "Table 1", "Table 3", "Fig. 5", "Remark 2", "diag(1,100)", "[1,50]", "paper", "ours", "diff")
+
+
+def check_reproduce_atomic():
+    keep = os.path.join(WORK, "keep")
+    subprocess.run(["rm", "-rf", keep])
+    os.makedirs(keep)
+    write("keep/marker", "previous report")
+    bad = os.path.join(WORK, "badscen")
+    os.makedirs(bad, exist_ok=True)
+    iwp = open(os.path.join(SOURCE, IWP)).read()
+    write("badscen/paper_case_study.toml", open(os.path.join(SOURCE, CASE_STUDY)).read())
+    write("badscen/paper_iwp.toml", iwp.replace("b = ", "b = ").replace("t1 = 1.1}", "t1 = 1.00001}"))
+    p = run("reproduce", "--out", keep, "--scenarios", bad)
+    expect_bad_input_progress(p, "pulse")
+    expect(sorted(os.listdir(keep)) == ["marker"], f"the old report was touched: {os.listdir(keep)}")
+    leftovers = [n for n in os.listdir(WORK) if n.startswith("keep.")]
+    expect(not leftovers, f"staging folders left behind: {leftovers}")
+    p = run("reproduce", "--out", os.path.join(WORK, "no", "such", "dir"))
+    expect_bad_input(p, "does not exist")
+
+
 CHECKS = {
     "CaseStudyText": check_case_study_text,
     "IwpText": check_iwp_text,
@@ -201,6 +347,13 @@ CHECKS = {
     "Usage": check_usage,
     "Help": check_help,
     "Version": check_version,
+    "RunJson": check_run_json,
+    "RunText": check_run_text,
+    "RunCsv": check_run_csv,
+    "RunErrors": check_run_errors,
+    "Reproduce": check_reproduce,
+    "ReproduceText": check_reproduce_text,
+    "ReproduceAtomic": check_reproduce_atomic,
 }
 
 if CHECK not in CHECKS:

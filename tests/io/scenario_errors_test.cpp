@@ -319,8 +319,8 @@ TEST(ScenarioErrors, WrongTypes) {
 
 TEST(ScenarioErrors, UnknownTopLevelKey) {
   Toml t;
-  t.extra = "[simulation]\nT = 5\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [simulation]"), HasSubstr("unknown top-level key"),
+  t.extra = "[simulate]\nT = 5\n";
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [simulate]"), HasSubstr("unknown top-level key"),
                                           HasSubstr("table {T}"), HasSubstr("known keys: name, description")));
   t.extra = "seed = 3\n";
   t.head = "seed = 3\nname = \"t\"\n";
@@ -414,6 +414,53 @@ TEST(ScenarioErrors, MissingFile) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("/nonexistent/dir/none.toml"), HasSubstr("no such file")));
   }
   EXPECT_THROW(load_scenario(ADRC_SOURCE_DIR), ScenarioError);  // a directory
+}
+
+// ---------------------------------------------------------------- [simulation], [reference]
+
+const char* kSim =
+    "[simulation]\nT = 1.0\nh = 1e-3\n"
+    "[[simulation.disturbance]]\nname = \"pulse\"\n"
+    "terms = [{kind = \"pulse\", amp = 1.0, t0 = 0.1, t1 = 0.5}]\n";
+
+TEST(ScenarioErrors, SimulationTableIsChecked) {
+  Toml t;
+  t.extra = kSim;
+  EXPECT_NO_THROW(adrc::io::parse_scenario(t.str(), "bad.toml"));
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string x = kSim;
+    x.replace(x.find(from), from.size(), to);
+    Toml u;
+    u.extra = x;
+    return parse_error(u.str());
+  };
+  EXPECT_THAT(with("T = 1.0", "T = -1.0"), AllOf(HasSubstr("[simulation] T"), HasSubstr("> 0"), HasSubstr("-1")));
+  EXPECT_THAT(with("h = 1e-3", "h = 2.0"), AllOf(HasSubstr("[simulation] h"), HasSubstr("h <= T")));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nintegrator = \"euler\""),
+              AllOf(HasSubstr("[simulation] integrator"), HasSubstr("\"rk4\", \"dopri5\""), HasSubstr("\"euler\"")));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nx0 = [1.0]"),
+              AllOf(HasSubstr("[simulation] x0"), HasSubstr("expected 2 entries"), HasSubstr("line")));
+  EXPECT_THAT(with("t0 = 0.1, t1 = 0.5", "t0 = 0.5, t1 = 0.1"),
+              AllOf(HasSubstr("terms[0] t1"), HasSubstr("expected t1 > t0")));
+  EXPECT_THAT(with("kind = \"pulse\"", "kind = \"ramp\""), HasSubstr("expected one of \"constant\""));
+  EXPECT_THAT(with("amp = 1.0,", "amp = 1.0, channel = 1,"), HasSubstr("channel in [0, 1)"));
+  EXPECT_THAT(with("amp = 1.0,", "amp = 1.0, width = 1,"), AllOf(HasSubstr("unknown key"), HasSubstr("width")));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\ncontroller = \"sampled\""), HasSubstr("needs a [sampling] table"));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\n[simulation.plant]\nactuator = \"pi2_motor\""),
+              AllOf(HasSubstr("[simulation.plant]"), HasSubstr("unknown key")));  // case study: only b
+  Toml none;
+  none.extra = "[simulation]\nT = 1.0\nh = 1e-3\n";
+  EXPECT_THAT(parse_error(none.str()), AllOf(HasSubstr("[simulation] disturbance"), HasSubstr("missing")));
+}
+
+TEST(ScenarioErrors, ReferenceNamesMustExist) {
+  Toml t;
+  t.extra = std::string(kSim) + "[reference.iae.pulse]\nnobody = 1.0\n";
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("unknown Gamma case"), HasSubstr("nobody")));
+  t.extra = std::string(kSim) + "[reference.iae.sine]\n";
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("unknown disturbance case"), HasSubstr("\"pulse\"")));
+  t.extra = std::string(kSim) + "[reference.area]\n";
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[reference] area"), HasSubstr("known keys")));
 }
 
 }  // namespace

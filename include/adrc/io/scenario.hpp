@@ -12,12 +12,18 @@
 // back as ScenarioError prefixed with the file and the Gamma case's name.
 #pragma once
 
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "adrc/design/design.hpp"
+#include "adrc/design/paper_plants.hpp"
+#include "adrc/sim/options.hpp"
+#include "adrc/sim/plant_spec.hpp"
+#include "adrc/sim/signal.hpp"
 
 namespace adrc::io {
 
@@ -31,14 +37,48 @@ struct GammaCase {
   design::Matrix Gamma; // n x n
 };
 
+// One disturbance case of [simulation] (a column of the paper's Table 1):
+// d(t) per disturbance input of the true plant.
+struct DisturbanceCase {
+  std::string name;               // e.g. "sin", "pulse"
+  std::vector<sim::Signal> d;     // one signal per channel
+};
+
+// [simulation]: the true plant and how to run it (docs/scenarios.md).
+// options.disturbance is empty; each disturbance case supplies it.
+struct SimulationSpec {
+  sim::PlantSpec plant;
+  sim::SimOptions options;
+  std::vector<DisturbanceCase> disturbances;  // at least one
+};
+
+// [reference]: published values to compare against, keyed
+// metric -> disturbance case -> Gamma case, e.g. iae.sin["diag(1,10)"].
+// Metrics: the names of sim::Metrics' per-output fields (first output).
+struct Reference {
+  std::string source;   // e.g. "Kang, Paek & Rim (2022), Table 1"
+  std::string table;    // e.g. "table1"
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> values;
+  // metric names whose published values are approximate (read off a figure)
+  std::vector<std::string> approximate;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string source;         // file name, for messages
   std::string builtin;        // "case_study", "iwp", or "" for matrices
+  design::IwpParameters iwp;  // builtin = "iwp": [plant.parameters]
   design::DesignSpec spec;    // spec.Gamma is unset; see cases
   std::vector<GammaCase> cases;
+  std::optional<SimulationSpec> simulation;
+  Reference reference;        // empty values if absent
 };
+
+// The metric names [reference] accepts, in report order.
+const std::vector<std::string>& metric_names();
+// The value of a named metric (metric_names()) for output/input 0.
+double metric_value(const sim::Metrics& m, const std::string& name);
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source = "<string>");
 // source = path as given; a missing or unreadable file is a ScenarioError.

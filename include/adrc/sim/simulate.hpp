@@ -6,7 +6,7 @@
 #include "adrc/design/design.hpp"
 #include "adrc/design/paper_plants.hpp"
 #include "adrc/sim/options.hpp"
-#include "adrc/sim/plants/iwp.hpp"
+#include "adrc/sim/plant_spec.hpp"
 #include "adrc/sim/simulator.hpp"
 
 namespace adrc::sim {
@@ -29,16 +29,6 @@ Result simulate_case_study(const design::Design& d, const SimOptions& o, double 
 // truth must have the design's n, m, r. Anything else throws SimError.
 Result simulate_lti(const design::PlantModel& truth, const design::Design& d, const SimOptions& o,
                     const design::Matrix& Bd = design::Matrix());
-
-enum class PlantKind { case_study, iwp, lti };
-
-struct PlantSpec {
-  PlantKind kind = PlantKind::case_study;
-  double case_study_b = 10.5;    // case_study: the true input gain
-  IwpPlantParameters iwp;        // iwp (sim/plants/iwp.hpp)
-  design::PlantModel lti;        // lti: the true plant
-  design::Matrix lti_Bd;         // lti: disturbance input matrix (empty: lti.Bf)
-};
 
 // Dispatch on plant.kind; each plant is one line in src/sim/simulate.cpp.
 Result simulate(const PlantSpec& plant, const design::Design& d, const SimOptions& o);

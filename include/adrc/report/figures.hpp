@@ -1,0 +1,28 @@
+// Figures as PNG, rendered by gnuplot's pngcairo terminal (Debian
+// gnuplot-nox) from the trace CSVs of the report folder: one curve per Gamma
+// case, the output on top and the control input below, as in the paper.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "adrc/report/run.hpp"
+#include "adrc/report/staged_dir.hpp"
+
+namespace adrc::report {
+
+struct FigureSpec {
+  std::string file;         // e.g. "fig1.png"
+  std::string title;
+  const ScenarioRun* run = nullptr;
+  std::string disturbance;  // the disturbance case plotted
+  double t_max = 0;         // x range [0, t_max]; 0: the whole run
+  std::string y_label;      // e.g. "y = e_1"
+  std::string u_label;
+};
+
+// Writes figures.gp next to the traces (trace_path) in dir and runs gnuplot
+// on it. Throws OutputError if gnuplot is missing or fails (with its stderr).
+void render_figures(const StagedDir& dir, const std::vector<FigureSpec>& figures);
+
+}  // namespace adrc::report

@@ -1,0 +1,387 @@
+// The scenario's [simulation] and [reference] tables (schema: docs/scenarios.md).
+//
+// [simulation] maps onto sim::SimOptions and sim::PlantSpec; its
+// [[simulation.disturbance]] cases each give d(t) as a sum of terms. Sizes are
+// checked against the true plant (x0: its states; channels: its disturbance
+// inputs) and the design (xhat0: n + q), so a wrong file fails here, with the
+// key and its line, not inside the simulator.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "adrc/design/paper_plants.hpp"
+#include "toml_reader.hpp"
+
+namespace adrc::io {
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names = {"iae",           "ise",       "itae",   "peak_abs_e",
+                                                 "settling_time", "int_abs_u", "int_u2", "max_abs_u",
+                                                 "saturated_fraction"};
+  return names;
+}
+
+double metric_value(const sim::Metrics& m, const std::string& name) {
+  if (name == "iae") return m.iae.at(0);
+  if (name == "ise") return m.ise.at(0);
+  if (name == "itae") return m.itae.at(0);
+  if (name == "peak_abs_e") return m.peak_abs_e.at(0);
+  if (name == "settling_time") return m.settling_time.at(0);
+  if (name == "int_abs_u") return m.int_abs_u.at(0);
+  if (name == "int_u2") return m.int_u2.at(0);
+  if (name == "max_abs_u") return m.max_abs_u.at(0);
+  if (name == "saturated_fraction") return m.saturated_fraction;
+  throw std::invalid_argument("metric_value: unknown metric \"" + name + "\"");
+}
+
+namespace detail {
+namespace {
+
+using sim::Term;
+
+// One term of a signal: an inline table {kind = "...", amp = ..., ...}.
+// Returns the term and its channel.
+std::pair<Term, unsigned> parse_term(const Reader& in, const toml::node& node, const std::string& path,
+                                     unsigned channels) {
+  const toml::table& t = in.table(node, path);
+  const Term::Kind kind = in.enumeration<Term::Kind>(in.required(t, "kind", path, "the term's kind"), path + " kind",
+                                                     {{"constant", Term::Kind::constant},
+                                                      {"step", Term::Kind::step},
+                                                      {"pulse", Term::Kind::pulse},
+                                                      {"sine", Term::Kind::sine},
+                                                      {"noise", Term::Kind::noise}});
+  Term k;
+  k.kind = kind;
+  const auto num = [&](std::string_view key, const std::string& expected) {
+    return in.number(in.required(t, key, path, expected), path + " " + std::string(key));
+  };
+  switch (kind) {
+    case Term::Kind::constant:
+      in.check_keys(t, path, {"kind", "amp", "channel"});
+      k.amp = num("amp", "the constant's value");
+      break;
+    case Term::Kind::step:
+      in.check_keys(t, path, {"kind", "amp", "t0", "channel"});
+      k.amp = num("amp", "the step's height");
+      k.t0 = num("t0", "the step time in s");
+      break;
+    case Term::Kind::pulse:
+      in.check_keys(t, path, {"kind", "amp", "t0", "t1", "channel"});
+      k.amp = num("amp", "the pulse's height");
+      k.t0 = num("t0", "the pulse's start in s");
+      k.t1 = num("t1", "the pulse's end in s (the pulse is on for t0 <= t < t1)");
+      if (!(k.t1 > k.t0))
+        in.fail(path + " t1", t.get("t1"),
+                "expected t1 > t0 = " + number_text(k.t0) + " (the pulse is on for t0 <= t < t1), got " +
+                    number_text(k.t1));
+      break;
+    case Term::Kind::sine:
+      in.check_keys(t, path, {"kind", "amp", "omega", "phase", "channel"});
+      k.amp = num("amp", "the sine's amplitude");
+      k.omega = num("omega", "the angular frequency in rad/s");
+      if (const toml::node* ph = t.get("phase")) k.phase = in.number(*ph, path + " phase");
+      break;
+    case Term::Kind::noise: {
+      in.check_keys(t, path, {"kind", "amp", "period", "seed", "channel"});
+      k.amp = num("amp", "the noise's standard deviation");
+      if (k.amp < 0) in.fail(path + " amp", t.get("amp"), "expected a standard deviation >= 0, got " + number_text(k.amp));
+      k.period = in.positive(in.required(t, "period", path, "the sample period of the noise in s, > 0"),
+                             path + " period");
+      const toml::node& sn = in.required(t, "seed", path, "an integer seed >= 0");
+      const auto* si = sn.as_integer();
+      if (!si || si->get() < 0) in.fail(path + " seed", &sn, "expected an integer seed >= 0, got " + describe(sn));
+      k.seed = static_cast<std::uint64_t>(si->get());
+      break;
+    }
+  }
+  unsigned channel = 0;
+  if (const toml::node* ch = t.get("channel")) {
+    const auto* ci = ch->as_integer();
+    if (!ci || ci->get() < 0 || ci->get() >= static_cast<std::int64_t>(channels))
+      in.fail(path + " channel", ch,
+              "expected an integer channel in [0, " + std::to_string(channels) + ") (the signal has " +
+                  std::to_string(channels) + " channel" + (channels == 1 ? "" : "s") + "), got " + describe(*ch));
+    channel = static_cast<unsigned>(ci->get());
+  }
+  return {k, channel};
+}
+
+// An array of terms -> one Signal per channel.
+std::vector<sim::Signal> parse_signals(const Reader& in, const toml::node& node, const std::string& path,
+                                       unsigned channels) {
+  const auto* a = node.as_array();
+  if (!a)
+    in.fail(path, &node,
+            "expected an array of terms, e.g. [{kind = \"sine\", amp = 2.0, omega = 1.0}], got " + describe(node));
+  std::vector<sim::Signal> out(channels);
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto [term, ch] = parse_term(in, *a->get(i), path + "[" + std::to_string(i) + "]", channels);
+    sim::Signal s;
+    switch (term.kind) {
+      case Term::Kind::constant: s = sim::Signal::constant(term.amp); break;
+      case Term::Kind::step: s = sim::Signal::step(term.t0, term.amp); break;
+      case Term::Kind::pulse: s = sim::Signal::pulse(term.t0, term.t1, term.amp); break;
+      case Term::Kind::sine: s = sim::Signal::sine(term.amp, term.omega, term.phase); break;
+      case Term::Kind::noise: s = sim::Signal::noise(term.amp, term.period, term.seed); break;
+    }
+    out[ch] += s;
+  }
+  return out;
+}
+
+std::vector<double> std_vector(const Vector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+std::vector<double> sized_vector(const Reader& in, const toml::table& t, std::string_view key,
+                                 const std::string& path, std::size_t size, const std::string& meaning) {
+  const toml::node* n = t.get(key);
+  if (!n) return {};
+  const Vector v = in.vector(*n, path + " " + std::string(key));
+  if (static_cast<std::size_t>(v.size()) != size)
+    in.fail(path + " " + std::string(key), n,
+            "expected " + std::to_string(size) + " entries (" + meaning + "), got " + std::to_string(v.size()) + " " +
+                render(*n));
+  return std_vector(v);
+}
+
+void parse_true_plant(Context& c, const toml::table* t, sim::PlantSpec& p) {
+  const Reader& in = c.in;
+  const std::string path = "[simulation.plant]";
+  if (c.s.builtin == "case_study") {
+    p.kind = sim::PlantKind::case_study;
+    if (!t) return;
+    in.check_keys(*t, path, {"b"});
+    if (const toml::node* b = t->get("b")) p.case_study_b = in.number(*b, path + " b");
+  } else if (c.s.builtin == "iwp") {
+    p.kind = sim::PlantKind::iwp;
+    static_cast<design::IwpParameters&>(p.iwp) = c.s.iwp;
+    bool calibrate = true;
+    double target = 30.0;  // section 3.2.1: the speed loop's bandwidth
+    const toml::node* bw = nullptr;
+    if (t) {
+      in.check_keys(*t, path, {"actuator", "k_p", "k_i", "k_ii", "k_t", "speed_bandwidth"});
+      if (const toml::node* a = t->get("actuator"))
+        p.iwp.actuator = in.enumeration<sim::IwpActuator>(
+            *a, path + " actuator", {{"pi2_motor", sim::IwpActuator::pi2_motor}, {"ideal", sim::IwpActuator::ideal}});
+      const std::pair<std::string_view, double sim::IwpPlantParameters::*> gains[] = {
+          {"k_p", &sim::IwpPlantParameters::k_p},
+          {"k_i", &sim::IwpPlantParameters::k_i},
+          {"k_ii", &sim::IwpPlantParameters::k_ii}};
+      for (const auto& [key, member] : gains)
+        if (const toml::node* v = t->get(key)) {
+          p.iwp.*member = in.number(*v, path + " " + std::string(key));
+          if (p.iwp.*member < 0)
+            in.fail(path + " " + std::string(key), v, "expected a gain >= 0, got " + number_text(p.iwp.*member));
+        }
+      const toml::node* kt = t->get("k_t");
+      bw = t->get("speed_bandwidth");
+      if (kt && bw)
+        in.fail(path + " k_t", kt, "give either k_t or speed_bandwidth (k_t is then calibrated to it), not both");
+      if (kt) {
+        p.iwp.k_t = in.positive(*kt, path + " k_t");
+        calibrate = false;
+      }
+      if (bw) target = in.positive(*bw, path + " speed_bandwidth");
+    }
+    // k_t calibrated so that the speed loop (body held) has the target bandwidth.
+    if (calibrate && p.iwp.actuator == sim::IwpActuator::pi2_motor) {
+      try {
+        p.iwp = sim::with_calibrated_motor(p.iwp, target);
+      } catch (const std::exception& e) {
+        in.fail(path + " speed_bandwidth", bw,
+                "cannot calibrate the motor's torque constant k_t to a speed-loop bandwidth of " +
+                    number_text(target) + " rad/s: " + e.what());
+      }
+    }
+    try {
+      sim::validate(p.iwp);
+    } catch (const std::invalid_argument& e) {
+      in.fail(path, nullptr, e.what());
+    }
+  } else {
+    p.kind = sim::PlantKind::lti;
+    p.lti = c.s.spec.plant;  // the design model, unless overridden
+    if (!t) return;
+    in.check_keys(*t, path, {"A", "B_u", "C", "B_d"});
+    const Eigen::Index n = c.dims.n, m = c.dims.m, r = c.dims.r;
+    const auto mat = [&](std::string_view key, Eigen::Index rows, Eigen::Index cols, const std::string& meaning,
+                         design::Matrix& out) {
+      if (const toml::node* v = t->get(key)) {
+        out = in.matrix(*v, path + " " + std::string(key));
+        in.require_shape(out, rows, cols, path + " " + std::string(key), *v, meaning);
+      }
+    };
+    mat("A", n, n, "n x n, the design model's n", p.lti.A);
+    mat("B_u", n, m, "n x m", p.lti.Bu);
+    mat("C", r, n, "r x n", p.lti.C);
+    if (const toml::node* v = t->get("B_d")) {
+      p.lti_Bd = in.matrix(*v, path + " B_d");
+      if (p.lti_Bd.rows() != n)
+        in.fail(path + " B_d", v, "expected n = " + std::to_string(n) + " rows (n x n_d), got " +
+                                      shape_text(p.lti_Bd.rows(), p.lti_Bd.cols()));
+    }
+  }
+}
+
+}  // namespace
+
+void parse_simulation(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[simulation]";
+  const toml::table& t = in.table(node, path);
+  in.check_keys(t, path,
+                {"T", "h", "integrator", "rtol", "atol", "controller", "one_sample_delay", "x0", "xhat0",
+                 "record_every", "settle_relative", "settle_absolute", "divergence_bound", "plant", "disturbance",
+                 "output_noise", "state_noise"});
+  SimulationSpec sp;
+  sim::SimOptions& o = sp.options;
+  o.T = in.positive(in.required(t, "T", path, "the end time in s, > 0"), path + " T");
+  o.h = in.positive(in.required(t, "h", path, "the integration step in s, > 0"), path + " h");
+  if (o.h > o.T) in.fail(path + " h", t.get("h"), "expected h <= T = " + number_text(o.T) + ", got " + number_text(o.h));
+  if (const toml::node* v = t.get("integrator"))
+    o.integrator = in.enumeration<sim::Integrator>(*v, path + " integrator",
+                                                   {{"rk4", sim::Integrator::rk4}, {"dopri5", sim::Integrator::dopri5}});
+  if (const toml::node* v = t.get("rtol")) o.rtol = in.positive(*v, path + " rtol");
+  if (const toml::node* v = t.get("atol")) o.atol = in.positive(*v, path + " atol");
+  if (const toml::node* v = t.get("controller")) {
+    o.mode = in.enumeration<sim::ControllerMode>(*v, path + " controller",
+                                                 {{"auto", sim::ControllerMode::automatic},
+                                                  {"continuous", sim::ControllerMode::continuous},
+                                                  {"sampled", sim::ControllerMode::sampled}});
+    if (o.mode == sim::ControllerMode::sampled && !c.s.spec.Ts)
+      in.fail(path + " controller", v, "\"sampled\" needs a [sampling] table with Ts");
+  }
+  if (c.s.spec.Ts && o.mode != sim::ControllerMode::continuous) {
+    const double ratio = *c.s.spec.Ts / o.h;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+      in.fail(path + " h", t.get("h"),
+              "expected the sampled controller's Ts = " + number_text(*c.s.spec.Ts) +
+                  " to be an integer multiple of h, got h = " + number_text(o.h) + " (Ts / h = " +
+                  number_text(ratio) + ")");
+  }
+  if (const toml::node* v = t.get("one_sample_delay")) {
+    const auto* b = v->as_boolean();
+    if (!b) in.fail(path + " one_sample_delay", v, "expected true or false, got " + describe(*v));
+    o.one_sample_delay = b->get();
+  }
+  if (const toml::node* v = t.get("record_every")) {
+    const auto* i = v->as_integer();
+    if (!i || i->get() < 0)
+      in.fail(path + " record_every", v, "expected an integer >= 0 (0: no trace), got " + describe(*v));
+    o.record_every = static_cast<std::size_t>(i->get());
+  }
+  const toml::node* sr = t.get("settle_relative");
+  const toml::node* sa = t.get("settle_absolute");
+  if (sr && sa) in.fail(path + " settle_absolute", sa, "give either settle_relative or settle_absolute, not both");
+  if (sr) {
+    o.settle.relative = in.positive(*sr, path + " settle_relative");
+    if (o.settle.relative >= 1)
+      in.fail(path + " settle_relative", sr, "expected a fraction of the peak in (0, 1), got " + number_text(o.settle.relative));
+  }
+  if (sa) o.settle.absolute = in.positive(*sa, path + " settle_absolute");
+  if (const toml::node* v = t.get("divergence_bound")) o.divergence_bound = in.positive(*v, path + " divergence_bound");
+
+  const toml::node* pn = t.get("plant");
+  parse_true_plant(c, pn ? &in.table(*pn, "[simulation.plant]") : nullptr, sp.plant);
+  const unsigned nx = sim::plant_states(sp.plant), nd = sim::plant_disturbances(sp.plant),
+                 nm = sim::plant_measured_states(sp.plant);
+  o.x0 = sized_vector(in, t, "x0", path, nx, "the true plant's states");
+  o.xhat0 = sized_vector(in, t, "xhat0", path, static_cast<std::size_t>(c.dims.n + c.dims.q),
+                         "the ESO's n + q states");
+
+  const toml::node& dn = in.required(t, "disturbance", path,
+                                     "an array of tables [[simulation.disturbance]] with name and terms");
+  const auto* da = dn.as_array();
+  if (!da || da->empty() || !da->is_array_of_tables())
+    in.fail(path + " disturbance", &dn,
+            "expected one or more [[simulation.disturbance]] tables, got " + describe(dn));
+  for (std::size_t i = 0; i < da->size(); ++i) {
+    const std::string dp = "[[simulation.disturbance]] " + std::to_string(i);
+    const toml::table& dt = *da->get(i)->as_table();
+    in.check_keys(dt, dp, {"name", "terms"});
+    DisturbanceCase dc;
+    dc.name = in.string(in.required(dt, "name", dp, "a name, e.g. \"sin\""), dp + " name");
+    if (dc.name.empty()) in.fail(dp + " name", dt.get("name"), "expected a non-empty name, got \"\"");
+    for (const DisturbanceCase& prev : sp.disturbances)
+      if (prev.name == dc.name) in.fail(dp + " name", dt.get("name"), "duplicate disturbance name \"" + dc.name + "\"");
+    const toml::node& terms = in.required(dt, "terms", dp, "an array of terms");
+    dc.d = parse_signals(in, terms, dp + " terms", nd);
+    for (const sim::Signal& sig : dc.d) {  // pulses and noise periods against h
+      try {
+        sig.validate(o.h, "the grid");
+      } catch (const sim::SimError& e) {
+        in.fail(dp + " terms", &terms, std::string(e.what()) + " (h is [simulation] h)");
+      }
+    }
+    sp.disturbances.push_back(std::move(dc));
+  }
+  if (const toml::node* v = t.get("output_noise"))
+    o.output_noise = parse_signals(in, *v, path + " output_noise", static_cast<unsigned>(c.dims.r));
+  if (const toml::node* v = t.get("state_noise")) {
+    if (c.s.spec.gamma_acts_on != design::ActsOn::measured)
+      in.fail(path + " state_noise", v, "needs [compensator] acts_on = \"measured\" (no state is measured otherwise)");
+    o.state_noise = parse_signals(in, *v, path + " state_noise", nm);
+  }
+  c.s.simulation = std::move(sp);
+}
+
+void parse_reference(Context& c, const toml::node& node) {
+  const Reader& in = c.in;
+  const std::string path = "[reference]";
+  const toml::table& t = in.table(node, path);
+  Reference& ref = c.s.reference;
+  for (auto&& [key, value] : t) {
+    const std::string k(key.str());
+    if (k == "source") {
+      ref.source = in.string(value, path + " source");
+      continue;
+    }
+    if (k == "table") {
+      ref.table = in.string(value, path + " table");
+      continue;
+    }
+    if (k == "approximate") {
+      const auto* a = value.as_array();
+      if (!a) in.fail(path + " approximate", &value, "expected an array of metric names, got " + describe(value));
+      for (const toml::node& e : *a) ref.approximate.push_back(in.string(e, path + " approximate"));
+      continue;
+    }
+    const auto& names = metric_names();
+    if (std::find(names.begin(), names.end(), k) == names.end()) {
+      std::string known = "source, table, approximate";
+      for (const auto& nm : names) known += ", " + nm;
+      in.fail(path + " " + k, &value, "unknown key; known keys: " + known);
+    }
+    const std::string mp = "[reference." + k + "]";
+    const toml::table& mt = in.table(value, mp);
+    for (auto&& [dkey, dval] : mt) {
+      const std::string dname(dkey.str());
+      const std::string dp = "[reference." + k + "." + dname + "]";
+      if (!c.s.simulation)
+        in.fail(dp, &dval, "[reference] values need a [simulation] table with the disturbance cases");
+      const auto& ds = c.s.simulation->disturbances;
+      if (std::none_of(ds.begin(), ds.end(), [&](const DisturbanceCase& d) { return d.name == dname; })) {
+        std::string known;
+        for (const auto& d : ds) known += (known.empty() ? "\"" : ", \"") + d.name + "\"";
+        in.fail(dp, &dval, "unknown disturbance case; [[simulation.disturbance]] names: " + known);
+      }
+      const toml::table& gt = in.table(dval, dp);
+      for (auto&& [gkey, gval] : gt) {
+        const std::string gname(gkey.str());
+        if (std::none_of(c.s.cases.begin(), c.s.cases.end(), [&](const GammaCase& g) { return g.name == gname; })) {
+          std::string known;
+          for (const auto& g : c.s.cases) known += (known.empty() ? "\"" : ", \"") + g.name + "\"";
+          in.fail(dp + " \"" + gname + "\"", &gval, "unknown Gamma case; [[compensator.Gamma]] names: " + known);
+        }
+        ref.values[k][dname][gname] = in.number(gval, dp + " \"" + gname + "\"");
+      }
+    }
+  }
+  for (const std::string& a : ref.approximate)
+    if (!ref.values.count(a)) in.fail(path + " approximate", t.get("approximate"), "names \"" + a + "\", which has no values here");
+}
+
+}  // namespace detail
+}  // namespace adrc::io
