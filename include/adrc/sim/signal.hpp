@@ -97,6 +97,13 @@ class Signal {
   friend Signal operator+(Signal a, const Signal& b) { return a += b; }
 
   bool empty() const { return terms_.empty(); }
+  // No piecewise-constant term (only constants and sines): value_in_step(t, t_mid)
+  // then does not depend on t_mid.
+  bool smooth() const {
+    for (const Term& k : terms_)
+      if (k.kind != Term::Kind::constant && k.kind != Term::Kind::sine) return false;
+    return true;
+  }
   const std::vector<Term>& terms() const { return terms_; }
 
   // The right-continuous value at t.

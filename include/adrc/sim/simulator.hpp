@@ -18,20 +18,27 @@
 // given plant.measured_state(x) + state noise.
 //
 // The grid (grid.hpp) lands on every breakpoint of the signals; metrics are
-// integrated with the same RK stages (extra ODE states) or taken at the grid
-// points (options.hpp). Nothing allocates per step; a trace, if requested,
-// grows by push_back every record_every grid points.
+// integrated with the same RK stages or taken at the grid points
+// (options.hpp). With dopri5 the integrals are extra ODE states (they enter
+// its error control); with RK4 they are kept beside the ODE state and summed
+// with RK4's weights in odeint's order, m += dt/6 k1 + dt/3 k2 + dt/3 k3 +
+// dt/6 k4, which is what odeint would compute for them as extra states,
+// without carrying them through the stages. Signals are evaluated once per
+// distinct stage time (RK4's two midpoint stages share one). Nothing
+// allocates per step; a trace, if requested, grows by push_back every
+// record_every grid points.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/generation.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4_classic.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
 #include "adrc/core/continuous.hpp"
@@ -46,6 +53,14 @@
 
 namespace adrc::sim {
 
+// The right-hand side and its helpers run 4e5 times per simulated second at
+// h = 1e-4; GCC otherwise keeps some of them out of line (bench/bench_sim.cpp).
+#if defined(__GNUC__)
+#define ADRC_SIM_HOT __attribute__((always_inline)) inline
+#else
+#define ADRC_SIM_HOT inline
+#endif
+
 namespace detail {
 
 inline std::string num(double v) {
@@ -54,10 +69,13 @@ inline std::string num(double v) {
   return buf;
 }
 
-// Fixed-step RK4 over one grid interval.
+// Fixed-step classic RK4 over one grid interval: exactly four right-hand-side
+// calls per interval, in stage order (the metric integrals rely on it).
 template <class State>
 struct Rk4Advance {
-  boost::numeric::odeint::runge_kutta4<State> stepper;
+  using state_type = State;
+  static constexpr bool kMetricsInState = false;
+  boost::numeric::odeint::runge_kutta4_classic<State> stepper;
   template <class Sys>
   void operator()(Sys sys, State& s, double t0, double t1, bool /*rhs_changed*/) {
     stepper.do_step(sys, s, t0, t1 - t0);
@@ -69,6 +87,8 @@ struct Rk4Advance {
 // right-hand side changed at t0 (a breakpoint or a new sample).
 template <class State>
 struct Dopri5Advance {
+  using state_type = State;
+  static constexpr bool kMetricsInState = true;
   using Controlled =
       boost::numeric::odeint::controlled_runge_kutta<boost::numeric::odeint::runge_kutta_dopri5<State>>;
   Controlled stepper;
@@ -112,7 +132,8 @@ class Simulator {
   // Offsets of the metric integrals in the metric block of the ODE state.
   static constexpr unsigned kIae = 0, kIse = NY, kItae = 2 * NY, kAbsU = 3 * NY, kU2 = 3 * NY + NU,
                             kSat = 3 * NY + 2 * NU, NMET = kSat + 1;
-  using ContState = std::array<double, N + NE + NMET>;
+  using ContState = std::array<double, N + NE + NMET>;  // dopri5: metrics in the state
+  using ContStateRk4 = std::array<double, N + NE>;     // rk4: metrics beside it
   using SampState = std::array<double, N + NMET>;
   using ContGains = core::ContinuousGains<double, NX, NQ, NU, NY>;
   using SampGains = core::Gains<CtlScalar, NX, NQ, NU, NY>;
@@ -182,7 +203,7 @@ class Simulator {
       }
     } else {
       if (opt_.integrator == Integrator::rk4) {
-        detail::Rk4Advance<ContState> adv;
+        detail::Rk4Advance<ContStateRk4> adv;
         run_continuous(adv, r, tr);
       } else {
         detail::Dopri5Advance<ContState> adv(opt_.atol, opt_.rtol, opt_.h);
@@ -227,12 +248,13 @@ class Simulator {
         in[i].validate(0.0, what);  // only sampled at the sample instants
       }
       any = any || !in[i].empty();
+      smooth_signals_ = smooth_signals_ && in[i].smooth();
     }
     return any;
   }
 
   // ---- right-hand sides ------------------------------------------------------
-  void integrands(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
+  ADRC_SIM_HOT void integrands(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
                   double* dm) const {
     for (unsigned i = 0; i < NY; ++i) {
       const double a = std::abs(y[i]);
@@ -247,47 +269,85 @@ class Simulator {
     dm[kSat] = sat ? 1.0 : 0.0;
   }
 
-  // u from the ESO state e and the plant state x at time t (noise at t_mid).
-  core::Status control(const double (&x)[N], const double (&e)[NE], double t, double tm,
+  // u from the ESO state e and the plant state x; xn: the state noise (measured designs).
+  ADRC_SIM_HOT core::Status control(const double (&x)[N], const double (&e)[NE], const double (&xn)[NM],
                        double (&u)[NU]) const {
     for (unsigned j = 0; j < NU; ++j) u[j] = 0.0;
     if (measured_) {
       double xm[NM];
       plant_.measured_state(x, xm);
       if (has_xnoise_)
-        for (unsigned i = 0; i < NM; ++i) xm[i] += xnoise_[i].value_in_step(t, tm);
+        for (unsigned i = 0; i < NM; ++i) xm[i] += xn[i];
       return core::continuous_output(cg_, e, xm, u);
     }
     return core::continuous_output(cg_, e, static_cast<const double*>(nullptr), u);
   }
 
+  // What the stages of one grid step share: the signal values at the last
+  // stage time, the RK4 stage integrands, the fault flag. Piecewise-constant
+  // terms take the step's midpoint, so with any of them the cached values are
+  // dropped at every step; with smooth signals only, they carry over (RK4's
+  // last stage, at t0 + (t1 - t0) = t1 exactly, is the next step's first).
+  struct Stage {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    double d[ND] = {}, yn[NY] = {}, xn[NM] = {};
+    double m[4][NMET] = {};
+    unsigned k = 0;
+    bool fault = false;
+    void new_step(bool keep_signals) {
+      if (!keep_signals) t = std::numeric_limits<double>::quiet_NaN();
+      k = 0;
+    }
+  };
+
+  ADRC_SIM_HOT void eval_signals(double t, double tm, Stage& st) const {
+    if (t == st.t) return;
+    st.t = t;
+    for (unsigned i = 0; i < ND; ++i) st.d[i] = dist_[i].value_in_step(t, tm);
+    if (has_ynoise_)
+      for (unsigned i = 0; i < NY; ++i) st.yn[i] = ynoise_[i].value_in_step(t, tm);
+    if (has_xnoise_ && measured_)
+      for (unsigned i = 0; i < NM; ++i) st.xn[i] = xnoise_[i].value_in_step(t, tm);
+  }
+
+  template <class State>
   struct ContSys {
     const Simulator* s;
     double tm;
-    bool* fault;
-    void operator()(const ContState& z, ContState& dz, double t) const { s->cont_rhs(z, dz, t, tm, *fault); }
+    Stage* st;
+    void operator()(const State& z, State& dz, double t) const { s->cont_rhs(z, dz, t, tm, *st); }
   };
 
-  void cont_rhs(const ContState& z, ContState& dz, double t, double tm, bool& fault) const {
+  template <class State>
+  void cont_rhs(const State& z, State& dz, double t, double tm, Stage& sg) const {
+    constexpr bool in_state = std::tuple_size<State>::value == N + NE + NMET;
+    eval_signals(t, tm, sg);
     double x[N], e[NE];
     for (unsigned i = 0; i < N; ++i) x[i] = z[i];
     for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
     double y[NY];
     plant_.output(x, y);
     double u[NU];
-    const core::Status st = control(x, e, t, tm, u);
-    if (st & core::kStateFault) fault = true;
-    double d[ND];
-    for (unsigned i = 0; i < ND; ++i) d[i] = dist_[i].value_in_step(t, tm);
-    double dx[N];
-    plant_(t, x, u, d, dx);
+    const core::Status st = control(x, e, sg.xn, u);
+    if (st & core::kStateFault) sg.fault = true;
+    // ESO and integrands before the plant: a plant calling libm (sin) then
+    // has little live across those calls.
     double ym[NY];
-    for (unsigned i = 0; i < NY; ++i) ym[i] = has_ynoise_ ? y[i] + ynoise_[i].value_in_step(t, tm) : y[i];
+    for (unsigned i = 0; i < NY; ++i) ym[i] = has_ynoise_ ? y[i] + sg.yn[i] : y[i];
     double de[NE];
     core::eso_derivative(cg_, e, ym, u, de);
-    for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
     for (unsigned i = 0; i < NE; ++i) dz[N + i] = de[i];
-    integrands(t, y, u, (st & core::kSaturated) != 0, dz.data() + N + NE);
+    double* dm;
+    if constexpr (in_state) {
+      dm = dz.data() + N + NE;
+    } else {
+      dm = sg.m[sg.k & 3u];
+      ++sg.k;
+    }
+    integrands(t, y, u, (st & core::kSaturated) != 0, dm);
+    double dx[N];
+    plant_(t, x, u, sg.d, dx);
+    for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
   }
 
   struct SampSys {
@@ -323,10 +383,12 @@ class Simulator {
 
   void check(const double* v, unsigned n, const char* what, double t) const {
     for (unsigned i = 0; i < n; ++i)
-      if (!(std::abs(v[i]) <= opt_.divergence_bound))
-        throw SimError("simulation diverged at t = " + detail::num(t) + ": " + what + "[" +
-                       std::to_string(i) + "] = " + detail::num(v[i]) + " (bound " +
-                       detail::num(opt_.divergence_bound) + ")");
+      if (!(std::abs(v[i]) <= opt_.divergence_bound)) diverged(v[i], i, what, t);
+  }
+  // Out of line, so that check() stays small enough to inline in the loops.
+  [[noreturn]] void diverged(double v, unsigned i, const char* what, double t) const {
+    throw SimError("simulation diverged at t = " + detail::num(t) + ": " + what + "[" + std::to_string(i) +
+                   "] = " + detail::num(v) + " (bound " + detail::num(opt_.divergence_bound) + ")");
   }
 
   void observe(Accum& a, double t, const double (&x)[N], const double (&e)[NE], const double (&u)[NU],
@@ -386,36 +448,54 @@ class Simulator {
   // ---- the two loops ---------------------------------------------------------
   template <class Advance>
   void run_continuous(Advance& adv, Result& r, Trace* tr) const {
-    ContState z{};
+    using State = typename Advance::state_type;
+    constexpr bool in_state = Advance::kMetricsInState;
+    static_assert(std::tuple_size<State>::value == N + NE + (in_state ? NMET : 0), "state layout");
+    State z{};
     for (unsigned i = 0; i < N; ++i) z[i] = x0_[i];
     for (unsigned i = 0; i < NE; ++i) z[N + i] = xhat0_[i];
+    double met[NMET] = {};  // the integrals when they are not in z
     Grid grid = make_grid();
     Accum acc;
-    bool fault = false;
+    Stage sg;
     std::size_t steps = 0;
     bool changed = true;
     const auto look = [&](double t, bool last) {
-      double x[N], e[NE], u[NU];
+      double x[N], e[NE], u[NU], xn[NM] = {};
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
       for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
-      const core::Status st = control(x, e, t, t, u);
+      if (has_xnoise_ && measured_)
+        for (unsigned i = 0; i < NM; ++i) xn[i] = xnoise_[i](t);
+      const core::Status st = control(x, e, xn, u);
       observe(acc, t, x, e, u, (st & core::kSaturated) != 0, tr, last);
     };
     look(0.0, false);
     while (!grid.done()) {
       const double t0 = grid.current().t;
       const GridPoint& g = grid.next();
-      adv(ContSys{this, 0.5 * (t0 + g.t), &fault}, z, t0, g.t, changed);
+      sg.new_step(smooth_signals_);
+      adv(ContSys<State>{this, 0.5 * (t0 + g.t), &sg}, z, t0, g.t, changed);
       ++steps;
-      if (fault)
+      if (sg.fault)
         throw SimError("simulation diverged at t = " + detail::num(g.t) +
                        ": the control law became non-finite");
+      if constexpr (!in_state) {
+        // odeint's final RK4 combination (runge_kutta4_classic::do_step_impl:
+        // 1.0 * m + dt6 k1 + dt3 k2 + dt3 k3 + dt6 k4), term by term, for the integrals.
+        if (sg.k != 4) throw SimError("simulation: RK4 took " + std::to_string(sg.k) + " stages, expected 4");
+        const double dt = g.t - t0, dt6 = dt / 6.0, dt3 = dt / 3.0;
+        for (unsigned i = 0; i < NMET; ++i)
+          met[i] = met[i] + dt6 * sg.m[0][i] + dt3 * sg.m[1][i] + dt3 * sg.m[2][i] + dt6 * sg.m[3][i];
+      }
       check(z.data(), N, "x", g.t);
       check(z.data() + N, NE, "xhat", g.t);
       changed = g.breakpoint;
       look(g.t, grid.done());
     }
-    finish(acc, z.data() + N + NE, steps, r);
+    if constexpr (in_state)
+      finish(acc, z.data() + N + NE, steps, r);
+    else
+      finish(acc, met, steps, r);
   }
 
   template <class Advance>
@@ -503,6 +583,7 @@ class Simulator {
   Plant plant_;
   SimOptions opt_;
   bool sampled_ = false, measured_ = false, has_ynoise_ = false, has_xnoise_ = false;
+  bool smooth_signals_ = true;  // every disturbance and noise signal is Signal::smooth()
   double Ts_ = 0;
   std::uint64_t ks_ = 1;
   ContGains cg_{};
@@ -516,3 +597,5 @@ class Simulator {
 };
 
 }  // namespace adrc::sim
+
+#undef ADRC_SIM_HOT
