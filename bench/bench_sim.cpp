@@ -5,7 +5,16 @@
 //
 // Each benchmark iteration is one whole run. Repetitions are interleaved at
 // random (the machine is shared; a slow spell then hits both), and the ratio
-// of the two median times per step is printed at the end, with both IAEs.
+// of the two median times per step is printed at the end (wall-clock, the
+// goal: adrc/C <= 1.3; and CPU time, steadier on a loaded machine), with both
+// IAEs.
+//
+// The C loop is the same closed loop written out by hand: the same equations
+// (eq. 15 plant, eq. 4 GESO with the design's L and A~ entries, u = sat(-F e)
+// fed back to the ESO), classic RK4 with the IAE as a sixth state, t = k h.
+// It exploits the known zeros of A~, B~u, C~ and computes only the IAE; adrc
+// also integrates ISE, ITAE, int |u|, int u^2 and the time in saturation,
+// tracks peak, settling and max |u| and checks for divergence at every step.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -91,11 +100,13 @@ void BM_Adrc(benchmark::State& state) {
 // Console output plus the median real time of each benchmark.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> median_ns;
+  std::map<std::string, double> median_real, median_cpu;  // in the benchmark's unit (ms)
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();  // ns per run
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        median_real[r.run_name.function_name] = r.GetAdjustedRealTime();
+        median_cpu[r.run_name.function_name] = r.GetAdjustedCPUTime();
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -124,11 +135,14 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   benchmark::Shutdown();
   // Google Benchmark reports time in the benchmark's unit (ms here).
-  const auto c = rep.median_ns.find("BM_CLoop"), a = rep.median_ns.find("BM_Adrc");
-  if (c != rep.median_ns.end() && a != rep.median_ns.end()) {
+  const auto line = [](const std::map<std::string, double>& m, const char* what) {
+    const auto c = m.find("BM_CLoop"), a = m.find("BM_Adrc");
+    if (c == m.end() || a == m.end()) return;
     const double c_ns = c->second * 1e6 / kSteps, a_ns = a->second * 1e6 / kSteps;
-    std::printf("median ns/step  C loop %.1f   adrc %.1f   ratio adrc/C %.3f (limit 1.3)\n", c_ns, a_ns,
-                a_ns / c_ns);
-  }
+    std::printf("median %s ns/step  C loop %.1f   adrc %.1f   ratio adrc/C %.3f (limit 1.3)\n", what, c_ns,
+                a_ns, a_ns / c_ns);
+  };
+  line(rep.median_real, "real");
+  line(rep.median_cpu, "cpu ");
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "adrc/sim/simulate.hpp"
 #include "test_support.hpp"
@@ -57,14 +58,26 @@ TEST(Table1, PulseColumnKeepsThePapersOrdering) {
 }
 
 TEST(Table1, Dopri5AgreesWithRk4) {
-  // Both integrators are converged: RK4's error at h |lambda| = 0.04 is
-  // ~(h lambda)^4 / 120 = 2e-8 relative, dopri5 runs at rtol 1e-8 / atol 1e-10
-  // over the same grid. The saturation switches make u only Lipschitz, which
-  // costs each method a little order at the kinks; 1e-6 relative bounds both.
+  // Both integrators are converged: halving RK4's h moves the IAE by < 1e-10
+  // relative (checked once by hand); dopri5 runs at rtol 1e-8 / atol 1e-10 on
+  // the same grid, with the integrals as ODE states, RK4 sums them beside the
+  // state (simulator.hpp), so this also checks the two bookkeepings agree.
+  // rtol bounds the smooth integrals: 1e-8 relative. int |u| has kinks where u
+  // changes sign (the pulse column: dopri5's error control sees only its
+  // states, not the kinks): 1e-6 relative (observed 2e-7).
   for (int c = 0; c < 4; c += 3) {
-    const double rk4 = run(c, sim::Signal::sine(2, 1)).iae[0];
-    const double dp5 = run(c, sim::Signal::sine(2, 1), sim::Integrator::dopri5).iae[0];
-    EXPECT_NEAR(dp5, rk4, 1e-6 * rk4) << "Gamma = diag(1, " << kG22[c] << ")";
+    for (const sim::Signal& d : {sim::Signal::sine(2, 1), sim::Signal::pulse(0.1, 0.5, 1)}) {
+      const sim::Metrics a = run(c, d), b = run(c, d, sim::Integrator::dopri5);
+      const std::string what = "Gamma = diag(1, " + std::to_string(kG22[c]) + "), " +
+                               (d.smooth() ? "sine" : "pulse");
+      EXPECT_NEAR(b.iae[0], a.iae[0], 1e-8 * a.iae[0]) << what;
+      EXPECT_NEAR(b.ise[0], a.ise[0], 1e-8 * a.ise[0]) << what;
+      EXPECT_NEAR(b.itae[0], a.itae[0], 1e-8 * a.itae[0]) << what;
+      EXPECT_NEAR(b.int_u2[0], a.int_u2[0], 1e-8 * a.int_u2[0]) << what;
+      EXPECT_NEAR(b.int_abs_u[0], a.int_abs_u[0], 1e-6 * a.int_abs_u[0]) << what;
+      EXPECT_EQ(a.saturated_fraction, 0.0) << what;  // max |u| ~ 0.2 << 10
+      EXPECT_EQ(b.saturated_fraction, 0.0) << what;
+    }
   }
 }
 

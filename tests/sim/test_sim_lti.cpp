@@ -72,10 +72,11 @@ TEST(SimLti, StepDisturbanceMatchesTheMatrixExponential) {
   sim::SimOptions o = step_options(1e-4, 2.0);
   o.record_every = 1000;  // every 0.1 s
   const sim::Result r = sim::simulate_lti(p.model(), d, o);
-  // RK4 global error ~ (h |lambda|)^4 = (1e-4 * 20)^4 = 1.6e-11 times O(1)
-  // constants (e2 is driven through L2 = 400); 1e-9 absolute is far above it
-  // and far below the differences between the reference rows (>= 1e-4).
-  constexpr double kTol = 1e-9;
+  // RK4 error: 1e-13 at h = 1.25e-3 (the order test below), so ~(0.08)^4 *
+  // 1e-13 = 4e-18 at h = 1e-4; rounding over 2e4 steps is ~1e-14 on these
+  // O(1) states. 1e-12 absolute bounds both, far below the differences between
+  // the reference rows (>= 1e-4).
+  constexpr double kTol = 1e-12;
   for (const Ref& ref : kStepRef) {
     const std::size_t k = row_at(r.trace, ref.t);
     EXPECT_NEAR(r.trace.x_at(k, 0), ref.z[0], kTol) << "t = " << ref.t;
@@ -103,10 +104,11 @@ double error_at_1(double h) {
 TEST(SimLti, Rk4ErrorIsFourthOrder) {
   // h |lambda| = 0.2, 0.1, 0.05 for the fastest mode: in the asymptotic range,
   // where the next term of R(z) - e^z (z^6 / 600 against z^5 / 120) shifts the
-  // observed order by less than 0.1; errors stay far above rounding (1e-13).
+  // observed order by less than 0.1; the errors (~1e-12 at the smallest h) stay
+  // far above rounding (~1e-15).
   const double e1 = error_at_1(0.01), e2 = error_at_1(0.005), e3 = error_at_1(0.0025);
   const double p12 = std::log2(e1 / e2), p23 = std::log2(e2 / e3);
-  EXPECT_GT(e3, 1e-12);
+  EXPECT_GT(e3, 1e-13);
   EXPECT_NEAR(p12, 4.0, 0.15) << "errors " << e1 << " " << e2;
   EXPECT_NEAR(p23, 4.0, 0.15) << "errors " << e2 << " " << e3;
 }
@@ -183,9 +185,9 @@ TEST(SimMetrics, SaturatedFractionForAKnownTime) {
   o.disturbance = {sim::Signal::step(0.25, 1.0)};
   const sim::Metrics m = sim::simulate_lti(p.model(), d, o).metrics;
   const double h = o.h, t0 = 0.25;
-  // Within [T - t0 - h, T - t0] (one step for the start-up, 1e-9 for rounding).
-  EXPECT_LE(m.saturated_fraction * o.T, (o.T - t0) + 1e-9);
-  EXPECT_GE(m.saturated_fraction * o.T, (o.T - t0) - h);
+  // RK4 weights (1, 2, 2, 1) / 6 with stages 1-2 unsaturated: (2 + 1) / 6 h.
+  // 1e-9 for rounding of the integral over 1e4 steps.
+  EXPECT_NEAR(m.saturated_fraction * o.T, (o.T - t0) - h / 2, 1e-9);
   EXPECT_DOUBLE_EQ(m.max_abs_u[0], 1e-12);
   EXPECT_NEAR(m.int_abs_u[0], 1e-12 * (o.T - t0), 1e-12 * h);
 }
