@@ -1,6 +1,6 @@
-/* The hand-written C baseline of the case-study closed loop (bench/README in
- * docs/simulation.md): continuous GESO + LQ + Gamma compensator, |u| <= umax,
- * classic RK4, IAE, d = 2 sin t. Plain C, doubles. */
+/* The hand-written C baseline of the case-study closed loop that
+ * bench_sim.cpp times adrc's simulator against: continuous GESO + LQ + Gamma
+ * compensator, |u| <= umax, classic RK4, IAE, d = 2 sin t. Plain C, doubles. */
 #ifndef ADRC_BENCH_BASELINE_CASE_STUDY_H
 #define ADRC_BENCH_BASELINE_CASE_STUDY_H
 

@@ -63,6 +63,21 @@ TEST(SimSignal, PulseStepAndSineValues) {
   EXPECT_DOUBLE_EQ(s(1.0), 2.0 * std::sin(3.5) - 1.0);
 }
 
+TEST(SimSignal, SmoothMeansNoPiecewiseConstantTerm) {
+  // The simulator reuses smooth signals' values across steps (simulator.hpp),
+  // so a step, pulse or noise term anywhere must make the signal non-smooth.
+  EXPECT_TRUE(Signal().smooth());
+  EXPECT_TRUE((Signal::sine(1, 2) + Signal::constant(3)).smooth());
+  EXPECT_FALSE((Signal::sine(1, 2) + Signal::step(0.5, 1)).smooth());
+  EXPECT_FALSE((Signal::constant(1) + Signal::pulse(0.1, 0.5, 1)).smooth());
+  EXPECT_FALSE((Signal::sine(1, 2) + Signal::noise(0.1, 1e-3, 1)).smooth());
+  // For smooth signals the midpoint argument is irrelevant; for a pulse it decides.
+  const Signal s = Signal::sine(2, 3) + Signal::constant(0.5);
+  EXPECT_EQ(s.value_in_step(0.3, 0.1), s.value_in_step(0.3, 0.9));
+  const Signal p = Signal::pulse(0.1, 0.5, 1);
+  EXPECT_NE(p.value_in_step(0.1, 0.05), p.value_in_step(0.1, 0.15));
+}
+
 // All grid points of Grid(h, T, bps).
 std::vector<GridPoint> points(double h, double T, std::vector<double> bps) {
   Grid g(h, T, std::move(bps), {});
