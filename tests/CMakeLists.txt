@@ -18,6 +18,8 @@ endfunction()
 adrc_test_binary(test_core core adrc::core)
 adrc_test_binary(test_design design adrc::design)
 adrc_test_binary(test_io io adrc::io)
+# emit_header_test.cpp compiles the generated header with the host compiler.
+target_compile_definitions(test_io PRIVATE ADRC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 adrc_test_binary(test_sim sim adrc::sim)
 adrc_test_binary(test_report report adrc::report)
 

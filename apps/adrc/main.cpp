@@ -13,6 +13,7 @@
 
 #include "adrc/design/error.hpp"
 #include "adrc/io/design_report.hpp"
+#include "adrc/io/emit_header.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
 #include "adrc/report/run.hpp"
@@ -33,6 +34,26 @@ int error(const std::string& message, int code) {
   std::cout.flush();
   std::cerr << "adrc: error: " << message << "\n";
   return code;
+}
+
+// `design --emit-header OUT.h [--case NAME]`: one Gamma case as a C++14 header for the core.
+struct EmitArgs {
+  std::string out, case_name;
+  bool use_double = false;
+  adrc::io::HeaderOptions opt;
+};
+
+int run_emit_header(const std::string& file, EmitArgs& a) {
+  const adrc::io::Scenario s = adrc::io::load_scenario(file);
+  const adrc::io::GammaCase& c = adrc::io::find_case(s, a.case_name);
+  const adrc::design::Design d = adrc::io::design_case(s, c);
+  a.opt.scalar = a.use_double ? adrc::io::HeaderScalar::float64 : adrc::io::HeaderScalar::float32;
+  a.opt.generator = std::string("adrc ") + ADRC_VERSION;
+  adrc::io::write_text_file(a.out, adrc::io::emit_header(s, c, d, a.opt));
+  std::cout << "wrote " << a.out << ": Gamma case \"" << c.name << "\", Ts = " << d.eso->Ts
+            << " s, sampled spectral radius " << d.sampled->spectral_radius << "\n"
+            << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
 int run_design(const std::string& file, bool json) {
@@ -98,6 +119,20 @@ int main(int argc, char** argv) {
       "and warnings");
   design->add_option("FILE", file, "scenario file (TOML, see docs/scenarios.md)")->required();
   design->add_flag("--json", json, "print one JSON object instead of text");
+  EmitArgs emit;
+  CLI::Option* emit_opt = design->add_option(
+      "--emit-header", emit.out, "write one Gamma case's sampled gains as a C++14 header for the runtime core");
+  emit_opt->excludes("--json");
+  design->add_option("--case", emit.case_name, "the Gamma case for --emit-header (needed if there are several)")
+      ->needs(emit_opt);
+  design->add_flag("--double", emit.use_double, "--emit-header: double instead of float")->needs(emit_opt);
+  design->add_option("--y-min", emit.opt.y_min, "--emit-header: valid measurement range, one per output")
+      ->delimiter(',')->needs(emit_opt);
+  design->add_option("--y-max", emit.opt.y_max, "--emit-header: see --y-min")->delimiter(',')->needs(emit_opt);
+  design->add_option("--x-min", emit.opt.x_min, "--emit-header: valid measured-state range, one per state")
+      ->delimiter(',')->needs(emit_opt);
+  design->add_option("--x-max", emit.opt.x_max, "--emit-header: see --x-min")->delimiter(',')->needs(emit_opt);
+
   std::string csv_dir;
   bool run_json = false;
   CLI::App* run = app.add_subcommand(
@@ -132,7 +167,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (design->parsed()) return run_design(file, json);
+    if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
     if (run->parsed()) return run_run(file, csv_dir, run_json);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;

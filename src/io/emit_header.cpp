@@ -1,0 +1,309 @@
+#include "adrc/io/emit_header.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <utility>
+
+#include "adrc/io/design_report.hpp"
+
+namespace adrc::io {
+namespace {
+
+using design::Matrix;
+
+// The shortest decimal that reads back as v (messages and comments).
+std::string shortest(double v) { return fmt::format("{}", v); }
+
+// A literal that reads back as exactly v in the scalar type (v already
+// rounded to it). Always carries a '.' or an exponent, so "1" becomes "1.0f".
+std::string literal(double v, HeaderScalar s) {
+  std::string t = s == HeaderScalar::float32 ? fmt::format("{:.9g}", v) : fmt::format("{:.17g}", v);
+  if (t.find_first_of(".e") == std::string::npos) t += ".0";
+  if (s == HeaderScalar::float32) t += "f";
+  return t;
+}
+
+const char* scalar_name(HeaderScalar s) { return s == HeaderScalar::float32 ? "float" : "double"; }
+
+double scalar_max(HeaderScalar s) {
+  return s == HeaderScalar::float32 ? static_cast<double>(FLT_MAX) : DBL_MAX;
+}
+
+double to_scalar(double v, HeaderScalar s) {
+  return s == HeaderScalar::float32 ? static_cast<double>(static_cast<float>(v)) : v;
+}
+
+class Emitter {
+ public:
+  Emitter(const Scenario& s, const GammaCase& c, const HeaderOptions& o) : s_(s), c_(c), o_(o) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ScenarioError(s_.source + ": Gamma case \"" + c_.name + "\": --emit-header: " + what);
+  }
+
+  // v in the scalar type; refuses a value that is not finite there.
+  double value(const std::string& field, double v) const {
+    const double r = to_scalar(v, o_.scalar);
+    if (!std::isfinite(r))
+      fail(fmt::format("{} = {} is not finite in {}; expected a finite gain (|value| <= {})", field,
+                       shortest(v), scalar_name(o_.scalar), shortest(scalar_max(o_.scalar))));
+    return r;
+  }
+
+  // "{a, b}" for a vector, "{{a, b}, {c, d}}" for a matrix (rows x cols).
+  std::string matrix(const std::string& field, const Matrix& M, Eigen::Index rows, Eigen::Index cols) const {
+    std::string out = "{";
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      out += i ? ", {" : "{";
+      for (Eigen::Index j = 0; j < cols; ++j)
+        out += (j ? ", " : "") + literal(value(fmt::format("{}({},{})", field, i, j), M(i, j)), o_.scalar);
+      out += "}";
+    }
+    return out + "}";
+  }
+
+  std::string vector(const std::string& field, const std::vector<double>& v) const {
+    std::string out = "{";
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out += (i ? ", " : "") + literal(value(fmt::format("{}[{}]", field, i), v[i]), o_.scalar);
+    return out + "}";
+  }
+
+  // A measurement range: the option, or +-max of the scalar type.
+  void range(const char* lo_name, const char* hi_name, const std::vector<double>& lo,
+             const std::vector<double>& hi, std::size_t n, std::vector<double>& out_lo,
+             std::vector<double>& out_hi) const {
+    if (lo.empty() && hi.empty()) {
+      out_lo.assign(n, -scalar_max(o_.scalar));
+      out_hi.assign(n, scalar_max(o_.scalar));
+      return;
+    }
+    if (lo.size() != n || hi.size() != n)
+      fail(fmt::format("{} has {} and {} has {} values; expected {} each (one per {})", lo_name, lo.size(),
+                       hi_name, hi.size(), n, lo_name[0] == 'y' ? "output" : "state"));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]))
+        fail(fmt::format("{}[{}] = {}, {}[{}] = {}: expected finite bounds", lo_name, i, shortest(lo[i]), hi_name,
+                         i, shortest(hi[i])));
+      if (!(lo[i] < hi[i]))
+        fail(fmt::format("{}[{}] = {} >= {}[{}] = {}: expected min < max", lo_name, i, shortest(lo[i]), hi_name, i,
+                         shortest(hi[i])));
+    }
+    out_lo = lo;
+    out_hi = hi;
+  }
+
+ private:
+  const Scenario& s_;
+  const GammaCase& c_;
+  const HeaderOptions& o_;
+};
+
+bool is_identifier(const std::string& n) {
+  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) return false;
+  for (char ch : n)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+  return true;
+}
+
+const char* discretization_name(design::EsoDiscretization d) {
+  switch (d) {
+    case design::EsoDiscretization::euler: return "forward Euler";
+    case design::EsoDiscretization::zoh: return "zoh";
+    case design::EsoDiscretization::matched: return "matched";
+  }
+  return "?";
+}
+
+// Comment text must not close the comment or hide a line break.
+std::string comment_safe(std::string t) {
+  for (std::size_t p; (p = t.find("*/")) != std::string::npos;) t.replace(p, 2, "* /");
+  for (char& ch : t)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  return t;
+}
+
+}  // namespace
+
+const GammaCase& find_case(const Scenario& s, const std::string& name) {
+  std::string names;
+  for (const GammaCase& c : s.cases) names += (names.empty() ? "\"" : ", \"") + c.name + "\"";
+  if (name.empty()) {
+    if (s.cases.size() == 1) return s.cases[0];
+    throw ScenarioError(s.source + ": --emit-header writes one Gamma case and the scenario has " +
+                        std::to_string(s.cases.size()) + ": choose one with --case NAME, one of " + names);
+  }
+  for (const GammaCase& c : s.cases)
+    if (c.name == name) return c;
+  throw ScenarioError(s.source + ": --case \"" + name + "\": no such Gamma case; expected one of " + names);
+}
+
+std::string make_header_name(const Scenario& s, const GammaCase& c) {
+  std::string out;
+  for (const std::string& part : {s.name, c.name}) {
+    std::string p;
+    for (char ch : part) {
+      const bool ok = std::isalnum(static_cast<unsigned char>(ch)) != 0;
+      if (ok)
+        p += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      else if (!p.empty() && p.back() != '_')
+        p += '_';
+    }
+    while (!p.empty() && p.back() == '_') p.pop_back();
+    if (p.empty()) continue;
+    out += (out.empty() ? "" : "_") + p;
+  }
+  if (out.empty()) out = "gains";
+  if (std::isdigit(static_cast<unsigned char>(out[0]))) out = "g_" + out;
+  return out;
+}
+
+std::string emit_header(const Scenario& s, const GammaCase& c, const design::Design& d,
+                        const HeaderOptions& o) {
+  const Emitter em(s, c, o);
+  const std::string name = o.name.empty() ? make_header_name(s, c) : o.name;
+  if (!is_identifier(name))
+    em.fail("name \"" + name + "\" is not a C++ identifier; expected letters, digits and '_', not starting "
+            "with a digit");
+
+  // The sampled design the core runs.
+  if (!d.eso || !d.sampled)
+    em.fail("the design is continuous (no [sampling] Ts in the scenario); expected a sampled design, the "
+            "runtime core steps at a fixed Ts");
+  const design::DiscreteEso& e = *d.eso;
+  const double rho = d.sampled->spectral_radius;
+  if (!(rho < 1))
+    em.fail(fmt::format("the sampled closed loop is not stable: spectral radius {} at Ts = {} s ({} ESO); "
+                        "expected < 1 (try another discretization or a shorter Ts)",
+                        shortest(rho), shortest(e.Ts), discretization_name(s.spec.discretization)));
+  const double ts = to_scalar(e.Ts, o.scalar);
+  const double min_normal = o.scalar == HeaderScalar::float32 ? static_cast<double>(FLT_MIN) : DBL_MIN;
+  if (!(std::isfinite(ts) && ts >= min_normal))
+    em.fail(fmt::format("sampling.Ts = {} s is not representable in {}; expected a positive normal number "
+                        "in [{}, {}]",
+                        shortest(e.Ts), scalar_name(o.scalar), shortest(min_normal), shortest(scalar_max(o.scalar))));
+
+  const auto NX = d.lq.K.cols(), NU = d.lq.K.rows(), NE = d.aug.A.rows(), NY = d.aug.C.rows();
+  const auto NQ = NE - NX;
+  if (d.u_min.size() != NU || d.u_max.size() != NU)
+    em.fail("limits.u_min / limits.u_max are not set; expected finite input limits (" + std::to_string(NU) +
+            " each) for the firmware");
+  for (Eigen::Index i = 0; i < NU; ++i)
+    if (!std::isfinite(d.u_min(i)) || !std::isfinite(d.u_max(i)) ||
+        !std::isfinite(to_scalar(d.u_min(i), o.scalar)) || !std::isfinite(to_scalar(d.u_max(i), o.scalar)))
+      em.fail(fmt::format("limits.u_min[{}] = {}, limits.u_max[{}] = {}: expected finite input limits in {}",
+                          i, shortest(d.u_min(i)), i, shortest(d.u_max(i)), scalar_name(o.scalar)));
+
+  const bool measured = d.G.size() > 0;
+  const Matrix G = measured ? d.G : Matrix::Zero(NU, NX);
+  std::vector<double> y_lo, y_hi, x_lo, x_hi;
+  em.range("y_min", "y_max", o.y_min, o.y_max, static_cast<std::size_t>(NY), y_lo, y_hi);
+  em.range("x_min", "x_max", o.x_min, o.x_max, static_cast<std::size_t>(NX), x_lo, x_hi);
+  const std::vector<double> u_lo(d.u_min.data(), d.u_min.data() + NU), u_hi(d.u_max.data(), d.u_max.data() + NU);
+
+  // Values first, so that a refusal leaves no partial text.
+  const std::string v_ts = literal(ts, o.scalar);
+  const std::string v_phi = em.matrix("Phi", e.Phi, NE, NE), v_gam = em.matrix("Gam", e.Gam, NE, NU),
+                    v_lp = em.matrix("Lp", e.Lp, NE, NY), v_m = em.matrix("M", e.M, NE, NY),
+                    v_ct = em.matrix("Ct", e.Ct, NY, NE), v_f = em.matrix("F", d.F, NU, NE),
+                    v_g = em.matrix("G", G, NU, NX);
+  const std::string v_umin = em.vector("u_min", u_lo), v_umax = em.vector("u_max", u_hi),
+                    v_ymin = em.vector("y_min", y_lo), v_ymax = em.vector("y_max", y_hi),
+                    v_xmin = em.vector("x_min", x_lo), v_xmax = em.vector("x_max", x_hi);
+
+  std::string guard = "ADRC_GENERATED_";
+  for (char ch : name) guard += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  guard += "_H";
+  const std::string source = std::filesystem::path(s.source).filename().string();
+  const char* form = e.form == core::EsoForm::predictor ? "predictor" : "current";
+
+  std::string h;
+  h += "/* Generated by adrc (Kang, Paek & Rim 2022 error-based ADRC). Do not edit; regenerate with\n";
+  std::string ranges;
+  const auto list = [&](const char* flag, const std::vector<double>& v) {
+    if (v.empty()) return;
+    ranges += std::string(" ") + flag + " ";
+    for (std::size_t i = 0; i < v.size(); ++i) ranges += (i ? "," : "") + fmt::format("{}", v[i]);
+  };
+  list("--y-min", o.y_min);
+  list("--y-max", o.y_max);
+  list("--x-min", o.x_min);
+  list("--x-max", o.x_max);
+  h += "   `adrc design " + comment_safe(source) + " --emit-header OUT.h --case \"" + comment_safe(c.name) + "\"" +
+       (o.scalar == HeaderScalar::float64 ? " --double" : "") + ranges + "`.\n";
+  if (!o.generator.empty()) h += "   Generator: " + comment_safe(o.generator) + "\n";
+  h += "\n";
+  h += "   Scenario:          " + comment_safe(s.name) + " (" + comment_safe(source) + ")\n";
+  if (!s.description.empty()) h += "                      " + comment_safe(s.description) + "\n";
+  h += "   Gamma case:        \"" + comment_safe(c.name) + "\", Gamma = " + format_matrix(d.Gamma) + "\n";
+  h += "   Gamma_effective:   " + format_matrix(d.Gamma_effective) + " (B_u Pi Gamma, the part that acts)\n";
+  h += "   Control law:       " +
+       std::string(measured ? "u = sat(-F e^ - G x), G = Pi Gamma on the measured state error (eq. 23)"
+                            : "u = sat(-F e^), F = [K_LQ + Pi Gamma, Pi B_f] (eqs. 5-7)") +
+       "\n";
+  h += "   K_LQ = " + format_matrix(d.lq.K) + ", L = " + format_matrix(d.L) + "\n";
+  h += "   F = " + format_matrix(d.F) + (measured ? ", G = " + format_matrix(d.G) : std::string()) + "\n";
+  h += fmt::format("   Sampling:          Ts = {} s ({} Hz), {} ESO, {} form\n", format_number(e.Ts),
+                   format_number(1.0 / e.Ts), discretization_name(s.spec.discretization), form);
+  h += "   Observer poles:    " + format_poles(sorted_continuous_poles(d.observer_poles)) + " (continuous)\n";
+  h += "   Closed-loop poles: " + format_poles(sorted_continuous_poles(d.continuous.poles)) +
+       " (continuous linearization)\n";
+  h += "   Sampled poles:     " + format_poles(sorted_sampled_poles(d.sampled->poles)) + "\n";
+  h += "   Spectral radius:   " + format_number(rho) + " (sampled closed loop, < 1)\n";
+  h += fmt::format("   Scalar:            {}; numbers round-trip exactly ({})\n", scalar_name(o.scalar),
+                   o.scalar == HeaderScalar::float32 ? "%.9g" : "%.17g");
+  h += "\n";
+  h += "   Use:  " + name + "::ControllerType ctl(" + name + "::gains);\n";
+  h += "         adrc::core::Status st = ctl.step(y, " + std::string(measured ? "x, " : "") + "u);\n";
+  h += "   y is the measured output error y - C r";
+  h += measured ? ", x the measured state error x - r.\n" : ".\n";
+  h += "*/\n";
+  h += "#ifndef " + guard + "\n#define " + guard + "\n\n";
+  h += "#include \"adrc/core/controller.hpp\"\n\n";
+  h += "namespace " + name + " {\n\n";
+  h += fmt::format("typedef {} Scalar;\n", scalar_name(o.scalar));
+  h += fmt::format("constexpr unsigned NX = {}, NQ = {}, NU = {}, NY = {};\n", NX, NQ, NU, NY);
+  h += "typedef adrc::core::Gains<Scalar, NX, NQ, NU, NY> GainsType;\n";
+  h += "typedef adrc::core::Controller<Scalar, NX, NQ, NU, NY> ControllerType;\n\n";
+  h += "static const GainsType gains = {\n";
+  h += fmt::format("    adrc::core::EsoForm::{},\n", form);
+  const std::pair<std::string, std::string> fields[] = {
+      {v_ts, "Ts [s] (" + shortest(e.Ts) + ")"},
+      {v_phi, "Phi"},
+      {v_gam, "Gam"},
+      {v_lp, "Lp"},
+      {v_m, "M"},
+      {v_ct, "Ct"},
+      {v_f, "F"},
+      {v_g, "G"},
+      {measured ? "true" : "false", "use_measured_state"},
+      {v_umin, "u_min"},
+      {v_umax, "u_max"},
+      {v_ymin, "y_min: valid measurement range"},
+      {v_ymax, "y_max"},
+      {v_xmin, "x_min: valid measured-state range"},
+      {v_xmax, "x_max"}};
+  const std::size_t nf = sizeof fields / sizeof fields[0];
+  for (std::size_t i = 0; i < nf; ++i)
+    h += "    " + fields[i].first + (i + 1 < nf ? ",  // " : "   // ") + fields[i].second + "\n";
+  h += "};\n\n";
+  h += "}  // namespace " + name + "\n\n";
+  h += "#endif  // " + guard + "\n";
+  return h;
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!f) throw ScenarioError(path + ": cannot open for writing");
+  f << text;
+  f.close();
+  if (!f) throw ScenarioError(path + ": write failed");
+}
+
+}  // namespace adrc::io
