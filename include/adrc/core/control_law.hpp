@@ -17,13 +17,20 @@ inline Status control_law(const T (&F)[NU][NE], const T (&G)[NU][NX], const T (&
   Status status = kOk;
   T un[NU];
   for (unsigned i = 0; i < NU; ++i) {
-    T s = T(0);
-    for (unsigned j = 0; j < NE; ++j) s -= F[i][j] * e[j];
+    Sum<T> acc;  // F e + G x; -(a + b) is exactly (0 - a) - b
+    for (unsigned j = 0; j < NE; ++j) acc.add(F[i][j], e[j]);
     if (x != nullptr)
-      for (unsigned j = 0; j < NX; ++j) s -= G[i][j] * x[j];
+      for (unsigned j = 0; j < NX; ++j) acc.add(G[i][j], x[j]);
+    const T s = -acc.value();
     if (!is_finite(s)) return kStateFault;
-    const T v = clamp(s, u_min[i], u_max[i]);
-    if (v != s) status |= kSaturated;
+    T v = s;  // clamp(s, u_min, u_max), noting whether it clamped
+    if (s < u_min[i]) {
+      v = u_min[i];
+      status |= kSaturated;
+    } else if (s > u_max[i]) {
+      v = u_max[i];
+      status |= kSaturated;
+    }
     un[i] = v;
   }
   for (unsigned i = 0; i < NU; ++i) u[i] = un[i];

@@ -64,32 +64,35 @@ class Controller {
       for (unsigned i = 0; i < NX; ++i)
         if (!in_range(x[i], g.x_min[i], g.x_max[i])) return hold(kInputFault, u);
 
+    // The sums skip structural zeros and ones of the gains (Sum, scalar.hpp).
     T nu[NY];  // innovation y - Ct e
     for (unsigned i = 0; i < NY; ++i) {
-      T s = y[i];
-      for (unsigned j = 0; j < NE; ++j) s -= g.Ct[i][j] * xhat_[j];
-      nu[i] = s;
+      Sum<T> s(y[i]);
+      for (unsigned j = 0; j < NE; ++j) s.sub(g.Ct[i][j], xhat_[j]);
+      nu[i] = s.value();
     }
     const bool current = g.form == EsoForm::current;
-    T ec[NE];  // the estimate the control law uses
-    for (unsigned i = 0; i < NE; ++i) {
-      T s = xhat_[i];
-      if (current)
-        for (unsigned j = 0; j < NY; ++j) s += g.M[i][j] * nu[j];
-      ec[i] = s;
-    }
+    T ec_buf[NE];  // the estimate the control law uses: e + M nu (current form), else e
+    if (current)
+      for (unsigned i = 0; i < NE; ++i) {
+        Sum<T> s(xhat_[i]);
+        for (unsigned j = 0; j < NY; ++j) s.add(g.M[i][j], nu[j]);
+        ec_buf[i] = s.value();
+      }
+    const T (&ec)[NE] = current ? ec_buf : xhat_;
     T un[NU] = {};  // initialized for avr-gcc 5.4, which cannot see control_law fill it
     const Status status = control_law<T, NX, NE, NU>(g.F, g.G, g.u_min, g.u_max, ec, measured ? x : nullptr, un);
     if (status & kStateFault) return hold(kStateFault, u);
     T next[NE];  // e+ = Phi e_c + Gam u + Lp nu, fed with the applied u
     for (unsigned i = 0; i < NE; ++i) {
-      T s = T(0);
-      for (unsigned j = 0; j < NE; ++j) s += g.Phi[i][j] * ec[j];
-      for (unsigned j = 0; j < NU; ++j) s += g.Gam[i][j] * un[j];
+      Sum<T> s;
+      for (unsigned j = 0; j < NE; ++j) s.add(g.Phi[i][j], ec[j]);
+      for (unsigned j = 0; j < NU; ++j) s.add(g.Gam[i][j], un[j]);
       if (!current)
-        for (unsigned j = 0; j < NY; ++j) s += g.Lp[i][j] * nu[j];
-      if (!is_finite(s)) return hold(kStateFault, u);
-      next[i] = s;
+        for (unsigned j = 0; j < NY; ++j) s.add(g.Lp[i][j], nu[j]);
+      const T v = s.value();
+      if (!is_finite(v)) return hold(kStateFault, u);
+      next[i] = v;
     }
     for (unsigned i = 0; i < NE; ++i) xhat_[i] = next[i];
     for (unsigned i = 0; i < NU; ++i) u[i] = u_hold_[i] = un[i];

@@ -1,23 +1,124 @@
 // Scalar helpers the core needs, without the standard library (avr-libc and
 // newlib builds use no <cmath>/<limits>).
+//
+// For float and double the tests look at the IEEE 754 bits (an integer AND and
+// compare: on a chip without an FPU, such as the ATmega328P, a float compare is
+// a library call of some 40 cycles, a subtraction about 100). Any other T uses
+// the arithmetic forms. float and double are assumed IEEE 754 binary32 /
+// binary64 (avr-gcc's double is binary32) with the same byte order as the
+// integers of their size, true of every target the project builds for.
 #pragma once
+
+#if defined(__GNUC__)
+#define ADRC_CORE_INLINE inline __attribute__((always_inline))
+#else
+#define ADRC_CORE_INLINE inline
+#endif
 
 namespace adrc {
 namespace core {
 
-// Finite test that needs no libm: x - x is 0 for finite x, NaN for +-Inf and
-// NaN. Valid under IEEE 754 arithmetic (the core must not be built with
-// -ffinite-math-only / -ffast-math, which would fold it to true).
+namespace detail {
+
+template <unsigned Size>
+struct Ieee;
+template <>
+struct Ieee<4> {
+  typedef __UINT32_TYPE__ Bits;
+  static constexpr Bits kExp = 0x7F800000u, kAbs = 0x7FFFFFFFu, kOne = 0x3F800000u;
+};
+template <>
+struct Ieee<8> {
+  typedef __UINT64_TYPE__ Bits;
+  static constexpr Bits kExp = 0x7FF0000000000000ull, kAbs = 0x7FFFFFFFFFFFFFFFull,
+                        kOne = 0x3FF0000000000000ull;
+};
+
+template <typename F>
+inline typename Ieee<sizeof(F)>::Bits bits(F x) {
+  typename Ieee<sizeof(F)>::Bits b;
+  __builtin_memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+}  // namespace detail
+
+// Finite test that needs no libm. Generic T: x - x is 0 for finite x, NaN for
+// +-Inf and NaN (IEEE 754 arithmetic; the core must not be built with
+// -ffinite-math-only / -ffast-math, which would fold it to true). float and
+// double: the exponent is not all ones.
 template <typename T>
 inline bool is_finite(T x) {
   const T d = x - x;
   return d == d;
 }
+inline bool is_finite(float x) {
+  typedef detail::Ieee<sizeof(float)> I;
+  return (detail::bits(x) & I::kExp) != I::kExp;
+}
+inline bool is_finite(double x) {
+  typedef detail::Ieee<sizeof(double)> I;
+  return (detail::bits(x) & I::kExp) != I::kExp;
+}
+
+// c == 0 (either sign) and c == 1, for the sparse products below.
+template <typename T>
+inline bool is_zero(T c) {
+  return c == T(0);
+}
+inline bool is_zero(float c) { return (detail::bits(c) & detail::Ieee<sizeof(float)>::kAbs) == 0; }
+inline bool is_zero(double c) { return (detail::bits(c) & detail::Ieee<sizeof(double)>::kAbs) == 0; }
+template <typename T>
+inline bool is_one(T c) {
+  return c == T(1);
+}
+inline bool is_one(float c) { return detail::bits(c) == detail::Ieee<sizeof(float)>::kOne; }
+inline bool is_one(double c) { return detail::bits(c) == detail::Ieee<sizeof(double)>::kOne; }
 
 template <typename T>
 inline T clamp(T v, T lo, T hi) {
   return v < lo ? lo : (v > hi ? hi : v);
 }
+
+// A sum of products c_j x_j that skips the work a structural coefficient does
+// not need: c = 0 adds nothing, c = 1 adds x_j without a multiplication, and
+// the first term starts the sum instead of being added to 0. For finite x_j
+// the value is that of the plain loop s = 0; s += c_j x_j (x + 0 * y = x and
+// 1 * y = y exactly), except that a sum that is zero may have the other sign.
+// The gains of a sampled ESO are mostly such coefficients (Phi = I + A~ Ts,
+// B~u and C~ = [C 0] are sparse), which roughly halves the step on a chip
+// without an FPU.
+template <typename T>
+class Sum {
+ public:
+  Sum() : s_(T(0)), any_(false) {}
+  explicit Sum(T start) : s_(start), any_(true) {}
+  ADRC_CORE_INLINE void add(T c, T x) {
+    if (is_zero(c)) return;
+    term(is_one(c) ? x : c * x);
+  }
+  ADRC_CORE_INLINE void sub(T c, T x) {
+    if (is_zero(c)) return;
+    const T p = is_one(c) ? x : c * x;
+    if (any_)
+      s_ -= p;
+    else
+      s_ = -p;
+    any_ = true;
+  }
+  ADRC_CORE_INLINE void term(T p) {
+    if (any_)
+      s_ += p;
+    else
+      s_ = p;
+    any_ = true;
+  }
+  T value() const { return s_; }
+
+ private:
+  T s_;
+  bool any_;
+};
 
 }  // namespace core
 }  // namespace adrc
