@@ -37,6 +37,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/report)
 add_subdirectory(apps/adrc)
+add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -27,3 +27,6 @@ if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)
 endif()
 add_subdirectory(cli)
+if(TARGET _adrc)
+  add_subdirectory(python)  # pytest suite of the Python package
+endif()

@@ -1,0 +1,122 @@
+"""matplotlib figures of simulation results, in the style of the paper's
+Figs. 1, 2 and 5: the output error over time, one line per Gamma case, with
+the control input below.
+
+Both functions return a ``matplotlib.figure.Figure`` and never call
+``plt.show()``; save with ``fig.savefig("out.png")``.
+"""
+
+import numpy as np
+
+
+def _figure(rows, figsize):
+    from matplotlib.figure import Figure  # no pyplot: works headless, no global state
+    fig = Figure(figsize=figsize, layout="constrained")
+    axes = fig.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
+    return fig, axes
+
+
+def _check(result):
+    if not hasattr(result, "t") or not hasattr(result, "y"):
+        raise TypeError(f"expected an adrc.Result, got {type(result).__name__}")
+    if len(result.t) == 0:
+        raise ValueError("the result has no trace: simulate with record_every >= 1")
+
+
+def response(result, *, title=None, output=0, figsize=(7, 6.5)):
+    """One simulation: output error, control input, and the ESO's estimate of
+    the total disturbance.
+
+    Parameters
+    ----------
+    result : adrc.Result
+        With a trace (``record_every >= 1``).
+    title : str, optional
+        Default: the result's label.
+    output : int
+        Which output / extended state to draw.
+    figsize : (float, float)
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three axes: y (output error e1), u (with the design's limits dashed),
+        and ehat_{n+1} (the extended state) next to the disturbance d.
+    """
+    _check(result)
+    fig, (ay, au, ad) = _figure(3, figsize)
+    t = result.t
+    ay.plot(t, result.y[:, output], color="C0")
+    ay.set_ylabel(f"$e_{{{output + 1}}}$ = y")
+    ay.axhline(0, color="0.6", lw=0.6)
+    au.plot(t, result.u[:, 0], color="C1")
+    d = getattr(result, "design", None)
+    if d is not None and len(d.u_max):
+        for lim in (d.u_min[0], d.u_max[0]):
+            au.axhline(lim, color="0.4", ls="--", lw=0.8)
+    au.set_ylabel("u")
+    n = d.n if d is not None else result.x.shape[1]
+    if result.ehat.shape[1] > n + output:
+        ad.plot(t, result.ehat[:, n + output], color="C2", label=r"$\hat e_{%d}$ (ESO)" % (n + output + 1))
+    if result.d.shape[1]:
+        ad.plot(t, result.d[:, 0], color="0.3", ls=":", label="d")
+    ad.set_ylabel("disturbance")
+    ad.set_xlabel("t [s]")
+    ad.legend(loc="best", fontsize="small")
+    for a in (ay, au, ad):
+        a.grid(True, alpha=0.3)
+    fig.suptitle(title if title is not None else (result.label or "adrc simulation"))
+    return fig
+
+
+def compare(results, *, labels=None, title=None, output=0, metric="iae", figsize=(7, 5.5)):
+    """Several simulations on shared axes, as the paper's Figs. 1 and 2
+    compare conventional ADRC (Gamma = 0) with growing Gamma.
+
+    Parameters
+    ----------
+    results : sequence of adrc.Result, or an adrc.ScenarioRun
+        With traces.
+    labels : sequence of str, optional
+        Default: each result's label (its Gamma case).
+    title : str, optional
+    output : int
+    metric : str or None
+        Append this metric of each result to its legend entry (``None``: no).
+    figsize : (float, float)
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes: output error and control input.
+    """
+    if hasattr(results, "results"):
+        results = results.results
+    results = list(results)
+    if not results:
+        raise ValueError("compare: no results")
+    for r in results:
+        _check(r)
+    if labels is None:
+        labels = [r.gamma if getattr(r, "gamma", None) is not None else (r.label or f"#{i}")
+                  for i, r in enumerate(results)]
+    if len(labels) != len(results):
+        raise ValueError(f"compare: {len(labels)} labels for {len(results)} results")
+    fig, (ay, au) = _figure(2, figsize)
+    for i, (r, lab) in enumerate(zip(results, labels)):
+        if metric:
+            lab = f"{lab} ({metric.upper()} {np.asarray(getattr(r, metric))[output]:.3e})"
+        ay.plot(r.t, r.y[:, output], color=f"C{i}", label=lab)
+        au.plot(r.t, r.u[:, 0], color=f"C{i}")
+    ay.axhline(0, color="0.6", lw=0.6)
+    ay.set_ylabel(f"$e_{{{output + 1}}}$ = y")
+    ay.legend(loc="best", fontsize="small")
+    au.set_ylabel("u")
+    au.set_xlabel("t [s]")
+    for a in (ay, au):
+        a.grid(True, alpha=0.3)
+    if title is None:
+        cases = {getattr(r, "case", None) for r in results}
+        title = f"d: {cases.pop()}" if len(cases) == 1 and None not in cases else "adrc: comparison"
+    fig.suptitle(title)
+    return fig

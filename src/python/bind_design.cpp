@@ -1,0 +1,210 @@
+// Bindings of the design layer (include/adrc/design/): Riccati equations, LQR,
+// pole placement, controllability, c2d, the paper's plant models and the ADRC
+// design. Matrices cross as Eigen <-> numpy (copies); the Python layer has
+// already turned 1-D/scalar arguments into 2-D float64 arrays.
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+#include "adrc/design/c2d.hpp"
+#include "adrc/design/care.hpp"
+#include "adrc/design/ctrb.hpp"
+#include "adrc/design/design.hpp"
+#include "adrc/design/lqr.hpp"
+#include "adrc/design/observer.hpp"
+#include "adrc/design/paper_plants.hpp"
+#include "adrc/design/place.hpp"
+#include "bindings.hpp"
+
+namespace adrc::python {
+
+using design::ComplexVector;
+using design::Matrix;
+using design::Vector;
+
+namespace {
+
+py::tuple riccati_tuple(const design::RiccatiSolution& s) {
+  return py::make_tuple(s.X, s.poles, s.G, s.residual);
+}
+
+py::tuple lqr_tuple(const design::LqrResult& r) { return py::make_tuple(r.K, r.P, r.poles, r.residual); }
+
+design::Design make_design(const design::PlantModel& plant, const Matrix& Q, const Matrix& R,
+                           const std::optional<ComplexVector>& poles, std::optional<double> bandwidth,
+                           const std::optional<Matrix>& L, const Matrix& Gamma, const std::string& acts_on,
+                           const Vector& u_min, const Vector& u_max, std::optional<double> Ts,
+                           const std::string& discretization, const std::string& form) {
+  design::DesignSpec s;
+  s.plant = plant;
+  s.Q = Q;
+  s.R = R;
+  s.observer.poles = poles;
+  s.observer.bandwidth = bandwidth;
+  s.observer.gain = L;
+  s.Gamma = Gamma;
+  if (acts_on == "estimate") s.gamma_acts_on = design::ActsOn::estimate;
+  else if (acts_on == "measured") s.gamma_acts_on = design::ActsOn::measured;
+  else bad_choice("acts_on", acts_on, "'estimate', 'measured'");
+  s.u_min = u_min;
+  s.u_max = u_max;
+  s.Ts = Ts;
+  if (discretization == "euler") s.discretization = design::EsoDiscretization::euler;
+  else if (discretization == "zoh") s.discretization = design::EsoDiscretization::zoh;
+  else if (discretization == "matched") s.discretization = design::EsoDiscretization::matched;
+  else bad_choice("discretization", discretization, "'euler', 'zoh', 'matched'");
+  if (form == "predictor") s.form = core::EsoForm::predictor;
+  else if (form == "current") s.form = core::EsoForm::current;
+  else bad_choice("form", form, "'predictor', 'current'");
+  return design::design(s);
+}
+
+design::IwpParameters iwp_parameters(const py::dict& kw) {
+  design::IwpParameters p;
+  for (const auto& item : kw) {
+    const std::string k = py::str(item.first);
+    const double v = item.second.cast<double>();
+    if (k == "m_b") p.m_b = v;
+    else if (k == "m_w") p.m_w = v;
+    else if (k == "l_b") p.l_b = v;
+    else if (k == "l") p.l = v;
+    else if (k == "C_b") p.C_b = v;
+    else if (k == "C_w") p.C_w = v;
+    else if (k == "I_b") p.I_b = v;
+    else if (k == "I_w") p.I_w = v;
+    else if (k == "g") p.g = v;
+    else throw py::type_error("iwp_model: unknown parameter '" + k +
+                              "'; accepted: m_b, m_w, l_b, l, C_b, C_w, I_b, I_w, g");
+  }
+  return p;
+}
+
+}  // namespace
+
+void bind_design(py::module_& m) {
+  py::class_<design::PlantModel>(m, "PlantModel",
+                                 "The plant model of eq. (1): x' = A x + B_u u + B_f f, y = C x "
+                                 "(include/adrc/design/augment.hpp).")
+      .def(py::init([](const Matrix& A, const Matrix& Bu, const Matrix& Bf, const Matrix& C) {
+             design::PlantModel p{A, Bu, Bf, C};
+             design::validate(p);
+             return p;
+           }),
+           py::arg("A"), py::arg("Bu"), py::arg("Bf"), py::arg("C"))
+      .def_property_readonly("A", [](const design::PlantModel& p) { return p.A; })
+      .def_property_readonly("Bu", [](const design::PlantModel& p) { return p.Bu; })
+      .def_property_readonly("Bf", [](const design::PlantModel& p) { return p.Bf; })
+      .def_property_readonly("C", [](const design::PlantModel& p) { return p.C; })
+      .def_property_readonly("n", [](const design::PlantModel& p) { return p.A.rows(); })
+      .def_property_readonly("m", [](const design::PlantModel& p) { return p.Bu.cols(); })
+      .def_property_readonly("q", [](const design::PlantModel& p) { return p.Bf.cols(); })
+      .def_property_readonly("r", [](const design::PlantModel& p) { return p.C.rows(); })
+      .def("__repr__", [](const design::PlantModel& p) {
+        return "PlantModel(n=" + std::to_string(p.A.rows()) + ", m=" + std::to_string(p.Bu.cols()) +
+               ", q=" + std::to_string(p.Bf.cols()) + ", r=" + std::to_string(p.C.rows()) + ")";
+      });
+
+  m.def("case_study_model", &design::case_study_model);
+  m.def("iwp_model", [](const py::kwargs& kw) { return design::iwp_model(iwp_parameters(kw)); });
+
+  m.def("care", [](const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+    return riccati_tuple(design::care(A, B, Q, R));
+  });
+  m.def("dare", [](const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+    return riccati_tuple(design::dare(A, B, Q, R));
+  });
+  m.def("lqr", [](const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+    return lqr_tuple(design::lqr(A, B, Q, R));
+  });
+  m.def("dlqr", [](const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
+    return lqr_tuple(design::dlqr(A, B, Q, R));
+  });
+  m.def("place", &design::place);
+  m.def("acker", &design::acker);
+  m.def("ctrb", &design::ctrb);
+  m.def("obsv", &design::obsv);
+  m.def("rank", [](const Matrix& M) { return design::rank(M); });
+  m.def("c2d", [](const Matrix& A, const Matrix& B, double Ts, const std::string& method) {
+    design::C2dMethod k = design::C2dMethod::zoh;
+    if (method == "euler") k = design::C2dMethod::euler;
+    else if (method != "zoh") bad_choice("method", method, "'zoh', 'euler'");
+    const design::Discretized d = design::c2d(A, B, Ts, k);
+    return py::make_tuple(d.Ad, d.Bd);
+  });
+  m.def("bandwidth_poles", [](double omega_o, Eigen::Index count) {
+    if (count < 1) throw py::value_error("bandwidth_poles: count must be >= 1, got " + std::to_string(count));
+    return design::bandwidth_poles(omega_o, count);
+  });
+
+  using D = design::Design;
+  py::class_<D>(m, "Design", "A verified ADRC design (include/adrc/design/design.hpp).")
+      .def_property_readonly("K", [](const D& d) { return d.lq.K; })
+      .def_property_readonly("P", [](const D& d) { return d.lq.P; })
+      .def_property_readonly("lq_poles", [](const D& d) { return d.lq.poles; })
+      .def_property_readonly("care_residual", [](const D& d) { return d.lq.residual; })
+      .def_property_readonly("L", [](const D& d) { return d.L; })
+      .def_property_readonly("observer_poles", [](const D& d) { return d.observer_poles; })
+      .def_property_readonly("Pi", [](const D& d) { return d.Pi; })
+      .def_property_readonly("Gamma", [](const D& d) { return d.Gamma; })
+      .def_property_readonly("Gamma_effective", [](const D& d) { return d.Gamma_effective; })
+      .def_property_readonly("F", [](const D& d) { return d.F; })
+      .def_property_readonly("G", [](const D& d) { return d.G; })
+      .def_property_readonly("u_min", [](const D& d) { return d.u_min; })
+      .def_property_readonly("u_max", [](const D& d) { return d.u_max; })
+      .def_property_readonly("A_aug", [](const D& d) { return d.aug.A; })
+      .def_property_readonly("Bu_aug", [](const D& d) { return d.aug.Bu; })
+      .def_property_readonly("C_aug", [](const D& d) { return d.aug.C; })
+      .def_property_readonly("Bh_aug", [](const D& d) { return d.aug.Bh; })
+      .def_property_readonly("n", [](const D& d) { return d.lq.K.cols(); })
+      .def_property_readonly("q", [](const D& d) { return d.aug.A.rows() - d.lq.K.cols(); })
+      .def_property_readonly("m", [](const D& d) { return d.lq.K.rows(); })
+      .def_property_readonly("r", [](const D& d) { return d.aug.C.rows(); })
+      .def_property_readonly("closed_loop_poles", [](const D& d) { return d.continuous.poles; })
+      .def_property_readonly("slowest_rate", [](const D& d) { return d.continuous.slowest_rate; })
+      .def_property_readonly("Ts", [](const D& d) -> std::optional<double> {
+        if (!d.eso) return std::nullopt;
+        return d.eso->Ts;
+      })
+      .def_property_readonly("sampled_poles", [](const D& d) -> std::optional<ComplexVector> {
+        if (!d.sampled) return std::nullopt;
+        return d.sampled->poles;
+      })
+      .def_property_readonly("sampled_slowest_rate", [](const D& d) -> std::optional<double> {
+        if (!d.sampled) return std::nullopt;
+        return d.sampled->slowest_rate;
+      })
+      .def_property_readonly("spectral_radius", [](const D& d) -> std::optional<double> {
+        if (!d.sampled) return std::nullopt;
+        return d.sampled->spectral_radius;
+      })
+      .def_property_readonly("eso", [](const D& d) -> py::object {
+        if (!d.eso) return py::none();
+        py::dict e;
+        e["form"] = d.eso->form == core::EsoForm::current ? "current" : "predictor";
+        e["Ts"] = d.eso->Ts;
+        e["Phi"] = d.eso->Phi;
+        e["Gam"] = d.eso->Gam;
+        e["Lp"] = d.eso->Lp;
+        e["M"] = d.eso->M;
+        e["Ct"] = d.eso->Ct;
+        return std::move(e);
+      })
+      .def_property_readonly("checks", [](const D& d) { return d.checks; })
+      .def_property_readonly("warnings", [](const D& d) { return d.warnings; })
+      .def("__repr__", [](const D& d) {
+        std::string s = "Design(n=" + std::to_string(d.lq.K.cols()) +
+                        ", q=" + std::to_string(d.aug.A.rows() - d.lq.K.cols()) +
+                        ", m=" + std::to_string(d.lq.K.rows()) + ", r=" + std::to_string(d.aug.C.rows());
+        s += d.eso ? ", Ts=" + std::to_string(d.eso->Ts) : std::string(", continuous");
+        return s + ")";
+      });
+
+  m.def("design", &make_design, py::arg("plant"), py::arg("Q"), py::arg("R"), py::arg("poles"),
+        py::arg("bandwidth"), py::arg("L"), py::arg("Gamma"), py::arg("acts_on"), py::arg("u_min"),
+        py::arg("u_max"), py::arg("Ts"), py::arg("discretization"), py::arg("form"));
+}
+
+}  // namespace adrc::python

@@ -1,0 +1,32 @@
+// Internal to the Python extension adrc._adrc: the pieces shared by its
+// translation units. The bindings are a thin layer over the C++ library;
+// argument normalization (1-D/2-D shapes, dtypes) and the numpydoc
+// docstrings live in python/adrc/__init__.py.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "adrc/sim/options.hpp"
+
+namespace adrc::python {
+
+namespace py = pybind11;
+
+void bind_design(py::module_& m);
+void bind_sim(py::module_& m);
+
+// A numpy array that owns `v` (moved, no copy), with the given shape.
+py::array take_vector(std::vector<double>&& v, const std::vector<py::ssize_t>& shape);
+
+// sim::Result as a dict of numpy arrays and numbers (python/adrc/_result.py
+// turns it into adrc.Result). The vectors are moved out of r.
+py::dict result_to_dict(sim::Result&& r);
+
+// Throws py::value_error listing the accepted names.
+[[noreturn]] void bad_choice(const std::string& what, const std::string& got, const std::string& accepted);
+
+}  // namespace adrc::python

@@ -1,0 +1,124 @@
+"""adrc.Controller (core::Controller) against the discrete ESO recurrence of
+eq. (4) written out here (forward Euler, predictor form), and its behaviour
+on references, saturation, faults, reset and unsupported designs."""
+
+import math
+
+import numpy as np
+import pytest
+
+import adrc
+
+Q = np.diag([20.0, 1.0])
+R = 100.0
+TS = 1e-3
+# The core sums the same products in the same order as numpy's small dot
+# products up to reassociation: a few ulps of the largest term per step,
+# over 200 steps of a stable recurrence.
+U_RTOL = 1e-9
+
+
+def euler_eso_reference(d, Gamma, ys, u_lim):
+    At = np.array([[0, 1, 0], [1 / 40, 1 / 40, 1], [0, 0, 0]])
+    Bt = np.array([0.0, 10.0, 0.0])
+    Ct = np.array([1.0, 0.0, 0.0])
+    Pi = np.array([0.0, 0.1])
+    F = np.concatenate([d.K[0] + Pi @ Gamma, [0.1]])
+    L = d.L[:, 0]
+    e = np.zeros(3)
+    us = []
+    for y in ys:
+        nu = y - Ct @ e
+        u = float(np.clip(-F @ e, -u_lim, u_lim))
+        e = (np.eye(3) + TS * At) @ e + TS * Bt * u + TS * L * nu
+        us.append(u)
+    return np.array(us)
+
+
+@pytest.mark.parametrize("gamma22", [0.0, 10.0])
+def test_step_matches_recurrence(gamma22):
+    Gamma = np.diag([1.0, gamma22]) if gamma22 else np.zeros((2, 2))
+    d = adrc.design("case_study", Q, R, observer=[-400.0] * 3, Gamma=Gamma, Ts=TS, u_min=[-10], u_max=[10])
+    ys = 0.05 * np.sin(np.arange(200) * 0.07) + 0.01
+    ref = euler_eso_reference(d, Gamma, ys, 10.0)
+    c = adrc.Controller(d)
+    assert (c.n, c.q, c.Ts) == (2, 1, TS)
+    got = np.array([c.step(y) for y in ys])
+    np.testing.assert_allclose(got, ref, rtol=U_RTOL, atol=U_RTOL * np.abs(ref).max())
+    assert c.state.shape == (3,)
+
+
+def test_reference_is_subtracted_and_reset():
+    d = adrc.design("case_study", Q, R, observer=[-400.0] * 3, Ts=TS)
+    a, b = adrc.Controller(d), adrc.Controller(d)
+    for k in range(50):
+        y = 0.3 + 0.01 * k
+        assert a.step(y, 0.25) == b.step(y - 0.25)
+    np.testing.assert_array_equal(a.state, b.state)
+    a.reset()
+    assert np.all(a.state == 0) and a.held_output == 0
+    a.reset([0.1, 0.0, 0.0], u0=0.5)
+    np.testing.assert_array_equal(a.state, [0.1, 0.0, 0.0])
+    assert a.held_output == 0.5
+    with pytest.raises(ValueError, match="shape"):
+        a.reset([1.0, 2.0])
+
+
+def test_saturation_and_faults():
+    d = adrc.design("case_study", Q, R, observer=[-400.0] * 3, Ts=TS, u_min=[-1], u_max=[1])
+    c = adrc.Controller(d)
+    for _ in range(20):
+        u = c.step(50.0)
+    assert abs(u) == 1.0 and c.saturated and c.status & adrc.STATUS_SATURATED
+    state = c.state.copy()
+    u_nan = c.step(math.nan)
+    assert c.fault and c.status & adrc.STATUS_INPUT_FAULT
+    assert u_nan == u  # holds the last good output
+    np.testing.assert_array_equal(c.state, state)  # state untouched
+    c.step(math.inf)
+    assert c.fault
+    c.step(0.0)
+    assert not c.fault
+
+
+def test_sizes_and_designs_it_refuses():
+    with pytest.raises(adrc.DesignError, match="continuous"):
+        adrc.Controller(adrc.design("case_study", Q, R, observer=400.0))
+    # n = 5 is not instantiated.
+    A5 = np.diag(np.ones(4), 1)
+    B5 = np.zeros(5)
+    B5[-1] = 1
+    C5 = np.zeros(5)
+    C5[0] = 1
+    d5 = adrc.design((A5, B5, B5, C5), np.eye(5), 1.0, observer=50.0, Ts=1e-3)
+    with pytest.raises(adrc.DesignError, match="n=5"):
+        adrc.Controller(d5)
+    # n = 1..4 with q = 1 all work: integrator chains.
+    for n in range(1, 5):
+        A = np.diag(np.ones(n - 1), 1) if n > 1 else np.zeros((1, 1))
+        B = np.zeros(n)
+        B[-1] = 1
+        C = np.zeros(n)
+        C[0] = 1
+        c = adrc.Controller(adrc.design((A, B, B, C), np.eye(n), 1.0, observer=20.0, Ts=1e-3))
+        assert math.isfinite(c.step(0.1)) and c.state.shape == (n + 1,)
+    with pytest.raises(TypeError):
+        adrc.Controller("design")
+    c = adrc.Controller(adrc.design("case_study", Q, R, observer=400.0, Ts=TS))
+    with pytest.raises(TypeError):
+        c.step("y")
+
+
+def test_measured_state_design_needs_x():
+    d = adrc.design("case_study", Q, R, observer=[-400.0] * 3, Gamma=np.diag([1.0, 10.0]), Ts=TS,
+                    acts_on="measured")
+    c = adrc.Controller(d)
+    assert c.uses_measured_state
+    with pytest.raises(ValueError, match="measured"):
+        c.step(0.1, 0.0)
+    u1 = c.step(0.1, 0.0, [0.1, 0.0])
+    c2 = adrc.Controller(d)
+    u2 = c2.step(0.3, 0.2, [0.3, 0.5], x_ref=[0.2, 0.5])
+    assert u1 == pytest.approx(u2, rel=1e-15, abs=1e-15)
+    with pytest.raises(ValueError, match="shape"):
+        c.step(0.1, 0.0, [1.0, 2.0, 3.0])
