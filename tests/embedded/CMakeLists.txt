@@ -20,3 +20,92 @@ add_test(NAME EmbeddedCompile.CortexM4F
     -DCOMPILER=${ARM_GXX} -DSIZE=${ARM_SIZE} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/core_m4f.elf
     "-DFLAGS=-mcpu=cortex-m4;-mthumb;-mfloat-abi=hard;-mfpu=fpv4-sp-d16;--specs=nosys.specs;${strict};${inc};${src}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
+
+# ---- Generated gains (adrc design --emit-header), the firmware's input -------
+set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(iwp_gains ${gen}/iwp_gains.h)
+set(cs_gains ${gen}/case_study_gains.h)
+add_custom_command(OUTPUT ${iwp_gains}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND adrc design ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml --emit-header ${iwp_gains}
+          --y-min -0.5 --y-max 0.5 --x-min -0.5,-35 --x-max 0.5,35
+  DEPENDS adrc ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml VERBATIM)
+add_custom_command(OUTPUT ${cs_gains}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND adrc design ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml --emit-header ${cs_gains}
+          --y-min -2 --y-max 2
+  DEPENDS adrc ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml VERBATIM)
+
+# ---- PIL firmware: the core + a generated header, for the ATmega328P ---------
+file(GLOB core_headers ${PROJECT_SOURCE_DIR}/include/adrc/core/*.hpp)
+set(avr_fw_flags -mmcu=atmega328p -DF_CPU=16000000UL ${strict} -ffunction-sections -fdata-sections
+    -Wl,--gc-sections ${inc} -I${gen})
+set(pil_fw)
+foreach(plant case_study iwp)
+  if(plant STREQUAL "iwp")
+    set(hdr ${iwp_gains})
+    set(ns embedded_iwp_1_20)
+  else()
+    set(hdr ${cs_gains})
+    set(ns embedded_case_study_diag_1_10)
+  endif()
+  get_filename_component(hname ${hdr} NAME)
+  set(elf ${CMAKE_CURRENT_BINARY_DIR}/pil_${plant}.elf)
+  add_custom_command(OUTPUT ${elf}
+    COMMAND ${AVR_GXX} ${avr_fw_flags} -DADRC_PIL_GAINS="${hname}" -DADRC_PIL_NS=${ns}
+            ${CMAKE_CURRENT_SOURCE_DIR}/pil/pil_firmware.cpp -o ${elf}
+    COMMAND ${AVR_SIZE} ${elf}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pil/pil_firmware.cpp ${hdr} ${core_headers} VERBATIM)
+  list(APPEND pil_fw ${elf})
+endforeach()
+add_custom_target(adrc_pil_firmware ALL DEPENDS ${pil_fw})
+
+# ---- PIL harness: simavr runs the firmware, the host simulates the plant -----
+# (Debian's libsimavr-dev; its simavr.pc needs a libelf.pc that no package it
+# depends on ships, so the library is found directly.)
+find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr REQUIRED)
+find_library(SIMAVR_LIBRARY NAMES simavr REQUIRED)
+add_executable(pil_harness pil/pil_harness.cpp)
+target_include_directories(pil_harness SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
+target_link_libraries(pil_harness PRIVATE adrc::io adrc::sim ${SIMAVR_LIBRARY})
+target_compile_options(pil_harness PRIVATE ${ADRC_WARNINGS})
+add_dependencies(pil_harness adrc_pil_firmware)
+
+add_test(NAME EmbeddedPil.CaseStudy
+  COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_case_study.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 5)
+add_test(NAME EmbeddedPil.Iwp
+  COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_iwp.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 5)
+set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp PROPERTIES TIMEOUT 300)
+
+# ---- Arduino library: assembled from arduino/ and include/adrc/core ---------
+set(arduino_lib ${CMAKE_CURRENT_BINARY_DIR}/arduino/adrc)
+file(GLOB_RECURSE arduino_sources ${PROJECT_SOURCE_DIR}/arduino/adrc/*)
+add_custom_command(OUTPUT ${arduino_lib}/library.properties
+  COMMAND ${CMAKE_COMMAND} -DOUT=${arduino_lib} -DIWP_GAINS=${iwp_gains} -DCASE_STUDY_GAINS=${cs_gains}
+          -P ${PROJECT_SOURCE_DIR}/arduino/assemble_library.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/arduino/assemble_library.cmake ${arduino_sources} ${core_headers}
+          ${iwp_gains} ${cs_gains} VERBATIM)
+add_custom_target(adrc_arduino_library ALL DEPENDS ${arduino_lib}/library.properties)
+
+# The example sketches for the Uno against Debian's Arduino AVR core.
+find_program(AVR_GCC avr-gcc REQUIRED)
+find_path(ARDUINO_AVR cores/arduino/Arduino.h PATHS /usr/share/arduino/hardware/arduino/avr REQUIRED
+          NO_DEFAULT_PATH)
+foreach(sketch iwp case_study)
+  set(libs "")
+  set(limit "")
+  if(sketch STREQUAL "iwp")
+    set(libs Wire)
+    set(limit -DMAX_PERCENT=50)  # issue 4: the IWP sketch under 50 % flash and RAM
+  endif()
+  add_test(NAME EmbeddedArduino.${sketch}
+    COMMAND ${CMAKE_COMMAND} -DAVR_GCC=${AVR_GCC} -DAVR_GXX=${AVR_GXX} -DAVR_SIZE=${AVR_SIZE}
+      -DARDUINO_AVR=${ARDUINO_AVR} -DLIBRARY=${arduino_lib} -DSKETCH=${sketch} "-DLIBS=${libs}" ${limit}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sketch_${sketch}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sketch.cmake)
+endforeach()
+
+# ---- Cycles per step on the ATmega328P (bench/avr) --------------------------
+add_subdirectory(${PROJECT_SOURCE_DIR}/bench/avr ${PROJECT_BINARY_DIR}/bench/avr)

@@ -1,0 +1,302 @@
+// Processor-in-the-loop test: the real ATmega328P firmware (pil_firmware.cpp,
+// the runtime core with an emitted gains header) runs in simavr while the
+// plant is simulated on the host, closed loop, exchanging only the sampled
+// signals each sample (y, the measured state x for a G-term design, and u).
+//
+// The plant side mirrors the project's sampled simulation
+// (adrc::sim::Simulator, simulator.hpp): the same plant, Boost.Odeint RK4 with
+// step h on the same grid (sim/grid.hpp), piecewise-constant signals at the
+// step's midpoint, u held over each sample. The reference is that simulator
+// itself with CtlScalar = float (core::Controller<float> on the host), and the
+// test checks, sample by sample,
+//   max |u_PIL - u_host| <= tol_u  and  |IAE_PIL / IAE_host - 1| <= 0.5 %.
+//
+// tol_u, from float rounding: both sides evaluate the same sequence of IEEE
+// 754 single operations (the core's loops; no FMA contraction: avr-gcc has no
+// FMA, the host build uses -std=c++17, i.e. -ffp-contract=off, on x86-64
+// without FMA). The host rounds each operation correctly; avr-libc's float
+// add/sub/mul round to nearest too, but not in every last-bit case, and flush
+// subnormals to zero (the core's values are far above FLT_MIN). So the two
+// mostly agree bit for bit (the case study does), and a difference starts at
+// one ulp in one operation and, through a stable loop, stays within a
+// few ulps of the largest magnitude in the step: we allow 64 ulp of the input
+// limit, 64 * 2^(floor(log2 u_max) - 23) (6.1e-5 for the case study's
+// u_max = 10, 4.9e-4 for the IWP's 100 rad/s^2), and report the measured
+// figure, which is 0 when the chip is bit-exact.
+//
+// After the closed loop, fault injection: a NaN and an out-of-range value
+// in y (and in the gyro for the IWP) must return kInputFault with u held at
+// the last good output; a valid sample afterwards must clear the fault.
+//
+// Also reported: the cycles of every step (GPIOR0 markers, simavr's cycle
+// counter), their maximum against the budget Ts * F_CPU.
+//
+// usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T
+//   PLANT: case_study | iwp
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adrc/core/status.hpp"
+#include "adrc/io/emit_header.hpp"
+#include "adrc/io/scenario.hpp"
+#include "adrc/sim/grid.hpp"
+#include "adrc/sim/plants/case_study.hpp"
+#include "adrc/sim/plants/iwp.hpp"
+#include "adrc/sim/signal.hpp"
+#include "adrc/sim/simulator.hpp"
+#include "avr_chip.hpp"
+
+namespace {
+
+using namespace adrc;
+using embedded::AvrChip;
+
+constexpr double kFcpu = 16e6;
+constexpr double kIaeTolerance = 0.005;  // the 0.5 %
+constexpr double kUlps = 64;
+
+struct Figures {
+  std::size_t samples = 0;
+  double max_du = 0, t_max_du = 0, tol_u = 0;
+  double iae_pil = 0, iae_host = 0;
+  std::uint64_t max_cycles = 0, sum_cycles = 0;
+  double budget = 0;
+  int failures = 0;
+};
+
+void fail(Figures& f, const std::string& m) {
+  std::printf("FAIL: %s\n", m.c_str());
+  ++f.failures;
+}
+
+// The chip side of one sample: writes the sampled signals, lets the firmware
+// step, reads u and the status, and the cycles between the two markers.
+template <unsigned NY, unsigned NX, unsigned NU>
+class ChipController {
+ public:
+  ChipController(AvrChip& chip) : chip_(chip), mb_(chip.symbol("adrc_pil_mailbox")) {
+    chip_.run_until([&] { return chip_.read<std::uint8_t>(mb_ + 3) == 1 && chip_.marks().size() >= 2; },
+                    10000000, "starting up");
+    overhead_ = chip_.marks()[1].cycle - chip_.marks()[0].cycle;
+    chip_.marks().clear();
+  }
+
+  // Returns the status; u gets the chip's output; cycles the step's.
+  core::Status step(const float (&y)[NY], const float* x, float (&u)[NU], std::uint64_t& cycles) {
+    for (unsigned i = 0; i < NY; ++i) chip_.write(mb_ + 4 + 4 * i, y[i]);
+    for (unsigned i = 0; i < NX; ++i) chip_.write(mb_ + 4 + 4 * (NY + i), x ? x[i] : 0.0f);
+    seq_ = static_cast<std::uint8_t>(seq_ + 1);
+    chip_.write(mb_ + 0, seq_);
+    chip_.run_until([&] { return chip_.read<std::uint8_t>(mb_ + 1) == seq_; }, 10000000, "stepping");
+    for (unsigned i = 0; i < NU; ++i) u[i] = chip_.read<float>(mb_ + 4 + 4 * (NY + NX + i));
+    const auto& m = chip_.marks();
+    if (m.size() != 2 || m[0].value != 1 || m[1].value != 2)
+      throw std::runtime_error("expected one marker pair per step, got " + std::to_string(m.size()) + " marks");
+    cycles = m[1].cycle - m[0].cycle - overhead_;
+    chip_.marks().clear();
+    return chip_.read<std::uint8_t>(mb_ + 2);
+  }
+
+  std::uint64_t overhead() const { return overhead_; }
+
+ private:
+  AvrChip& chip_;
+  std::uint16_t mb_;
+  std::uint8_t seq_ = 0;
+  std::uint64_t overhead_ = 0;
+};
+
+// The closed loop with the chip as the controller; mirrors
+// Simulator::run_sampled (no one-sample delay, x0 = xhat0 = 0).
+template <class Plant, unsigned NX>
+void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions& o, AvrChip& chip,
+             const sim::Result& host, Figures& f) {
+  constexpr unsigned N = Plant::N, NU = Plant::NU, NY = Plant::NY, ND = Plant::ND;
+  using State = std::array<double, N + NY>;  // plant state, IAE integrals
+  const bool measured = d.G.size() > 0;
+  const double Ts = d.eso->Ts;
+  const auto ks = static_cast<std::uint64_t>(std::llround(Ts / o.h));
+  f.budget = Ts * kFcpu;
+
+  std::vector<double> bps, periods;
+  for (std::size_t i = 0; i < o.disturbance.size(); ++i) {
+    o.disturbance[i].breakpoints(o.T, bps);
+    o.disturbance[i].periodic_breakpoints(periods);
+  }
+  sim::Grid grid(o.h, o.T, bps, periods);
+
+  // The host trace at the sample instants: u after each sample.
+  std::vector<double> u_host;
+  {
+    const sim::Trace& tr = host.trace;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      const double r = tr.t[k] / Ts;
+      if (std::abs(r - std::round(r)) < 1e-6 && tr.t[k] < o.T - 0.5 * Ts) u_host.push_back(tr.u_at(k, 0));
+    }
+  }
+
+  ChipController<NY, NX, NU> ctl(chip);
+  std::printf("  marker overhead %llu cycles (subtracted)\n", static_cast<unsigned long long>(ctl.overhead()));
+  State z{};
+  double u_applied[NU] = {};
+  const auto sample = [&](double t) {
+    double x[N], y[NY];
+    for (unsigned i = 0; i < N; ++i) x[i] = z[i];
+    plant.output(x, y);
+    float yc[NY], xc[NX], uc[NU];
+    for (unsigned i = 0; i < NY; ++i) yc[i] = static_cast<float>(y[i]);
+    if (measured) {
+      double xm[Plant::NM];
+      plant.measured_state(x, xm);
+      for (unsigned i = 0; i < NX; ++i) xc[i] = static_cast<float>(xm[i]);
+    }
+    std::uint64_t cycles = 0;
+    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc, cycles);
+    if (core::is_fault(st)) throw std::runtime_error("the chip reported a fault at t = " + std::to_string(t));
+    f.max_cycles = std::max(f.max_cycles, cycles);
+    f.sum_cycles += cycles;
+    for (unsigned j = 0; j < NU; ++j) u_applied[j] = static_cast<double>(uc[j]);
+    if (f.samples < u_host.size()) {
+      const double du = std::abs(u_applied[0] - u_host[f.samples]);
+      if (du > f.max_du) {
+        f.max_du = du;
+        f.t_max_du = t;
+      }
+    }
+    ++f.samples;
+  };
+
+  struct Sys {
+    const Plant* p;
+    const sim::SimOptions* o;
+    const double* u;
+    double tm;
+    void operator()(const State& s, State& ds, double t) const {
+      double x[N], dx[N], y[NY], d[ND] = {}, u1[NU];
+      for (unsigned i = 0; i < N; ++i) x[i] = s[i];
+      for (unsigned j = 0; j < NU; ++j) u1[j] = u[j];
+      for (unsigned i = 0; i < ND && i < o->disturbance.size(); ++i) d[i] = o->disturbance[i].value_in_step(t, tm);
+      (*p)(t, x, u1, d, dx);
+      p->output(x, y);
+      for (unsigned i = 0; i < N; ++i) ds[i] = dx[i];
+      for (unsigned i = 0; i < NY; ++i) ds[N + i] = std::abs(y[i]);
+    }
+  };
+  boost::numeric::odeint::runge_kutta4<State> rk4;
+  sample(0.0);
+  while (!grid.done()) {
+    const double t0 = grid.current().t;
+    const sim::GridPoint& g = grid.next();
+    rk4.do_step(Sys{&plant, &o, u_applied, 0.5 * (t0 + g.t)}, z, t0, g.t - t0);
+    if (!grid.done() && g.regular && g.k % ks == 0) sample(g.t);
+  }
+  f.iae_pil = z[N];
+  f.iae_host = host.metrics.iae[0];
+  if (f.samples != u_host.size())
+    fail(f, "the PIL ran " + std::to_string(f.samples) + " samples, the host trace has " + std::to_string(u_host.size()));
+
+  // Fault injection: the firmware must hold its last output and flag the input.
+  float last[NU];
+  for (unsigned j = 0; j < NU; ++j) last[j] = static_cast<float>(u_applied[j]);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  constexpr float kOutOfRange = 4.0f;  // outside both generated ranges (|y| <= 0.5 rad, |y| <= 2)
+  struct Probe {
+    const char* what;
+    float y;
+    float x1;
+    bool fault;
+  };
+  const std::vector<Probe> probes = {
+      {"y = NaN", nan, 0.0f, true},
+      {"y = +Inf", std::numeric_limits<float>::infinity(), 0.0f, true},
+      {"y out of range (4)", kOutOfRange, 0.0f, true},
+      {"gyro x[1] = NaN", 0.0f, nan, measured},
+      {"valid sample", 0.0f, 0.0f, false},
+  };
+  for (const Probe& p : probes) {
+    float yc[NY], xc[NX], uc[NU];
+    for (unsigned i = 0; i < NY; ++i) yc[i] = p.y;
+    for (unsigned i = 0; i < NX; ++i) xc[i] = i == 0 ? (std::isfinite(p.y) && std::abs(p.y) < 1 ? p.y : 0.0f) : p.x1;
+    std::uint64_t cycles = 0;
+    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc, cycles);
+    const bool faulted = (st & core::kInputFault) != 0;
+    const bool held = std::memcmp(uc, last, sizeof uc) == 0;
+    std::printf("  fault injection: %-20s -> status %u (%s), u = %.9g (%s), %llu cycles\n", p.what, unsigned(st),
+                faulted ? "kInputFault" : "no fault", double(uc[0]), held ? "held" : "new",
+                static_cast<unsigned long long>(cycles));
+    if (faulted != p.fault) fail(f, std::string(p.what) + ": expected " + (p.fault ? "kInputFault" : "no fault"));
+    if (p.fault && !held) fail(f, std::string(p.what) + ": the output was not held at the last good value");
+    if (!p.fault)
+      for (unsigned j = 0; j < NU; ++j) last[j] = uc[j];
+  }
+}
+
+template <class Plant, unsigned NX>
+int run(const Plant& plant, const io::Scenario& s, const io::GammaCase& c, const sim::SimOptions& o,
+        const std::string& elf, double u_abs_max) {
+  const design::Design d = io::design_case(s, c);
+  sim::SimOptions ho = o;
+  ho.record_every = 1;
+  const sim::Result host = sim::Simulator<Plant, NX, 1, float>(plant, d, ho).run();
+  AvrChip chip(elf);
+  Figures f;
+  // 64 ulp of the largest |u| (the input limit): see the file comment.
+  f.tol_u = kUlps * std::ldexp(1.0, std::ilogb(u_abs_max) - 23);
+  run_pil<Plant, NX>(plant, d, o, chip, host, f);
+  const double iae_rel = f.iae_pil / f.iae_host - 1;
+  std::printf("  samples %zu at Ts = %g s, T = %g s\n", f.samples, d.eso->Ts, o.T);
+  std::printf("  max |u_PIL - u_host| = %.3g (at t = %.4f s), tolerance %.3g (64 ulp of %g)\n", f.max_du,
+              f.t_max_du, f.tol_u, u_abs_max);
+  std::printf("  IAE PIL = %.9g, host = %.9g, relative difference %.3g (tolerance %.3g)\n", f.iae_pil, f.iae_host,
+              iae_rel, kIaeTolerance);
+  std::printf("  cycles per step: max %llu, mean %.0f; budget Ts * 16 MHz = %.0f (%.0f%% used)\n",
+              static_cast<unsigned long long>(f.max_cycles), double(f.sum_cycles) / double(f.samples), f.budget,
+              100.0 * double(f.max_cycles) / f.budget);
+  if (!(f.max_du <= f.tol_u)) fail(f, "max |u_PIL - u_host| above the tolerance");
+  if (!(std::abs(iae_rel) <= kIaeTolerance)) fail(f, "IAE differs by more than 0.5 %");
+  if (!(double(f.max_cycles) < f.budget)) fail(f, "a step takes longer than Ts on a 16 MHz ATmega328P");
+  std::printf("%s\n", f.failures ? "PIL FAILED" : "PIL passed");
+  return f.failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: %s case_study|iwp FIRMWARE.elf SCENARIO.toml CASE T\n", argv[0]);
+    return 2;
+  }
+  try {
+    const std::string plant = argv[1], elf = argv[2];
+    const io::Scenario s = io::load_scenario(argv[3]);
+    const io::GammaCase& c = io::find_case(s, argv[4]);
+    sim::SimOptions o;
+    o.T = std::stod(argv[5]);
+    o.h = 1e-4;
+    const double u_abs_max = std::max(std::abs(s.spec.u_min(0)), std::abs(s.spec.u_max(0)));
+    std::printf("PIL %s: %s, Gamma case \"%s\", firmware %s\n", plant.c_str(), s.name.c_str(), c.name.c_str(),
+                elf.substr(elf.find_last_of('/') + 1).c_str());
+    if (plant == "case_study") {
+      o.disturbance = {sim::Signal::pulse(0.1, 0.5, 1.0) + sim::Signal::sine(2, 1)};
+      return run<sim::plants::CaseStudy, 2>(sim::plants::CaseStudy{}, s, c, o, elf, u_abs_max);
+    }
+    if (plant == "iwp") {
+      sim::IwpPlant P;  // PI^2 speed loop and DC motor
+      o.disturbance = {sim::Signal::pulse(0.1, 0.5, P.p.J() * 1.0)};
+      return run<sim::IwpPlant, 2>(P, s, c, o, elf, u_abs_max);
+    }
+    std::fprintf(stderr, "unknown plant '%s'\n", plant.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::printf("PIL FAILED: %s\n", e.what());
+    return 1;
+  }
+}
