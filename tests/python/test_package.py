@@ -98,3 +98,12 @@ def test_classes_documented():
         assert "Returns\n-------" in inspect.getdoc(f)
     assert adrc.__version__
     assert adrc.DesignError.__module__ == "adrc"
+
+
+def test_example_script_runs(repo, tmp_path):
+    out = tmp_path / "fig.png"
+    p = subprocess.run([sys.executable, str(repo / "examples" / "python" / "case_study.py"), str(out)],
+                       capture_output=True, text=True, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert out.stat().st_size > 10_000
+    assert p.stdout.count("IAE") == 4
