@@ -13,6 +13,8 @@ import numpy as np
 
 
 def _real_array(x, name):
+    if x is None:
+        raise TypeError(f"{name} is required (got None)")
     if isinstance(x, (str, bytes)):
         raise TypeError(f"{name} must be a real number or array, got {type(x).__name__}")
     try:

@@ -187,6 +187,8 @@ def test_design_errors_are_value_errors_with_the_cpp_message():
     (lambda: adrc.lqr(np.ones((2, 3)), B_CS, Q_CS, R_CS), ValueError),
     (lambda: adrc.lqr([[1, 2], [3]], B_CS, Q_CS, R_CS), ValueError),
     (lambda: adrc.lqr(A_CS, B_CS, Q_CS), TypeError),
+    (lambda: adrc.lqr(None, B_CS, Q_CS, R_CS), TypeError),
+    (lambda: adrc.lqr(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((0, 0)), 1.0), ValueError),
     (lambda: adrc.place(A_CS, B_CS, ["a", "b"]), TypeError),
     (lambda: adrc.place(A_CS, B_CS, [-1]), ValueError),
     (lambda: adrc.c2d(A_CS, B_CS, -1.0), ValueError),
