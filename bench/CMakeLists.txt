@@ -7,3 +7,13 @@ target_link_libraries(adrc_bench_baseline PRIVATE m)
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE adrc::sim adrc_bench_baseline benchmark::benchmark)
 target_compile_options(bench_sim PRIVATE ${ADRC_WARNINGS})
+
+# Design layer (care, lqr, place, c2d) and the runtime core's step().
+add_executable(bench_design bench_design.cpp)
+target_link_libraries(bench_design PRIVATE adrc::design benchmark::benchmark)
+target_compile_options(bench_design PRIVATE ${ADRC_WARNINGS})
+
+# The adrc side of bench/peers/run (one piece of work per call, JSON out).
+add_executable(peer_adrc peer_adrc.cpp)
+target_link_libraries(peer_adrc PRIVATE adrc::sim adrc_bench_baseline)
+target_compile_options(peer_adrc PRIVATE ${ADRC_WARNINGS})

@@ -28,7 +28,7 @@
 #include "adrc/design/paper_plants.hpp"
 #include "adrc/sim/plants/case_study.hpp"
 #include "adrc/sim/simulator.hpp"
-#include "baseline_case_study.h"
+#include "case_study_setup.hpp"
 
 namespace {
 
@@ -37,31 +37,8 @@ using namespace adrc;
 constexpr double kH = 1e-4, kT = 10.0;
 constexpr long kSteps = 100000;
 
-design::Design the_design() {
-  design::DesignSpec s;
-  s.plant = design::case_study_model();
-  s.Q = (design::Matrix(2, 2) << 20, 0, 0, 1).finished();
-  s.R = design::Matrix::Constant(1, 1, 100);
-  s.observer.poles = design::bandwidth_poles(400, 3);
-  s.Gamma = (design::Matrix(2, 2) << 1, 0, 0, 10).finished();
-  s.u_min = design::Vector::Constant(1, -10);
-  s.u_max = design::Vector::Constant(1, 10);
-  return design::design(s);
-}
-
-cs_params c_params(const design::Design& d) {
-  cs_params p{};
-  for (int j = 0; j < 3; ++j) {
-    p.F[j] = d.F(0, j);
-    p.L[j] = d.L(j, 0);
-  }
-  p.a21 = d.aug.A(1, 0);
-  p.a22 = d.aug.A(1, 1);
-  p.b0 = d.aug.Bu(1, 0);
-  p.b = 10.5;
-  p.umax = 10;
-  return p;
-}
+using bench::c_params;
+design::Design the_design() { return bench::case_study_design(); }
 
 using Sim = sim::Simulator<sim::plants::CaseStudy, 2, 1>;
 

@@ -1,0 +1,117 @@
+// The adrc side of bench/peers/run: times one piece of work in-process and
+// prints one JSON line {"median_s": ..., "calls": N, "check": ...}.
+//
+//   peer_adrc care REPS        care on the case study's 2x2 LQ problem (eq. 8); check = relative residual
+//   peer_adrc sim REPS         the case-study closed loop, Gamma = diag(1,10), d = 2 sin t, continuous
+//                              controller, RK4 h = 1e-4, T = 10; check = IAE
+//   peer_adrc cloop REPS       the hand-written C loop of the same (bench/baseline_case_study.c); check = IAE
+//   peer_adrc step REPS        core::Controller::step(), case study, double, Ts = 1e-4; check = last u
+//   peer_adrc gains            F and L of the simulated design, for the peers' own loops
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "adrc/core/controller.hpp"
+#include "adrc/design/care.hpp"
+#include "adrc/design/design.hpp"
+#include "adrc/design/observer.hpp"
+#include "adrc/design/paper_plants.hpp"
+#include "adrc/design/to_gains.hpp"
+#include "adrc/sim/plants/case_study.hpp"
+#include "adrc/sim/simulator.hpp"
+#include "case_study_setup.hpp"
+
+namespace {
+
+using namespace adrc;
+using Clock = std::chrono::steady_clock;
+
+design::DesignSpec spec() { return bench::case_study_spec(); }
+
+// Median seconds per call of f over reps batches of `inner` calls each.
+template <class F>
+double median_seconds(int reps, int inner, F&& f) {
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < inner; ++i) f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / inner);
+  }
+  std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
+  return t[t.size() / 2];
+}
+
+void print(double median, long calls, double check) {
+  std::printf("{\"median_s\": %.9e, \"calls\": %ld, \"check\": %.17g}\n", median, calls, check);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: peer_adrc care|sim|cloop|step REPS | gains\n");
+    return 2;
+  }
+  const std::string what = argv[1];
+  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const design::DesignSpec s = spec();
+  if (what == "gains") {
+    const design::Design d = design::design(s);
+    std::printf("{\"F\": [%.17g, %.17g, %.17g], \"L\": [%.17g, %.17g, %.17g]}\n", d.F(0, 0), d.F(0, 1), d.F(0, 2),
+                d.L(0, 0), d.L(1, 0), d.L(2, 0));
+    return 0;
+  }
+  if (what == "care") {
+    double res = 0;
+    const double t = median_seconds(reps, 2000, [&] {
+      const design::RiccatiSolution r = design::care(s.plant.A, s.plant.Bu, s.Q, s.R);
+      res = r.residual;
+    });
+    print(t, reps * 2000L, res);
+    return 0;
+  }
+  constexpr double kH = 1e-4, kT = 10.0;
+  constexpr long kSteps = 100000;
+  const design::Design d = design::design(s);
+  if (what == "sim") {
+    sim::SimOptions o;
+    o.T = kT;
+    o.h = kH;
+    o.disturbance = {sim::Signal::sine(2, 1)};
+    const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
+    double iae = 0;
+    const double t = median_seconds(reps, 1, [&] { iae = simr.run().metrics.iae[0]; });
+    print(t, reps, iae);
+    return 0;
+  }
+  if (what == "cloop") {
+    const cs_params p = bench::c_params(d);
+    double iae = 0;
+    const double t = median_seconds(reps, 1, [&] { iae = baseline_case_study(&p, kH, kSteps); });
+    print(t, reps, iae);
+    return 0;
+  }
+  if (what == "step") {
+    design::DesignSpec ss = s;
+    ss.Ts = 1e-4;
+    const design::Design ds = design::design(ss);
+    const auto g = design::to_gains<double, 2, 1, 1, 1>(ds);
+    core::Controller<double, 2, 1, 1, 1> c(g);
+    double u[1] = {0};
+    long k = 0;
+    const double t = median_seconds(reps, 1000000, [&] {
+      const double y[1] = {1e-3 * static_cast<double>((k++ & 255) - 128) / 128.0};
+      c.step(y, u);
+      asm volatile("" : : "g"(u[0]) : "memory");
+    });
+    print(t, reps * 1000000L, u[0]);
+    return 0;
+  }
+  std::fprintf(stderr, "peer_adrc: unknown work \"%s\"\n", what.c_str());
+  return 2;
+}
