@@ -1,5 +1,13 @@
 // step() must never allocate: the global allocation functions are replaced
 // for this test binary and count every call while the controller runs.
+//
+// The replacements pair operator new with malloc and operator delete with
+// free. GCC 12 at -O2 (the asan preset) inlines GoogleTest's new/delete of a
+// test object into them, sees free() of a pointer from operator new, and warns
+// -Wmismatched-new-delete: a false positive for a replaced global allocator.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 #include <gtest/gtest.h>
 
 #include <atomic>
