@@ -11,10 +11,14 @@
 #include <functional>
 #include <string>
 
+#include "matrix_util.hpp"
 #include "adrc/design/c2d.hpp"
 #include "adrc/design/error.hpp"
 
 namespace {
+
+using adrc::design::test::mat;
+using adrc::design::test::error_of;
 
 using adrc::design::c2d;
 using adrc::design::C2dMethod;
@@ -23,13 +27,6 @@ using adrc::design::Discretized;
 using adrc::design::Matrix;
 using ::testing::HasSubstr;
 
-Matrix mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
-  Matrix m(rows, cols);
-  auto it = v.begin();
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
-  return m;
-}
 
 constexpr double kTol = 1e-14;
 
@@ -101,14 +98,6 @@ TEST(C2dEuler, Trivial) {
   expect_close(d.Bd, mat(2, 1, {0, 0.02}), 1e-15);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DesignError& e) {
-    return e.what();
-  }
-  return "<no DesignError thrown>";
-}
 
 TEST(C2dValidation, BadTs) {
   const Matrix A = Matrix::Identity(2, 2), B = Matrix::Ones(2, 1);

@@ -30,10 +30,16 @@
 #include <limits>
 #include <string>
 
+#include "matrix_util.hpp"
 #include "adrc/design/care.hpp"
 #include "adrc/design/error.hpp"
 
 namespace {
+
+using adrc::design::test::mat;
+using adrc::design::test::scalar;
+using adrc::design::test::rel;
+using adrc::design::test::error_of;
 
 using adrc::design::care;
 using adrc::design::dare;
@@ -45,16 +51,7 @@ using ::testing::HasSubstr;
 
 const double kPi = std::acos(-1.0);
 
-Matrix mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
-  Matrix m(rows, cols);
-  auto it = v.begin();
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
-  return m;
-}
-Matrix scalar(double v) { return Matrix::Constant(1, 1, v); }
 
-double rel(const Matrix& X, const Matrix& ref) { return (X - ref).norm() / ref.norm(); }
 
 // Largest entrywise relative error over the nonzero entries of ref.
 double max_entry_rel(const Matrix& X, const Matrix& ref) {
@@ -590,14 +587,6 @@ TEST(DareDarex, Ex4_1_Pappas1980Ex3) {
 // Failures: thrown, never returned
 // ---------------------------------------------------------------------------
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DesignError& e) {
-    return e.what();
-  }
-  return "<no DesignError thrown>";
-}
 
 const Matrix kA = mat(2, 2, {0, 1, 1.0 / 40, 1.0 / 40}), kB = mat(2, 1, {0, 10}), kQ = mat(2, 2, {20, 0, 0, 1}),
              kR = scalar(100);

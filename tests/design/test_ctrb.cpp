@@ -7,10 +7,13 @@
 #include <functional>
 #include <string>
 
+#include "matrix_util.hpp"
 #include "adrc/design/ctrb.hpp"
 #include "adrc/design/error.hpp"
 
 namespace {
+
+using adrc::design::test::mat;
 
 using adrc::design::ctrb;
 using adrc::design::DesignError;
@@ -23,13 +26,6 @@ using adrc::design::obsv;
 using adrc::design::rank;
 using ::testing::HasSubstr;
 
-Matrix mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
-  Matrix m(rows, cols);
-  auto it = v.begin();
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
-  return m;
-}
 
 // A = [[0, 1, 0], [0, 0, 1], [1, 2, 3]], B = [e1, e3]:
 //   AB = [A e1, A e3] = [(0, 0, 1), (0, 1, 3)],

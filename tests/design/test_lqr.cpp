@@ -15,10 +15,16 @@
 #include <string>
 #include <vector>
 
+#include "matrix_util.hpp"
 #include "adrc/design/error.hpp"
 #include "adrc/design/lqr.hpp"
 
 namespace {
+
+using adrc::design::test::mat;
+using adrc::design::test::scalar;
+using adrc::design::test::rel;
+using adrc::design::test::error_of;
 
 using adrc::design::DesignError;
 using adrc::design::dlqr;
@@ -27,15 +33,6 @@ using adrc::design::LqrResult;
 using adrc::design::Matrix;
 using ::testing::HasSubstr;
 
-Matrix mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
-  Matrix m(rows, cols);
-  auto it = v.begin();
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
-  return m;
-}
-Matrix scalar(double v) { return Matrix::Constant(1, 1, v); }
-double rel(const Matrix& X, const Matrix& ref) { return (X - ref).norm() / ref.norm(); }
 
 // Each expected pole matched by one computed pole within tol (both are
 // conjugate-closed spectra of size <= 2 here, so match each expected pole to
@@ -162,14 +159,6 @@ TEST(LqrDiscrete, ScalarClosedForm) {
   EXPECT_LT(std::abs(a - b * k), 1.0);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DesignError& e) {
-    return e.what();
-  }
-  return "<no DesignError thrown>";
-}
 
 // Errors name the function the user called (lqr / dlqr), not the solver.
 TEST(LqrValidation, MessagesNameTheCaller) {

@@ -16,10 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "matrix_util.hpp"
 #include "adrc/design/error.hpp"
 #include "adrc/design/place.hpp"
 
 namespace {
+
+using adrc::design::test::mat;
+using adrc::design::test::rel;
+using adrc::design::test::error_of;
 
 using adrc::design::acker;
 using adrc::design::ComplexVector;
@@ -30,20 +35,12 @@ using adrc::design::place;
 using ::testing::HasSubstr;
 using cplx = std::complex<double>;
 
-Matrix mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
-  Matrix m(rows, cols);
-  auto it = v.begin();
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
-  return m;
-}
 ComplexVector poles(std::initializer_list<cplx> v) {
   ComplexVector p(Eigen::Index(v.size()));
   Eigen::Index i = 0;
   for (const cplx z : v) p(i++) = z;
   return p;
 }
-double rel(const Matrix& X, const Matrix& ref) { return (X - ref).norm() / ref.norm(); }
 
 // Largest distance between the requested poles and eig(A - BK), both sorted
 // by (Re, Im) -- adequate for simple, well-separated poles.
@@ -183,14 +180,6 @@ TEST(AckerSiso, AgreesWithPlace) {
   EXPECT_LE(max_pole_error(A, B, Ka, p), 1e-10 * 3);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const DesignError& e) {
-    return e.what();
-  }
-  return "<no DesignError thrown>";
-}
 
 const Matrix kA = mat(2, 2, {0, 1, 1.0 / 40, 1.0 / 40}), kB = mat(2, 1, {0, 10});
 
