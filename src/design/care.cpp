@@ -1,6 +1,8 @@
 #include "adrc/design/care.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -26,6 +28,18 @@ using MapM = Eigen::Map<Matrix>;
 // acceptance test stays residual <= kRiccatiResidualTol.
 constexpr double kRefineAbove = 1e-13;
 constexpr int kNewtonSteps = 4;
+
+// The SB02MD fast path (CARE only) is tried for n <= kFastMaxN when the
+// Cholesky estimate of rcond(R) is at least kFastMinRcondR (G = B R^{-1} B'
+// then loses at most ~1e6 eps), and its X is kept only with a residual of at
+// most kFastAccept (~45 eps: on badly scaled data, e.g. the double integrator
+// with Q/R = 1e6 of test_lqr.cpp, SB02MD's residual is 3e-14 and its X off by
+// 8e-12, where SB02OD's is exact to 1e-14). Anything else goes to SB02OD,
+// which works on B and R without inverting R. For larger n the attempt rarely
+// passes the gate (residuals grow with n) and would only add its cost.
+constexpr Eigen::Index kFastMaxN = 4;
+constexpr double kFastMinRcondR = 1e-6;
+constexpr double kFastAccept = 1e-14;
 
 // SB02OD's and SB03MD's arrays and the verification's temporaries live in one
 // buffer per thread, grown on demand: after the first call of a given size
@@ -76,6 +90,34 @@ std::string info_meaning(Int info) {
   }
 }
 
+// Eigenvalues of a 1x1 or 2x2 real matrix in closed form; false (nothing
+// written) for n > 2 or if an intermediate overflows. For [[p, q], [r, s]]:
+// lambda = h +- sqrt(d^2 + qr), h = (p + s)/2, d = (p - s)/2; the real pair
+// as l1 = h + sign(h) sqrt(.) and l2 = det / l1 (no cancellation). Accurate
+// to ~eps * ||M||, as a backward-stable solver.
+bool eigenvalues_small(const MapM& M, ComplexVector& out) {
+  if (M.rows() == 1) {
+    out.resize(1);
+    out(0) = M(0, 0);
+    return true;
+  }
+  if (M.rows() != 2) return false;
+  const double p = M(0, 0), q = M(0, 1), r = M(1, 0), s = M(1, 1);
+  const double h = 0.5 * (p + s), d = 0.5 * (p - s), disc = d * d + q * r, det = p * s - q * r;
+  if (!std::isfinite(disc) || !std::isfinite(det) || !std::isfinite(h)) return false;
+  out.resize(2);
+  if (disc >= 0) {
+    const double l1 = h + std::copysign(std::sqrt(disc), h);
+    out(0) = l1;
+    out(1) = l1 != 0 ? det / l1 : 0.0;  // l1 = 0 only if h = 0 and disc = 0: a double zero
+  } else {
+    const double w = std::sqrt(-disc);
+    out(0) = std::complex<double>(h, w);
+    out(1) = std::complex<double>(h, -w);
+  }
+  return true;
+}
+
 // Throws if (A, B) is not stabilizable; called only after the solver or a
 // check failed, because a verified solution (A - BG stable) proves it.
 void require_stabilizable(const char* who, bool discrete, const Matrix& A, const Matrix& B) {
@@ -112,6 +154,9 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
   //   verification: B'X or B'XA (m x n), gain G (m x n), XB (n x m), three
   //     Riccati terms and the residual (n x n each), A - BG (n x n), R or
   //     R + B'XB (m x m);
+  //   SB02MD fast path: R's Cholesky factor (m x m), W = L^{-1}B' (m x n),
+  //     G, U11, U21' and the unsymmetrized X (n x n each); S, U, WR/WI and
+  //     DWORK (6n) share SB02OD's S, U, ALFAR/ALFAI and DWORK;
   //   Newton refinement (SB03MD, JOB = 'X', FACT = 'N'): trial X, U and the
   //     right-hand side (n x n each), WR/WI (n each), DWORK max(n^2, 3n).
   const Int N = static_cast<Int>(n), M = static_cast<Int>(m), P = 0, one = 1;
@@ -121,17 +166,10 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
   const auto sz = [](Int k) { return static_cast<std::size_t>(k); };
   Workspace& ws = workspace();
   ws.reserve(sz(N * N) * 3 + sz(N * M) + sz(M * M) + 1 + sz(3 * n2) + sz(nm * nm) * 2 + sz(n2 * n2) +
-                 sz(ldwork) + sz(3 * M * N + 5 * N * N + M * M) + sz(3 * N * N + 2 * N) + sz(ldwork_lyap),
+                 sz(ldwork) + sz(3 * M * N + 5 * N * N + M * M) + sz(M * M + M * N + 4 * N * N) +
+                 sz(3 * N * N + 2 * N) + sz(ldwork_lyap),
              sz(std::max({Int(1), M, n2})), sz(n2));
   MapM a = ws.mat(n, n), b = ws.mat(n, m), q = ws.mat(n, n), r = ws.mat(m, m), x = ws.mat(n, n);
-  a = A;
-  b = B;
-  // check.hpp accepted Q and R as symmetric to rounding; SB02OD reads the
-  // upper triangles (UPLO = 'U').
-  q = Q;
-  r = R;
-  double* l = ws.take(1);
-  *l = 0;
   double* alfar = ws.take(sz(n2));
   double* alfai = ws.take(sz(n2));
   double* beta = ws.take(sz(n2));
@@ -140,28 +178,7 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
   double* u = ws.take(sz(n2 * n2));
   double* dwork = ws.take(sz(ldwork));
   double rcond = 0;
-  const double tol = 0;  // SB02OD's default rank tolerance for compressing the pencil
   Int info = 0;
-  sb02od_(discrete ? "D" : "C", "B", "N", "U", "Z", "S", &N, &M, &P, a.data(), &N, b.data(), &N, q.data(), &N,
-          r.data(), &M, l, &one, &rcond, x.data(), &N, alfar, alfai, beta, s, &nm, t, &nm, u, &n2, &tol,
-          ws.i.data(), dwork, &ldwork, ws.l.data(), &info, 1, 1, 1, 1, 1, 1);
-  if (info < 0)
-    fail(who, "internal error: SB02OD rejected its argument " + std::to_string(-info) + " as illegal");
-  if (info > 0) {
-    require_stabilizable(who, discrete, A, B);
-    fail(who, std::string("SB02OD failed with INFO = ") + std::to_string(info) + ": " + info_meaning(info) +
-                  "; A = " + format(A) + ", B = " + format(B) + ", Q = " + format(Q) + ", R = " + format(R));
-  }
-
-  // Symmetry of X as computed, then symmetrize.
-  const double asym = (x - x.transpose()).norm();
-  if (!x.allFinite() || asym > kRiccatiResidualTol * x.norm()) {
-    require_stabilizable(who, discrete, A, B);
-    fail(who, "the Riccati solution is not symmetric: ||X - X'||_F / ||X||_F = " +
-                  format_number(asym / x.norm()) + " > " + format_number(kRiccatiResidualTol) +
-                  " (SB02OD rcond " + format_number(rcond) + ")");
-  }
-  x = 0.5 * (x + x.transpose());
 
   // Gain, residual matrix and relative residual (care.hpp) of a symmetric X:
   //   CARE: res = A'X + XA - (B'X)' G + Q,   G = R^{-1} B'X
@@ -182,10 +199,15 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
       xb.noalias() = X * B;
       rr.noalias() += B.transpose() * xb;
     }
-    Eigen::LLT<Eigen::Ref<Matrix>> llt(rr);  // R passed require_pd
-    if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
-    g = btx;
-    llt.solveInPlace(g);
+    if (m == 1) {  // one input: a division, no factorization
+      if (!(rr(0, 0) > 0)) return std::numeric_limits<double>::infinity();
+      g = btx / rr(0, 0);
+    } else {
+      Eigen::LLT<Eigen::Ref<Matrix>> llt(rr);  // R passed require_pd
+      if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+      g = btx;
+      llt.solveInPlace(g);
+    }
     t3.noalias() = btx.transpose() * g;
     if (!discrete) {
       res = t1 + t1.transpose() - t3 + Q;
@@ -197,7 +219,103 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
     const double num = res.norm();
     return denom > 0 ? num / denom : num;
   };
-  double residual = evaluate(x);
+  // The closed loop A - B G of the last evaluate(); its eigenvalues into
+  // poles, and whether they are stable. (n <= 2 in closed form; else Eigen's
+  // solver, which beats LAPACK's DGEEV on small matrices and needs no
+  // workspace bookkeeping.)
+  ComplexVector poles;
+  const auto closed_loop_stable = [&]() -> bool {
+    acl = A;
+    acl.noalias() -= B * g;
+    if (!eigenvalues_small(acl, poles)) {
+      const Eigen::EigenSolver<Matrix> eig(acl, false);
+      if (eig.info() != Eigen::Success) fail(who, "internal error: the eigenvalues of A - B G did not converge");
+      poles = eig.eigenvalues();
+    }
+    return discrete ? (poles.cwiseAbs().array() < 1).all() : (poles.real().array() < 0).all();
+  };
+  double residual = std::numeric_limits<double>::infinity();
+  bool fast = false;  // x, g and poles come from SB02MD and passed every check
+
+  // Fast path (small CARE, well-conditioned R): SB02MD, Laub's Schur method
+  // on the 2n Hamiltonian [A, -G; -Q, -A'], G = B R^{-1} B' (eq. 8). Its X is
+  // kept only if it passes the symmetry check, its residual is at most
+  // kFastAccept and A - BG is Hurwitz; otherwise everything below runs on
+  // SB02OD's extended pencil, as if the fast path had not been tried.
+  if (!discrete && n <= kFastMaxN) {
+    MapM rl = ws.mat(m, m), w = ws.mat(m, n), gm = ws.mat(n, n), u11 = ws.mat(n, n), u21t = ws.mat(n, n),
+         xraw = ws.mat(n, n);
+    bool g_ok = false;
+    if (m == 1) {  // G = B B' / r (r > 0: require_pd)
+      gm.noalias() = B * B.transpose();
+      gm /= R(0, 0);
+      g_ok = true;
+    } else {
+      rl = R;
+      const Eigen::LLT<Eigen::Ref<Matrix>> llt(rl);  // R passed require_pd
+      if (llt.info() == Eigen::Success && llt.rcond() >= kFastMinRcondR) {
+        w = B.transpose();
+        llt.matrixL().solveInPlace(w);  // W = L^{-1} B', G = W'W
+        gm.noalias() = w.transpose() * w;
+        g_ok = true;
+      }
+    }
+    if (g_ok) {
+      a = A;
+      x = Q;  // SB02MD overwrites Q with X
+      const Int ldw_md = 6 * N;  // <= ldwork
+      sb02md_("C", "D", "U", "G", "S", &N, a.data(), &N, gm.data(), &N, x.data(), &N, &rcond, alfar, alfai, s,
+              &n2, u, &n2, ws.i.data(), dwork, &ldw_md, ws.l.data(), &info, 1, 1, 1, 1, 1);
+      if (info == 0) {
+        // Symmetry of X = U21 U11^{-1} as the Schur vectors give it (SB02MD
+        // symmetrizes its X; symmetry is scale-free, so SCAL = 'G' does not
+        // matter): U11' X' = U21'.
+        const Eigen::Map<Matrix, 0, Eigen::OuterStride<>> U(u, n2, n2, Eigen::OuterStride<>(n2));
+        u11 = U.topLeftCorner(n, n);
+        u21t = U.bottomLeftCorner(n, n).transpose();
+        const Eigen::PartialPivLU<Eigen::Ref<Matrix>> lu(u11);
+        xraw.noalias() = lu.transpose().solve(u21t);
+        const double asym = (xraw - xraw.transpose()).norm();
+        if (x.allFinite() && xraw.allFinite() && asym <= kRiccatiResidualTol * xraw.norm()) {
+          residual = evaluate(x);
+          fast = residual <= kFastAccept && closed_loop_stable();
+        }
+      }
+    }
+  }
+
+  if (!fast) {
+    a = A;
+    b = B;
+    // check.hpp accepted Q and R as symmetric to rounding; SB02OD reads the
+    // upper triangles (UPLO = 'U').
+    q = Q;
+    r = R;
+    double* l = ws.take(1);
+    *l = 0;
+    const double tol = 0;  // SB02OD's default rank tolerance for compressing the pencil
+    sb02od_(discrete ? "D" : "C", "B", "N", "U", "Z", "S", &N, &M, &P, a.data(), &N, b.data(), &N, q.data(), &N,
+            r.data(), &M, l, &one, &rcond, x.data(), &N, alfar, alfai, beta, s, &nm, t, &nm, u, &n2, &tol,
+            ws.i.data(), dwork, &ldwork, ws.l.data(), &info, 1, 1, 1, 1, 1, 1);
+    if (info < 0)
+      fail(who, "internal error: SB02OD rejected its argument " + std::to_string(-info) + " as illegal");
+    if (info > 0) {
+      require_stabilizable(who, discrete, A, B);
+      fail(who, std::string("SB02OD failed with INFO = ") + std::to_string(info) + ": " + info_meaning(info) +
+                    "; A = " + format(A) + ", B = " + format(B) + ", Q = " + format(Q) + ", R = " + format(R));
+    }
+
+    // Symmetry of X as computed, then symmetrize.
+    const double asym = (x - x.transpose()).norm();
+    if (!x.allFinite() || asym > kRiccatiResidualTol * x.norm()) {
+      require_stabilizable(who, discrete, A, B);
+      fail(who, "the Riccati solution is not symmetric: ||X - X'||_F / ||X||_F = " +
+                    format_number(asym / x.norm()) + " > " + format_number(kRiccatiResidualTol) +
+                    " (SB02OD rcond " + format_number(rcond) + ")");
+    }
+    x = 0.5 * (x + x.transpose());
+    residual = evaluate(x);
+  }
 
   // SB02OD's Schur vectors can be ill-conditioned (badly scaled or nearly
   // unstabilizable data, CAREX 2.1, 2.2, 4.1). If its residual is above
@@ -244,24 +362,17 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
   }
   if (!gain_of_x) evaluate(x);
 
-  // Closed loop A - B G. (Eigen's solver beats LAPACK's DGEEV on small
-  // matrices and needs no workspace bookkeeping.)
-  acl = A;
-  acl.noalias() -= B * g;
-  const Eigen::EigenSolver<Matrix> eig(acl, false);
-  if (eig.info() != Eigen::Success) fail(who, "internal error: the eigenvalues of A - B G did not converge");
   RiccatiSolution sol;
-  sol.poles = eig.eigenvalues();
-  const bool stable =
-      discrete ? (sol.poles.cwiseAbs().array() < 1).all() : (sol.poles.real().array() < 0).all();
+  const bool stable = fast || closed_loop_stable();
   if (!stable) {
     require_stabilizable(who, discrete, A, B);
     fail(who, std::string("the Riccati solution failed verification: A - B G is not ") +
-                  (discrete ? "Schur stable" : "Hurwitz") + ", eigenvalues " + format(sol.poles) +
+                  (discrete ? "Schur stable" : "Hurwitz") + ", eigenvalues " + format(poles) +
                   " (SB02OD rcond " + format_number(rcond) + ")");
   }
   sol.X = x;
   sol.G = g;
+  sol.poles = poles;
   sol.residual = residual;
   return sol;
 }

@@ -20,7 +20,15 @@ std::string num(double v) {
 
 double scale(const Matrix& M) { return M.size() ? M.cwiseAbs().maxCoeff() : 0.0; }
 
+// Smallest eigenvalue of the symmetric part of M; closed form for n <= 2
+// (the 2x2 one is accurate to ~eps * max |M_ij|, as the iterative solver, far
+// inside kSymRtol), without the solver's heap temporaries.
 double min_sym_eigenvalue(const Matrix& M) {
+  if (M.rows() == 1) return M(0, 0);
+  if (M.rows() == 2) {
+    const double a = M(0, 0), c = M(1, 1), b = 0.5 * (M(0, 1) + M(1, 0));
+    return 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
+  }
   Eigen::SelfAdjointEigenSolver<Matrix> es(0.5 * (M + M.transpose()), Eigen::EigenvaluesOnly);
   return es.eigenvalues().minCoeff();
 }
