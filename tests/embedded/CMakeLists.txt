@@ -35,6 +35,7 @@ add_custom_command(OUTPUT ${cs_gains}
   COMMAND adrc design ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml --emit-header ${cs_gains}
           --y-min -2 --y-max 2
   DEPENDS adrc ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml VERBATIM)
+add_custom_target(adrc_embedded_gains DEPENDS ${iwp_gains} ${cs_gains})
 
 # ---- PIL firmware: the core + a generated header, for the ATmega328P ---------
 file(GLOB core_headers ${PROJECT_SOURCE_DIR}/include/adrc/core/*.hpp)
@@ -78,6 +79,9 @@ add_test(NAME EmbeddedPil.Iwp
   COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_iwp.elf
           ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 5)
 set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp PROPERTIES TIMEOUT 300)
+
+# ---- The same PIL on a Cortex-M4F in qemu-system-arm -------------------------
+add_subdirectory(cortexm)
 
 # ---- Arduino library: assembled from arduino/ and include/adrc/core ---------
 set(arduino_lib ${CMAKE_CURRENT_BINARY_DIR}/arduino/adrc)

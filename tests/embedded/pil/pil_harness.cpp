@@ -1,35 +1,48 @@
-// Processor-in-the-loop test: the real ATmega328P firmware (pil_firmware.cpp,
-// the runtime core with an emitted gains header) runs in simavr while the
-// plant is simulated on the host, closed loop, exchanging only the sampled
-// signals each sample (y, the measured state x for a G-term design, and u).
+// Processor-in-the-loop test: the real firmware (the runtime core with an
+// emitted gains header) runs on a simulated chip while the plant is simulated
+// on the host, closed loop, exchanging only the sampled signals each sample
+// (y, the measured state x for a G-term design, and u). The chip is a
+// ChipLink (chip_link.hpp), picked by the firmware's ELF machine:
+//   AVR: pil_firmware.cpp on an ATmega328P in simavr (avr_link.hpp);
+//   ARM: cortexm/pil_firmware.cpp on a Cortex-M4F in qemu-system-arm
+//        (mps2-an386, semihosting; qemu_link.hpp).
 //
 // The plant side mirrors the project's sampled simulation
 // (adrc::sim::Simulator, simulator.hpp): the same plant, Boost.Odeint RK4 with
 // step h on the same grid (sim/grid.hpp), piecewise-constant signals at the
 // step's midpoint, u held over each sample. The reference is that simulator
-// itself with CtlScalar = float (core::Controller<float> on the host), and the
-// test checks, sample by sample,
-//   max |u_PIL - u_host| <= tol_u  and  |IAE_PIL / IAE_host - 1| <= 0.5 %.
+// itself with CtlScalar = float (core::Controller<float> on the host).
 //
-// tol_u, from float rounding: both sides evaluate the same sequence of IEEE
-// 754 single operations (the core's loops; no FMA contraction: avr-gcc has no
-// FMA, the host build uses -std=c++17, i.e. -ffp-contract=off, on x86-64
-// without FMA). The host rounds each operation correctly; avr-libc's float
-// add/sub/mul round to nearest too, but not in every last-bit case, and flush
-// subnormals to zero (the core's values are far above FLT_MIN). So the two
-// mostly agree bit for bit (the case study does), and a difference starts at
-// one ulp in one operation and, through a stable loop, stays within a
-// few ulps of the largest magnitude in the step: we allow 64 ulp of the input
-// limit, 64 * 2^(floor(log2 u_max) - 23) (6.1e-5 for the case study's
-// u_max = 10, 4.9e-4 for the IWP's 100 rad/s^2), and report the measured
-// figure, which is 0 when the chip is bit-exact.
+// Two comparisons of u, sample by sample, with tolerances from float rounding:
+//
+// 1. The chip against its twin: the host's core::Controller<float> with the
+//    simulator's gains, stepped on exactly the floats the chip was sent. Both
+//    evaluate the same sequence of IEEE 754 single operations (the core's
+//    loops; no FMA contraction: the host build is ISO -std=c++17, i.e.
+//    -ffp-contract=off, on x86-64 without FMA). The link says how many ulps
+//    of the input limit its arithmetic may add (ChipLink::u_tolerance_ulps:
+//    0 for the M4F's correctly rounded FPU, 64 for avr-libc's float
+//    routines); the figure printed is what the chip did (0 on both so far).
+//
+// 2. The chip against the trace of the host simulation itself, tolerance
+//    tol_u = 64 ulp of the input limit, 64 * 2^(floor(log2 u_max) - 23)
+//    (6.1e-5 for the case study's u_max = 10, 4.9e-4 for the IWP's 100).
+//    This side integrates the plant with its own RK4 loop, which agrees with
+//    the simulator's (which reuses smooth signals' values across steps) up to
+//    double rounding. The chip's arithmetic being checked by 1., what is left
+//    is a sample that lies that close to a float rounding boundary and is
+//    sent as the neighbouring float: a one-ulp change of one input, which
+//    moves u by that ulp times the input's gain and then decays through the
+//    stable loop. 64 ulp of u_max is an allowance for that, not a worst-case
+//    bound; the measured figure is far below it (the IWP's 7.1e-8 with a
+//    bit-exact twin; the case study has none). The IAE must agree within 0.5 %.
 //
 // After the closed loop, fault injection: a NaN and an out-of-range value
 // in y (and in the gyro for the IWP) must return kInputFault with u held at
 // the last good output; a valid sample afterwards must clear the fault.
 //
-// Also reported: the cycles of every step (GPIOR0 markers, simavr's cycle
-// counter), their maximum against the budget Ts * F_CPU.
+// Also reported where the simulator counts them (simavr): the cycles of every
+// step, their maximum against the budget Ts * f_CPU.
 //
 // usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T
 //   PLANT: case_study | iwp
@@ -40,11 +53,15 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "adrc/core/controller.hpp"
 #include "adrc/core/status.hpp"
+#include "adrc/design/to_gains.hpp"
 #include "adrc/io/emit_header.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/sim/grid.hpp"
@@ -52,20 +69,22 @@
 #include "adrc/sim/plants/iwp.hpp"
 #include "adrc/sim/signal.hpp"
 #include "adrc/sim/simulator.hpp"
-#include "avr_chip.hpp"
+#include "avr_link.hpp"
+#include "qemu_link.hpp"
 
 namespace {
 
 using namespace adrc;
-using embedded::AvrChip;
+using embedded::ChipLink;
 
-constexpr double kFcpu = 16e6;
 constexpr double kIaeTolerance = 0.005;  // the 0.5 %
-constexpr double kUlps = 64;
+constexpr double kTraceUlps = 64;        // u vs the host simulation: see the file comment
 
 struct Figures {
   std::size_t samples = 0;
-  double max_du = 0, t_max_du = 0, tol_u = 0;
+  double max_du = 0, t_max_du = 0, tol_u = 0;  // chip vs the host simulation's trace
+  double max_du_twin = 0, tol_twin = 0;         // chip vs the host core on the chip's inputs
+  std::size_t twin_differs = 0;                 // samples where the two are not bit-identical
   double iae_pil = 0, iae_host = 0;
   std::uint64_t max_cycles = 0, sum_cycles = 0;
   double budget = 0;
@@ -77,54 +96,17 @@ void fail(Figures& f, const std::string& m) {
   ++f.failures;
 }
 
-// The chip side of one sample: writes the sampled signals, lets the firmware
-// step, reads u and the status, and the cycles between the two markers.
-template <unsigned NY, unsigned NX, unsigned NU>
-class ChipController {
- public:
-  ChipController(AvrChip& chip) : chip_(chip), mb_(chip.symbol("adrc_pil_mailbox")) {
-    chip_.run_until([&] { return chip_.read<std::uint8_t>(mb_ + 3) == 1 && chip_.marks().size() >= 2; },
-                    10000000, "starting up");
-    overhead_ = chip_.marks()[1].cycle - chip_.marks()[0].cycle;
-    chip_.marks().clear();
-  }
-
-  // Returns the status; u gets the chip's output; cycles the step's.
-  core::Status step(const float (&y)[NY], const float* x, float (&u)[NU], std::uint64_t& cycles) {
-    for (unsigned i = 0; i < NY; ++i) chip_.write(mb_ + 4 + 4 * i, y[i]);
-    for (unsigned i = 0; i < NX; ++i) chip_.write(mb_ + 4 + 4 * (NY + i), x ? x[i] : 0.0f);
-    seq_ = static_cast<std::uint8_t>(seq_ + 1);
-    chip_.write(mb_ + 0, seq_);
-    chip_.run_until([&] { return chip_.read<std::uint8_t>(mb_ + 1) == seq_; }, 10000000, "stepping");
-    for (unsigned i = 0; i < NU; ++i) u[i] = chip_.read<float>(mb_ + 4 + 4 * (NY + NX + i));
-    const auto& m = chip_.marks();
-    if (m.size() != 2 || m[0].value != 1 || m[1].value != 2)
-      throw std::runtime_error("expected one marker pair per step, got " + std::to_string(m.size()) + " marks");
-    cycles = m[1].cycle - m[0].cycle - overhead_;
-    chip_.marks().clear();
-    return chip_.read<std::uint8_t>(mb_ + 2);
-  }
-
-  std::uint64_t overhead() const { return overhead_; }
-
- private:
-  AvrChip& chip_;
-  std::uint16_t mb_;
-  std::uint8_t seq_ = 0;
-  std::uint64_t overhead_ = 0;
-};
-
 // The closed loop with the chip as the controller; mirrors
 // Simulator::run_sampled (no one-sample delay, x0 = xhat0 = 0).
 template <class Plant, unsigned NX>
-void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions& o, AvrChip& chip,
+void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions& o, ChipLink& ctl,
              const sim::Result& host, Figures& f) {
   constexpr unsigned N = Plant::N, NU = Plant::NU, NY = Plant::NY, ND = Plant::ND;
   using State = std::array<double, N + NY>;  // plant state, IAE integrals
   const bool measured = d.G.size() > 0;
   const double Ts = d.eso->Ts;
   const auto ks = static_cast<std::uint64_t>(std::llround(Ts / o.h));
-  f.budget = Ts * kFcpu;
+  f.budget = Ts * ctl.clock_hz();
 
   std::vector<double> bps, periods;
   for (std::size_t i = 0; i < o.disturbance.size(); ++i) {
@@ -143,8 +125,10 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     }
   }
 
-  ChipController<NY, NX, NU> ctl(chip);
-  std::printf("  marker overhead %llu cycles (subtracted)\n", static_cast<unsigned long long>(ctl.overhead()));
+  // The twin: the host's float core with the same gains as the simulator's,
+  // stepped on exactly the floats sent to the chip.
+  const core::Gains<float, NX, 1, NU, NY> twin_gains = design::to_gains<float, NX, 1, NU, NY>(d);
+  core::Controller<float, NX, 1, NU, NY> twin(twin_gains);
   State z{};
   double u_applied[NU] = {};
   const auto sample = [&](double t) {
@@ -158,11 +142,18 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
       plant.measured_state(x, xm);
       for (unsigned i = 0; i < NX; ++i) xc[i] = static_cast<float>(xm[i]);
     }
-    std::uint64_t cycles = 0;
-    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc, cycles);
+    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc);
     if (core::is_fault(st)) throw std::runtime_error("the chip reported a fault at t = " + std::to_string(t));
-    f.max_cycles = std::max(f.max_cycles, cycles);
-    f.sum_cycles += cycles;
+    f.max_cycles = std::max(f.max_cycles, ctl.last_cycles());
+    f.sum_cycles += ctl.last_cycles();
+    float ut[NU];
+    if (measured)
+      twin.step(yc, xc, ut);
+    else
+      twin.step(yc, ut);
+    if (std::memcmp(ut, uc, sizeof ut) != 0) ++f.twin_differs;
+    for (unsigned j = 0; j < NU; ++j)
+      f.max_du_twin = std::max(f.max_du_twin, std::abs(static_cast<double>(uc[j]) - static_cast<double>(ut[j])));
     for (unsigned j = 0; j < NU; ++j) u_applied[j] = static_cast<double>(uc[j]);
     if (f.samples < u_host.size()) {
       const double du = std::abs(u_applied[0] - u_host[f.samples]);
@@ -225,18 +216,40 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     float yc[NY], xc[NX], uc[NU];
     for (unsigned i = 0; i < NY; ++i) yc[i] = p.y;
     for (unsigned i = 0; i < NX; ++i) xc[i] = i == 0 ? (std::isfinite(p.y) && std::abs(p.y) < 1 ? p.y : 0.0f) : p.x1;
-    std::uint64_t cycles = 0;
-    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc, cycles);
+    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc);
     const bool faulted = (st & core::kInputFault) != 0;
     const bool held = std::memcmp(uc, last, sizeof uc) == 0;
-    std::printf("  fault injection: %-20s -> status %u (%s), u = %.9g (%s), %llu cycles\n", p.what, unsigned(st),
-                faulted ? "kInputFault" : "no fault", double(uc[0]), held ? "held" : "new",
-                static_cast<unsigned long long>(cycles));
+    std::printf("  fault injection: %-20s -> status %u (%s), u = %.9g (%s)", p.what, unsigned(st),
+                faulted ? "kInputFault" : "no fault", double(uc[0]), held ? "held" : "new");
+    if (ctl.counts_cycles())
+      std::printf(", %llu cycles", static_cast<unsigned long long>(ctl.last_cycles()));
+    std::printf("\n");
     if (faulted != p.fault) fail(f, std::string(p.what) + ": expected " + (p.fault ? "kInputFault" : "no fault"));
     if (p.fault && !held) fail(f, std::string(p.what) + ": the output was not held at the last good value");
     if (!p.fault)
       for (unsigned j = 0; j < NU; ++j) last[j] = uc[j];
   }
+  ctl.finish();
+}
+
+// The chip that runs the firmware, by the ELF header's e_machine.
+std::unique_ptr<ChipLink> make_link(const std::string& elf, unsigned ny, unsigned nx, unsigned nu, bool measured) {
+  constexpr unsigned kEmArm = 40, kEmAvr = 83;
+  std::ifstream in(elf, std::ios::binary);
+  unsigned char h[20] = {};
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h) || std::memcmp(h, "\x7f" "ELF", 4) != 0)
+    throw std::runtime_error(elf + ": not an ELF file");
+  const unsigned machine = h[18] | (h[19] << 8);  // little-endian e_machine: both targets are
+  if (machine == kEmAvr) {
+    auto avr = std::make_unique<embedded::AvrLink>(elf, ny, nx, nu);  // the mailbox always has x[NX]
+    std::printf("  marker overhead %llu cycles (subtracted)\n",
+                static_cast<unsigned long long>(avr->marker_overhead()));
+    return avr;
+  }
+  if (machine == kEmArm) return std::make_unique<embedded::QemuLink>(elf, ny, measured ? nx : 0, nu);
+  throw std::runtime_error(elf + ": e_machine " + std::to_string(machine) + "; expected " +
+                           std::to_string(kEmAvr) + " (AVR, simavr) or " + std::to_string(kEmArm) +
+                           " (ARM, qemu-system-arm)");
 }
 
 template <class Plant, unsigned NX>
@@ -246,23 +259,35 @@ int run(const Plant& plant, const io::Scenario& s, const io::GammaCase& c, const
   sim::SimOptions ho = o;
   ho.record_every = 1;
   const sim::Result host = sim::Simulator<Plant, NX, 1, float>(plant, d, ho).run();
-  AvrChip chip(elf);
+  const std::unique_ptr<ChipLink> link = make_link(elf, Plant::NY, NX, Plant::NU, d.G.size() > 0);
+  std::printf("  chip: %s\n", link->name().c_str());
   Figures f;
-  // 64 ulp of the largest |u| (the input limit): see the file comment.
-  f.tol_u = kUlps * std::ldexp(1.0, std::ilogb(u_abs_max) - 23);
-  run_pil<Plant, NX>(plant, d, o, chip, host, f);
+  // ulps of the largest |u| (the input limit): see the file comment.
+  const double ulp = std::ldexp(1.0, std::ilogb(u_abs_max) - 23);
+  f.tol_u = kTraceUlps * ulp;
+  f.tol_twin = link->u_tolerance_ulps() * ulp;
+  run_pil<Plant, NX>(plant, d, o, *link, host, f);
   const double iae_rel = f.iae_pil / f.iae_host - 1;
   std::printf("  samples %zu at Ts = %g s, T = %g s\n", f.samples, d.eso->Ts, o.T);
   std::printf("  max |u_PIL - u_host| = %.3g (at t = %.4f s), tolerance %.3g (64 ulp of %g)\n", f.max_du,
               f.t_max_du, f.tol_u, u_abs_max);
+  std::printf("  chip vs host core on the same inputs: max |du| = %.3g, %zu of %zu samples not bit-identical, "
+              "tolerance %.3g (%s)\n",
+              f.max_du_twin, f.twin_differs, f.samples, f.tol_twin, link->u_tolerance_reason().c_str());
   std::printf("  IAE PIL = %.9g, host = %.9g, relative difference %.3g (tolerance %.3g)\n", f.iae_pil, f.iae_host,
               iae_rel, kIaeTolerance);
-  std::printf("  cycles per step: max %llu, mean %.0f; budget Ts * 16 MHz = %.0f (%.0f%% used)\n",
-              static_cast<unsigned long long>(f.max_cycles), double(f.sum_cycles) / double(f.samples), f.budget,
-              100.0 * double(f.max_cycles) / f.budget);
+  if (link->counts_cycles())
+    std::printf("  cycles per step: max %llu, mean %.0f; budget Ts * %g MHz = %.0f (%.0f%% used)\n",
+                static_cast<unsigned long long>(f.max_cycles), double(f.sum_cycles) / double(f.samples),
+                link->clock_hz() / 1e6, f.budget, 100.0 * double(f.max_cycles) / f.budget);
+  else
+    std::printf("  cycles per step: not counted (the simulator is not cycle-accurate)\n");
   if (!(f.max_du <= f.tol_u)) fail(f, "max |u_PIL - u_host| above the tolerance");
+  if (!(f.max_du_twin <= f.tol_twin) || (f.tol_twin == 0 && f.twin_differs > 0))
+    fail(f, "the chip's u differs from the host core's on the same inputs by more than the tolerance");
   if (!(std::abs(iae_rel) <= kIaeTolerance)) fail(f, "IAE differs by more than 0.5 %");
-  if (!(double(f.max_cycles) < f.budget)) fail(f, "a step takes longer than Ts on a 16 MHz ATmega328P");
+  if (link->counts_cycles() && !(double(f.max_cycles) < f.budget))
+    fail(f, "a step takes longer than Ts on the " + link->name());
   std::printf("%s\n", f.failures ? "PIL FAILED" : "PIL passed");
   return f.failures ? 1 : 0;
 }
