@@ -29,6 +29,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "matrix_util.hpp"
 #include "adrc/design/care.hpp"
@@ -142,6 +143,31 @@ TEST(CareClosedForm, Scalar) {
     EXPECT_NEAR(s.poles(0).real(), -std::sqrt(c.a * c.a + c.b * c.b * c.q / c.r), 1e-13 * (1 + std::abs(c.a)));
     EXPECT_EQ(s.poles(0).imag(), 0.0);
     expect_valid(s, A, B, Q, R, false);
+  }
+}
+
+// Two inputs, A = 0, B = I, Q = I: the CARE reads X R^{-1} X = I, so with a
+// diagonal R = diag(r1, r2) the stabilizing solution is X = diag(sqrt r1,
+// sqrt r2) and A - BG = -diag(1/sqrt r1, 1/sqrt r2). A full R = V diag V'
+// (V a rotation) gives X = V diag(sqrt) V'. This is the small-CARE path with
+// G = B R^{-1} B' formed from R's Cholesky factor (m > 1). Well conditioned:
+// 1e-14 relative.
+TEST(CareClosedForm, TwoInputsIntegrators) {
+  const double c = std::cos(0.3), sn = std::sin(0.3);
+  const Matrix V = mat(2, 2, {c, -sn, sn, c});
+  for (const Matrix& D : {mat(2, 2, {1, 0, 0, 4}), mat(2, 2, {0.25, 0, 0, 9})}) {
+    const Matrix R = V * D * V.transpose();
+    const Matrix X = V * D.cwiseSqrt() * V.transpose();
+    const Matrix A = Matrix::Zero(2, 2), B = Matrix::Identity(2, 2), Q = Matrix::Identity(2, 2);
+    const RiccatiSolution s = care(A, B, Q, 0.5 * (R + R.transpose()));
+    EXPECT_LE(rel(s.X, X), 1e-14);
+    expect_valid(s, A, B, Q, 0.5 * (R + R.transpose()), false);
+    std::vector<double> re = {s.poles(0).real(), s.poles(1).real()};
+    std::vector<double> want = {-1 / std::sqrt(D(0, 0)), -1 / std::sqrt(D(1, 1))};
+    std::sort(re.begin(), re.end());
+    std::sort(want.begin(), want.end());
+    EXPECT_NEAR(re[0], want[0], 1e-14 * std::abs(want[0]));
+    EXPECT_NEAR(re[1], want[1], 1e-14 * std::abs(want[1]));
   }
 }
 
@@ -637,6 +663,17 @@ TEST(CareValidation, QNotSymmetric) {
 TEST(CareValidation, QNotPositiveSemidefinite) {
   const std::string msg = error_of([] { care(kA, kB, mat(2, 2, {20, 0, 0, -1e-3}), kR); });
   EXPECT_THAT(msg, HasSubstr("care: Q must be positive semidefinite, got smallest eigenvalue -0.001"));
+}
+
+// A singular but semidefinite 2x2 Q with off-diagonal terms (Q = C'C, C =
+// [1, 1], eigenvalues 0 and 2) is accepted: the closed-form smallest
+// eigenvalue of check.cpp is exactly 0 here.
+TEST(CareValidation, SingularSemidefiniteQAccepted) {
+  const Matrix Q = mat(2, 2, {1, 1, 1, 1});
+  const RiccatiSolution s = care(kA, kB, Q, kR);
+  expect_valid(s, kA, kB, Q, kR, false);
+  EXPECT_THAT(error_of([] { care(kA, kB, mat(2, 2, {1, 1.001, 1.001, 1}), kR); }),
+              HasSubstr("care: Q must be positive semidefinite, got smallest eigenvalue -0.001"));
 }
 
 TEST(CareValidation, RNotPositiveDefinite) {
