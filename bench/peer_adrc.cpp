@@ -4,6 +4,10 @@
 //   peer_adrc care REPS        care on the case study's 2x2 LQ problem (eq. 8); check = relative residual
 //   peer_adrc sim REPS         the case-study closed loop, Gamma = diag(1,10), d = 2 sin t, continuous
 //                              controller, RK4 h = 1e-4, T = 10; check = IAE
+//   peer_adrc dopri5 REPS [H]  the same closed loop with the simulator's adaptive Dormand-Prince 5(4),
+//                              rtol 1e-8, atol 1e-10 (as the peers' solve_ivp / ode45), on a grid of
+//                              H = 1e-2 (the points where peaks and settling are taken; the integrals
+//                              are ODE states under error control); check = IAE
 //   peer_adrc cloop REPS       the hand-written C loop of the same (bench/baseline_case_study.c); check = IAE
 //   peer_adrc step REPS        core::Controller::step(), case study, double, Ts = 1e-4; check = last u
 //   peer_adrc gains            F and L of the simulated design, for the peers' own loops
@@ -54,7 +58,7 @@ void print(double median, long calls, double check) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: peer_adrc care|sim|cloop|step REPS | gains\n");
+    std::fprintf(stderr, "usage: peer_adrc care|sim|dopri5|cloop|step REPS | gains\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -82,6 +86,20 @@ int main(int argc, char** argv) {
     sim::SimOptions o;
     o.T = kT;
     o.h = kH;
+    o.disturbance = {sim::Signal::sine(2, 1)};
+    const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
+    double iae = 0;
+    const double t = median_seconds(reps, 1, [&] { iae = simr.run().metrics.iae[0]; });
+    print(t, reps, iae);
+    return 0;
+  }
+  if (what == "dopri5") {
+    sim::SimOptions o;
+    o.T = kT;
+    o.h = argc > 3 ? std::atof(argv[3]) : 1e-2;
+    o.integrator = sim::Integrator::dopri5;
+    o.rtol = 1e-8;
+    o.atol = 1e-10;
     o.disturbance = {sim::Signal::sine(2, 1)};
     const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
     double iae = 0;
