@@ -30,8 +30,8 @@ constexpr double kRefineAbove = 1e-13;
 constexpr int kNewtonSteps = 4;
 
 // The SB02MD fast path (CARE only) is tried for n <= kFastMaxN when the
-// Cholesky estimate of rcond(R) is at least kFastMinRcondR (G = B R^{-1} B'
-// then loses at most ~1e6 eps), and its X is kept only with a residual of at
+// Cholesky estimate of rcond(R) is at least kFastMinRcondR (always for one
+// input; G = B R^{-1} B' then loses at most ~1e6 eps), and its X is kept only with a residual of at
 // most kFastAccept (~45 eps: on badly scaled data, e.g. the double integrator
 // with Q/R = 1e6 of test_lqr.cpp, SB02MD's residual is 3e-14 and its X off by
 // 8e-12, where SB02OD's is exact to 1e-14). Anything else goes to SB02OD,
@@ -41,10 +41,11 @@ constexpr Eigen::Index kFastMaxN = 4;
 constexpr double kFastMinRcondR = 1e-6;
 constexpr double kFastAccept = 1e-14;
 
-// SB02OD's and SB03MD's arrays and the verification's temporaries live in one
-// buffer per thread, grown on demand: after the first call of a given size
-// the solver part allocates nothing (the input checks, the closed-loop
-// eigenvalues and the returned matrices still use Eigen's heap).
+// SB02MD's, SB02OD's and SB03MD's arrays and the verification's temporaries
+// live in one buffer per thread, grown on demand: after the first call of a
+// given size the solver part allocates nothing (for n > 2 the input checks and
+// the closed-loop eigenvalues, and always the fast path's LU pivots and the
+// returned matrices, still use the heap).
 struct Workspace {
   std::vector<double> d;
   std::vector<Int> i;
