@@ -265,14 +265,19 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
   h += measured ? ", x the measured state error x - r.\n" : ".\n";
   h += "*/\n";
   h += "#ifndef " + guard + "\n#define " + guard + "\n\n";
-  h += "#include \"adrc/core/controller.hpp\"\n\n";
+  h += "#include \"adrc/core/static_controller.hpp\"\n\n";
   h += "namespace " + name + " {\n\n";
   h += fmt::format("typedef {} Scalar;\n", scalar_name(o.scalar));
   h += fmt::format("constexpr unsigned NX = {}, NQ = {}, NU = {}, NY = {};\n", NX, NQ, NU, NY);
   h += "typedef adrc::core::Gains<Scalar, NX, NQ, NU, NY> GainsType;\n";
-  h += "typedef adrc::core::Controller<Scalar, NX, NQ, NU, NY> ControllerType;\n\n";
-  h += "static const GainsType gains = {\n";
-  h += fmt::format("    adrc::core::EsoForm::{},\n", form);
+  h += "\n";
+  h += "// The gains are a static member of a class template: that has linkage in every\n";
+  h += "// translation unit (C++14 has no inline variables), so it can be the template\n";
+  h += "// argument of StaticController, which folds every structural 0 and 1 away.\n";
+  h += "template <int = 0>\n";
+  h += "struct Holder {\n";
+  h += "  static constexpr GainsType gains = {\n";
+  h += fmt::format("      adrc::core::EsoForm::{},\n", form);
   const std::pair<std::string, std::string> fields[] = {
       {v_ts, "Ts [s] (" + shortest(e.Ts) + ")"},
       {v_phi, "Phi"},
@@ -291,8 +296,13 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
       {v_xmax, "x_max"}};
   const std::size_t nf = sizeof fields / sizeof fields[0];
   for (std::size_t i = 0; i < nf; ++i)
-    h += "    " + fields[i].first + (i + 1 < nf ? ",  // " : "   // ") + fields[i].second + "\n";
-  h += "};\n\n";
+    h += "      " + fields[i].first + (i + 1 < nf ? ",  // " : "   // ") + fields[i].second + "\n";
+  h += "  };\n";
+  h += "};\n";
+  h += "template <int I>\n";
+  h += "constexpr GainsType Holder<I>::gains;\n\n";
+  h += "static constexpr const GainsType& gains = Holder<>::gains;\n";
+  h += "typedef adrc::core::StaticController<GainsType, Holder<>::gains> ControllerType;\n\n";
   h += "}  // namespace " + name + "\n\n";
   h += "#endif  // " + guard + "\n";
   return h;

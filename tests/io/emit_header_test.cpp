@@ -46,8 +46,10 @@ constexpr int kSteps = 200;
 double y_at(int k) { return 0.05 * std::cos(0.07 * k) * std::exp(-0.01 * k) + (k == 40 ? 0.5 : 0.0); }
 double x_at(int k, int i) { return i == 0 ? y_at(k) : -0.3 * std::sin(0.05 * k); }
 
-// The dump both sides produce: every field, then (status, u) per step.
-template <typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
+// The dump both sides produce: every field, then (status, u) per step of a
+// Ctl built on g (in process: core::Controller; in the checker: the header's
+// ControllerType, the StaticController with the gains as a constant).
+template <typename Ctl, typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
 std::string dump(const core::Gains<T, NX, NQ, NU, NY>& g) {
   constexpr unsigned NE = NX + NQ;
   std::ostringstream o;
@@ -67,7 +69,7 @@ std::string dump(const core::Gains<T, NX, NQ, NU, NY>& g) {
   o << "measured " << g.use_measured_state << "\n";
   for (unsigned i = 0; i < NY; ++i) o << "y " << hex(g.y_min[i]) << " " << hex(g.y_max[i]) << "\n";
   for (unsigned i = 0; i < NX; ++i) o << "x " << hex(g.x_min[i]) << " " << hex(g.x_max[i]) << "\n";
-  core::Controller<T, NX, NQ, NU, NY> c(g);
+  Ctl c(g);
   for (int k = 0; k < kSteps; ++k) {
     T y[NY], x[NX], u[NU];
     for (unsigned i = 0; i < NY; ++i) y[i] = static_cast<T>(y_at(k));
@@ -128,8 +130,8 @@ std::string compiled_dump(const std::string& tag, const std::string& header) {
   write_text_file((dir / "gains.h").string(), header);
   const std::string ns = header.substr(header.find("namespace ") + 10,
                                        header.find(" {", header.find("namespace ")) - header.find("namespace ") - 10);
-  std::ofstream(dir / "checker.cpp") << kCheckerHead << shared_code() << "}}}\nint main() { std::cout << adrc::io::dump("
-                                     << ns << "::gains); return 0; }\n";
+  std::ofstream(dir / "checker.cpp") << kCheckerHead << shared_code() << "}}}\nint main() { std::cout << adrc::io::dump<"
+                                     << ns << "::ControllerType>(" << ns << "::gains); return 0; }\n";
   const std::string exe = (dir / "checker").string();
   const Run c = shell(std::string("'") + ADRC_CXX_COMPILER +
                           "' -std=c++14 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion "
@@ -166,7 +168,7 @@ TEST(EmitHeader, IwpFloatRoundTripsBitExactlyAndSteps) {
   }
   ref.y_min[0] = -0.5f;
   ref.y_max[0] = 0.5f;
-  const std::string want = dump(ref);
+  const std::string want = dump<core::Controller<float, 2, 1, 1, 1>>(ref);
   // The paper's own IWP scenario has no input limit: refused.
   const Scenario paper = load_scenario(shipped("paper_iwp.toml"));
   const GammaCase& pc = find_case(paper, "[1,20]");
@@ -191,7 +193,7 @@ TEST(EmitHeader, CaseStudyDoubleRoundTripsBitExactly) {
     ref.x_min[i] = -DBL_MAX;
     ref.x_max[i] = DBL_MAX;
   }
-  EXPECT_EQ(compiled_dump("cs_double", h), dump(ref));
+  EXPECT_EQ(compiled_dump("cs_double", h), (dump<core::Controller<double, 2, 1, 1, 1>>(ref)));
 }
 
 TEST(EmitHeader, CaseStudyFloatDefaultRangesAreTheLargestFloat) {

@@ -7,27 +7,27 @@
 
 #include "adrc/core/scalar.hpp"
 #include "adrc/core/status.hpp"
+#include "adrc/core/unroll.hpp"
 
 namespace adrc {
 namespace core {
 
 template <typename T, unsigned NX, unsigned NE, unsigned NU>
-inline Status control_law(const T (&F)[NU][NE], const T (&G)[NU][NX], const T (&u_min)[NU],
+ADRC_CORE_INLINE Status control_law(const T (&F)[NU][NE], const T (&G)[NU][NX], const T (&u_min)[NU],
                           const T (&u_max)[NU], const T (&e)[NE], const T* x, T (&u)[NU]) {
   Status status = kOk;
   T un[NU];
   for (unsigned i = 0; i < NU; ++i) {
     Sum<T> acc;  // F e + G x; -(a + b) is exactly (0 - a) - b
-    for (unsigned j = 0; j < NE; ++j) acc.add(F[i][j], e[j]);
-    if (x != nullptr)
-      for (unsigned j = 0; j < NX; ++j) acc.add(G[i][j], x[j]);
+    detail::for_each_index<NE>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { acc.add(F[i][j], e[j]); });
+    if (x != nullptr) detail::for_each_index<NX>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { acc.add(G[i][j], x[j]); });
     const T s = -acc.value();
     if (!is_finite(s)) return kStateFault;
     T v = s;  // clamp(s, u_min, u_max), noting whether it clamped
-    if (s < u_min[i]) {
+    if (less(s, u_min[i])) {
       v = u_min[i];
       status |= kSaturated;
-    } else if (s > u_max[i]) {
+    } else if (less(u_max[i], s)) {
       v = u_max[i];
       status |= kSaturated;
     }

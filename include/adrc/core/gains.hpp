@@ -21,6 +21,7 @@ enum class EsoForm : unsigned char { predictor = 0, current = 1 };
 
 template <typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
 struct Gains {
+  typedef T Scalar;
   static constexpr unsigned kNX = NX, kNQ = NQ, kNU = NU, kNY = NY, kNE = NX + NQ;
 
   EsoForm form;

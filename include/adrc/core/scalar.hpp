@@ -25,17 +25,19 @@ struct Ieee;
 template <>
 struct Ieee<4> {
   typedef __UINT32_TYPE__ Bits;
+  typedef __INT32_TYPE__ Key;
   static constexpr Bits kExp = 0x7F800000u, kAbs = 0x7FFFFFFFu, kOne = 0x3F800000u;
 };
 template <>
 struct Ieee<8> {
   typedef __UINT64_TYPE__ Bits;
+  typedef __INT64_TYPE__ Key;
   static constexpr Bits kExp = 0x7FF0000000000000ull, kAbs = 0x7FFFFFFFFFFFFFFFull,
                         kOne = 0x3FF0000000000000ull;
 };
 
 template <typename F>
-inline typename Ieee<sizeof(F)>::Bits bits(F x) {
+ADRC_CORE_INLINE typename Ieee<sizeof(F)>::Bits bits(F x) {
   typename Ieee<sizeof(F)>::Bits b;
   __builtin_memcpy(&b, &x, sizeof b);
   return b;
@@ -48,36 +50,64 @@ inline typename Ieee<sizeof(F)>::Bits bits(F x) {
 // -ffinite-math-only / -ffast-math, which would fold it to true). float and
 // double: the exponent is not all ones.
 template <typename T>
-inline bool is_finite(T x) {
+ADRC_CORE_INLINE bool is_finite(T x) {
   const T d = x - x;
   return d == d;
 }
-inline bool is_finite(float x) {
+ADRC_CORE_INLINE bool is_finite(float x) {
   typedef detail::Ieee<sizeof(float)> I;
   return (detail::bits(x) & I::kExp) != I::kExp;
 }
-inline bool is_finite(double x) {
+ADRC_CORE_INLINE bool is_finite(double x) {
   typedef detail::Ieee<sizeof(double)> I;
   return (detail::bits(x) & I::kExp) != I::kExp;
 }
 
 // c == 0 (either sign) and c == 1, for the sparse products below.
 template <typename T>
-inline bool is_zero(T c) {
+ADRC_CORE_INLINE bool is_zero(T c) {
   return c == T(0);
 }
-inline bool is_zero(float c) { return (detail::bits(c) & detail::Ieee<sizeof(float)>::kAbs) == 0; }
-inline bool is_zero(double c) { return (detail::bits(c) & detail::Ieee<sizeof(double)>::kAbs) == 0; }
+ADRC_CORE_INLINE bool is_zero(float c) { return (detail::bits(c) & detail::Ieee<sizeof(float)>::kAbs) == 0; }
+ADRC_CORE_INLINE bool is_zero(double c) { return (detail::bits(c) & detail::Ieee<sizeof(double)>::kAbs) == 0; }
 template <typename T>
-inline bool is_one(T c) {
+ADRC_CORE_INLINE bool is_one(T c) {
   return c == T(1);
 }
-inline bool is_one(float c) { return detail::bits(c) == detail::Ieee<sizeof(float)>::kOne; }
-inline bool is_one(double c) { return detail::bits(c) == detail::Ieee<sizeof(double)>::kOne; }
+ADRC_CORE_INLINE bool is_one(float c) { return detail::bits(c) == detail::Ieee<sizeof(float)>::kOne; }
+ADRC_CORE_INLINE bool is_one(double c) { return detail::bits(c) == detail::Ieee<sizeof(double)>::kOne; }
 
 template <typename T>
-inline T clamp(T v, T lo, T hi) {
+ADRC_CORE_INLINE T clamp(T v, T lo, T hi) {
   return v < lo ? lo : (v > hi ? hi : v);
+}
+
+namespace detail {
+// A signed integer that orders non-NaN IEEE values as < does: the bits for a
+// positive sign, minus the magnitude bits for a negative one (so -0 and +0
+// are equal). Integer compares replace float compares on chips without an FPU.
+template <typename F>
+ADRC_CORE_INLINE typename Ieee<sizeof(F)>::Key order_key(F x) {
+  typedef Ieee<sizeof(F)> I;
+  typedef typename I::Key Key;
+  const typename I::Bits b = bits(x);
+  const Key mag = static_cast<Key>(b & I::kAbs);
+  return (b & ~I::kAbs) ? static_cast<Key>(-mag) : mag;
+}
+}  // namespace detail
+
+// a < b for values that are not NaN (the callers test finiteness first).
+template <typename T>
+ADRC_CORE_INLINE bool less(T a, T b) {
+  return a < b;
+}
+ADRC_CORE_INLINE bool less(float a, float b) { return detail::order_key(a) < detail::order_key(b); }
+ADRC_CORE_INLINE bool less(double a, double b) { return detail::order_key(a) < detail::order_key(b); }
+
+// v is finite and lo <= v <= hi (lo, hi not NaN).
+template <typename T>
+ADRC_CORE_INLINE bool in_range(T v, T lo, T hi) {
+  return is_finite(v) && !less(v, lo) && !less(hi, v);
 }
 
 // A sum of products c_j x_j that skips the work a structural coefficient does
