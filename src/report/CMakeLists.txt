@@ -4,7 +4,8 @@ file(GLOB ADRC_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(adrc_report STATIC ${ADRC_REPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/paper_scenarios.cpp)
 add_library(adrc::report ALIAS adrc_report)
 target_include_directories(adrc_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(adrc_report PUBLIC adrc::io adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(adrc_report PUBLIC adrc::io adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(adrc_report PRIVATE ${ADRC_WARNINGS})
 
 # The paper's scenarios are compiled in, so `adrc reproduce` runs from any
