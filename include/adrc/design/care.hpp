@@ -1,5 +1,8 @@
 // Algebraic Riccati equations, solved with SLICOT SB02OD (generalized Schur
 // method on the extended pencil), names and conventions as python-control.
+// A small CARE (n <= 4) with a well-conditioned R is first tried with SLICOT
+// SB02MD (Schur method on the Hamiltonian); its X is kept only if it passes
+// the checks below with a residual <= 1e-14, else SB02OD solves it.
 //
 //   continuous (eq. 8):  A'X + XA - XBR^{-1}B'X + Q = 0
 //   discrete:            A'XA - X - A'XB(R + B'XB)^{-1}B'XA + Q = 0
