@@ -13,6 +13,7 @@
 
 #include "adrc/design/error.hpp"
 #include "adrc/io/design_report.hpp"
+#include "adrc/io/emit_fixed_header.hpp"
 #include "adrc/io/emit_header.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
@@ -40,6 +41,7 @@ int error(const std::string& message, int code) {
 struct EmitArgs {
   std::string out, case_name;
   bool use_double = false;
+  bool fixed_point = false;  // the fixed-point core (emit_fixed_header.hpp)
   adrc::io::HeaderOptions opt;
 };
 
@@ -49,7 +51,8 @@ int run_emit_header(const std::string& file, EmitArgs& a) {
   const adrc::design::Design d = adrc::io::design_case(s, c);
   a.opt.scalar = a.use_double ? adrc::io::HeaderScalar::float64 : adrc::io::HeaderScalar::float32;
   a.opt.generator = std::string("adrc ") + ADRC_VERSION;
-  adrc::io::write_text_file(a.out, adrc::io::emit_header(s, c, d, a.opt));
+  adrc::io::write_text_file(a.out, a.fixed_point ? adrc::io::emit_fixed_header(s, c, d, a.opt)
+                                                 : adrc::io::emit_header(s, c, d, a.opt));
   std::cout << "wrote " << a.out << ": Gamma case \"" << c.name << "\", Ts = " << d.eso->Ts
             << " s, sampled spectral radius " << d.sampled->spectral_radius << "\n"
             << std::flush;
@@ -126,6 +129,11 @@ int main(int argc, char** argv) {
   design->add_option("--case", emit.case_name, "the Gamma case for --emit-header (needed if there are several)")
       ->needs(emit_opt);
   design->add_flag("--double", emit.use_double, "--emit-header: double instead of float")->needs(emit_opt);
+  design->add_flag("--fixed-point", emit.fixed_point,
+                   "--emit-header: the int32 fixed-point core (Q formats from the limits and --y-min/--y-max; "
+                   "docs/fixed_point.md)")
+      ->needs(emit_opt)
+      ->excludes("--double");
   design->add_option("--y-min", emit.opt.y_min, "--emit-header: valid measurement range, one per output")
       ->delimiter(',')->needs(emit_opt);
   design->add_option("--y-max", emit.opt.y_max, "--emit-header: see --y-min")->delimiter(',')->needs(emit_opt);

@@ -1,7 +1,7 @@
 // The Q arithmetic of the fixed-point core (fixed_point.hpp) against closed
 // forms computed in 64-bit integers: saturating sums at the int32 limits,
 // rounded and saturating shifts, the exact floor of the split 16x32 product
-// and the floored mul<R>,
+// and the rounded mul<R>,
 // and the float conversions. Exact equality throughout: every operation is
 // specified bit for bit. The asan preset runs these with UBSan, which checks
 // that no signed overflow or bad shift happens on the way.
@@ -127,17 +127,18 @@ void check_mul(const std::vector<std::int32_t>& v, const std::vector<std::int16_
       const std::int64_t scale = std::int64_t(1) << (R < 0 ? -R : 0);  // 2^-R for R < 0
       std::int64_t want;
       if (R > 0)
-        want = floor_div(f, R);  // floor of the floor: floor(x m / 2^(16 + R))
+        want = floor_div(f + (std::int64_t(1) << (R > 0 ? R - 1 : 0)), R);  // p rounded half up by R bits
       else
         want = sat(f * scale);
       EXPECT_EQ(fx::mul<R>(v[i], m, ovf), want) << v[i] << " * " << m << ", R = " << R;
       EXPECT_EQ(ovf, R < 0 && want != f * scale);
       // The stated error bound against the exact product x m 2^-(16 + R):
-      // < 1 + 2^-R ulp for R >= 0, < 2^-R ulp for R < 0 (when not saturated).
+      // < 1/2 + 2^-R ulp for R > 0, < 1 for R = 0, < 2^-R ulp for R < 0
+      // (when not saturated).
       if (!ovf) {
         const long double exact = static_cast<long double>(p) / std::ldexp(1.0L, 16 + R);
         EXPECT_LT(std::fabs(static_cast<long double>(want) - exact),
-                  R >= 0 ? 1.0L + std::ldexp(1.0L, -R) : std::ldexp(1.0L, -R));
+                  R > 0 ? 0.5L + std::ldexp(1.0L, -R) : std::ldexp(1.0L, -R));
       }
     }
 }

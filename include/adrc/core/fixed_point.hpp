@@ -14,7 +14,8 @@
 // overflow flag the caller turns into kStateFault; left shifts check the
 // range first. Right shifts of negative values are arithmetic (GCC defines
 // them so; C++20 requires it). Rounding: shift<S> rounds half up,
-// floor(x / 2^S + 1/2), error <= 1/2 ulp of the result; mul<R> floors.
+// floor(x / 2^S + 1/2), error <= 1/2 ulp of the result; so does mul<R>
+// for R > 0, after the exact floor at 2^-16 (errors at mul below).
 //
 // Header-only, no standard library, C++14 (avr-gcc 5.4).
 #pragma once
@@ -203,17 +204,21 @@ inline q32 mul16(q32 x, q16 m) {
 inline q32 mul16(q32 x, q16 m) { return mul16_portable(x, m); }
 #endif
 
-// The product x m 2^-(16 + R), floored: R >= 0 shifts right (total error
-// < 1 + 2^-R ulp of the result, one-sided), R < 0 shifts left (error
-// < 2^-R ulp, saturating). Floor, not round, on the hot path: it saves a
-// 32-bit add per product on AVR, and the bound states it.
+// The product x m 2^-(16 + R). R > 0: p = floor(x m / 2^16) rounded half up
+// by R bits, floor((p + 2^(R-1)) / 2^R) (|p| <= 2^30, so p + 2^(R-1) cannot
+// overflow): error < 1/2 + 2^-R ulp of the result. R = 0: p, error < 1 ulp.
+// R < 0: p shifted left, error < 2^-R ulp, saturating.
 namespace detail {
-template <int R, bool Left = (R < 0)>
+template <int R, bool Left = (R < 0), bool Zero = (R == 0)>
 struct Mul {
-  static q32 apply(q32 x, q16 m, bool&) { return Sar<R>::apply(mul16(x, m)); }
+  static q32 apply(q32 x, q16 m, bool&) { return Sar<R>::apply(mul16(x, m) + (q32(1) << (R - 1))); }
 };
 template <int R>
-struct Mul<R, true> {
+struct Mul<R, false, true> {
+  static q32 apply(q32 x, q16 m, bool&) { return mul16(x, m); }
+};
+template <int R>
+struct Mul<R, true, false> {
   static q32 apply(q32 x, q16 m, bool& ovf) { return shift<R>(mul16(x, m), ovf); }
 };
 }  // namespace detail
