@@ -11,11 +11,14 @@
 #include <utility>
 
 #include "adrc/io/design_report.hpp"
+#include "header_checks.hpp"
 
 namespace adrc::io {
 namespace {
 
 using design::Matrix;
+using detail::comment_safe;
+using detail::discretization_name;
 
 // The shortest decimal that reads back as v (messages and comments).
 std::string shortest(double v) { return fmt::format("{}", v); }
@@ -105,30 +108,6 @@ class Emitter {
   const HeaderOptions& o_;
 };
 
-bool is_identifier(const std::string& n) {
-  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) return false;
-  for (char ch : n)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
-  return true;
-}
-
-const char* discretization_name(design::EsoDiscretization d) {
-  switch (d) {
-    case design::EsoDiscretization::euler: return "forward Euler";
-    case design::EsoDiscretization::zoh: return "zoh";
-    case design::EsoDiscretization::matched: return "matched";
-  }
-  return "?";
-}
-
-// Comment text must not close the comment or hide a line break.
-std::string comment_safe(std::string t) {
-  for (std::size_t p; (p = t.find("*/")) != std::string::npos;) t.replace(p, 2, "* /");
-  for (char& ch : t)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  return t;
-}
-
 }  // namespace
 
 const GammaCase& find_case(const Scenario& s, const std::string& name) {
@@ -168,20 +147,9 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
                         const HeaderOptions& o) {
   const Emitter em(s, c, o);
   const std::string name = o.name.empty() ? make_header_name(s, c) : o.name;
-  if (!is_identifier(name))
-    em.fail("name \"" + name + "\" is not a C++ identifier; expected letters, digits and '_', not starting "
-            "with a digit");
-
-  // The sampled design the core runs.
-  if (!d.eso || !d.sampled)
-    em.fail("the design is continuous (no [sampling] Ts in the scenario); expected a sampled design, the "
-            "runtime core steps at a fixed Ts");
+  if (const std::string why = detail::emit_refusal(s, d, name); !why.empty()) em.fail(why);
   const design::DiscreteEso& e = *d.eso;
   const double rho = d.sampled->spectral_radius;
-  if (!(rho < 1))
-    em.fail(fmt::format("the sampled closed loop is not stable: spectral radius {} at Ts = {} s ({} ESO); "
-                        "expected < 1 (try another discretization or a shorter Ts)",
-                        shortest(rho), shortest(e.Ts), discretization_name(s.spec.discretization)));
   const double ts = to_scalar(e.Ts, o.scalar);
   const double min_normal = o.scalar == HeaderScalar::float32 ? static_cast<double>(FLT_MIN) : DBL_MIN;
   if (!(std::isfinite(ts) && ts >= min_normal))
@@ -191,12 +159,8 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
 
   const auto NX = d.lq.K.cols(), NU = d.lq.K.rows(), NE = d.aug.A.rows(), NY = d.aug.C.rows();
   const auto NQ = NE - NX;
-  if (d.u_min.size() != NU || d.u_max.size() != NU)
-    em.fail("limits.u_min / limits.u_max are not set; expected finite input limits (" + std::to_string(NU) +
-            " each) for the firmware");
   for (Eigen::Index i = 0; i < NU; ++i)
-    if (!std::isfinite(d.u_min(i)) || !std::isfinite(d.u_max(i)) ||
-        !std::isfinite(to_scalar(d.u_min(i), o.scalar)) || !std::isfinite(to_scalar(d.u_max(i), o.scalar)))
+    if (!std::isfinite(to_scalar(d.u_min(i), o.scalar)) || !std::isfinite(to_scalar(d.u_max(i), o.scalar)))
       em.fail(fmt::format("limits.u_min[{}] = {}, limits.u_max[{}] = {}: expected finite input limits in {}",
                           i, shortest(d.u_min(i)), i, shortest(d.u_max(i)), scalar_name(o.scalar)));
 
