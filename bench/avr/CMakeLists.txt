@@ -12,7 +12,7 @@ add_custom_command(OUTPUT ${bench_elf}
   COMMAND ${AVR_GXX} ${avr_fw_flags} -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/arduino/adrc/src
           ${CMAKE_CURRENT_SOURCE_DIR}/bench_firmware.cpp ${CMAKE_CURRENT_BINARY_DIR}/baseline_step.o -o ${bench_elf}
   COMMAND ${AVR_SIZE} ${bench_elf}
-  DEPENDS bench_firmware.cpp baseline_step.c baseline_step.h ${iwp_gains} ${cs_gains} ${core_headers}
+  DEPENDS bench_firmware.cpp bench_inputs.h baseline_step.c baseline_step.h ${iwp_gains} ${cs_gains} ${core_headers}
           ${PROJECT_SOURCE_DIR}/arduino/adrc/src/adrc_pi2.h VERBATIM)
 add_custom_target(adrc_bench_firmware ALL DEPENDS ${bench_elf})
 
@@ -34,7 +34,7 @@ add_custom_command(OUTPUT ${fixed_elf}
   COMMAND ${AVR_GXX} ${avr_fw_flags} -I${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/bench_fixed.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/baseline_step.o -o ${fixed_elf}
   COMMAND ${AVR_SIZE} ${fixed_elf}
-  DEPENDS bench_fixed.cpp ${bench_elf} ${fixed_cs} ${fixed_cs10} ${cs_gains} ${core_headers} VERBATIM)
+  DEPENDS bench_fixed.cpp bench_inputs.h ${bench_elf} ${fixed_cs} ${fixed_cs10} ${cs_gains} ${core_headers} VERBATIM)
 add_custom_target(adrc_bench_fixed ALL DEPENDS ${fixed_elf})
 
 add_executable(avr_cycles avr_cycles.cpp)

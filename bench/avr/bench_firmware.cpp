@@ -9,13 +9,12 @@
 //   0xF0/0xF1     an empty pair: the marker overhead, subtracted by the host
 //   0xFF          done
 //
-// Inputs vary from step to step (float routines take data-dependent time):
-// a decaying oscillation with the amplitudes of the closed-loop runs.
+// Inputs vary from step to step (bench_inputs.h: DecayingPhasor).
 #include <avr/io.h>
 #include <stdint.h>
 
 #include "adrc_pi2.h"
-#include "baseline_step.h"
+#include "bench_inputs.h"
 #include "case_study_gains.h"
 #include "iwp_gains.h"
 
@@ -30,34 +29,16 @@ int main() {
   GPIOR0 = 0xF0;
   GPIOR0 = 0xF1;
 
-  float a = amplitude, c = 1.0f, s = 0.0f;  // rotating phasor, decaying
-  const float rc = 0.9950042f, rs = 0.0998334f, decay = 0.995f;
+  DecayingPhasor in(amplitude);
 
   cs::ControllerType ccs(cs::gains);
   iw::ControllerType ciw(iw::gains);
   adrc::iwp::Pi2SpeedLoop pi2(adrc::iwp::paper_pi2_gains(iw::gains.Ts, 1.0f));
-  cs_baseline base;
-  base.phi01 = cs::gains.Phi[0][1];
-  base.phi10 = cs::gains.Phi[1][0];
-  base.phi11 = cs::gains.Phi[1][1];
-  base.phi12 = cs::gains.Phi[1][2];
-  base.gam1 = cs::gains.Gam[1][0];
-  base.l0 = cs::gains.Lp[0][0];
-  base.l1 = cs::gains.Lp[1][0];
-  base.l2 = cs::gains.Lp[2][0];
-  base.f0 = cs::gains.F[0][0];
-  base.f1 = cs::gains.F[0][1];
-  base.f2 = cs::gains.F[0][2];
-  base.u_min = cs::gains.u_min[0];
-  base.u_max = cs::gains.u_max[0];
-  base.e0 = base.e1 = base.e2 = 0.0f;
+  cs_baseline base = make_cs_baseline(cs::gains);
 
   for (int k = 0; k < kSteps; ++k) {
-    const float y = a * c, v = a * s;
-    const float nc = c * rc - s * rs;
-    s = s * rc + c * rs;
-    c = nc;
-    a *= decay;
+    float y, v;
+    in.next(y, v);
 
     float yv[1] = {y}, xv[2] = {y, 10.0f * v}, u[1];
     GPIOR0 = 1;

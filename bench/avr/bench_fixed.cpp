@@ -12,12 +12,12 @@
 //                 mul16_portable (fixed_point.hpp) on some input
 //   0xFF          done
 //
-// The input is the decaying oscillation of bench_firmware.cpp, converted to
+// The input is the decaying oscillation of bench_inputs.h, converted to
 // the raw Q format outside the markers (a sensor would deliver raw counts).
 #include <avr/io.h>
 #include <stdint.h>
 
-#include "baseline_step.h"
+#include "bench_inputs.h"
 #include "case_study_fixed.h"
 #include "case_study_10khz_fixed.h"
 #include "case_study_gains.h"
@@ -61,34 +61,17 @@ int main() {
   GPIOR0 = 0xF0;
   GPIOR0 = 0xF1;
 
-  float a = amplitude, c = 1.0f, s = 0.0f;  // rotating phasor, decaying
-  const float rc = 0.9950042f, rs = 0.0998334f, decay = 0.995f;
+  DecayingPhasor in(amplitude);
 
   c10::FixedController f10;
   c2::FixedController f2;
   // The baseline with the float gains of the 2 kHz design (float header).
-  cs_baseline base;
-  base.phi01 = cf::gains.Phi[0][1];
-  base.phi10 = cf::gains.Phi[1][0];
-  base.phi11 = cf::gains.Phi[1][1];
-  base.phi12 = cf::gains.Phi[1][2];
-  base.gam1 = cf::gains.Gam[1][0];
-  base.l0 = cf::gains.Lp[0][0];
-  base.l1 = cf::gains.Lp[1][0];
-  base.l2 = cf::gains.Lp[2][0];
-  base.f0 = cf::gains.F[0][0];
-  base.f1 = cf::gains.F[0][1];
-  base.f2 = cf::gains.F[0][2];
-  base.u_min = cf::gains.u_min[0];
-  base.u_max = cf::gains.u_max[0];
-  base.e0 = base.e1 = base.e2 = 0.0f;
+  cs_baseline base = make_cs_baseline(cf::gains);
 
   for (int k = 0; k < kSteps; ++k) {
-    const float y = a * c;
-    const float nc = c * rc - s * rs;
-    s = s * rc + c * rs;
-    c = nc;
-    a *= decay;
+    float y, v;
+    in.next(y, v);
+    (void)v;
 
     const fx::q32 y10[1] = {fx::from_real(y, c10::kQy[0])}, y2[1] = {fx::from_real(y, c2::kQy[0])};
     fx::q32 u[1];
