@@ -82,24 +82,16 @@ int main(int argc, char** argv) {
   constexpr double kH = 1e-4, kT = 10.0;
   constexpr long kSteps = 100000;
   const design::Design d = design::design(s);
-  if (what == "sim") {
+  if (what == "sim" || what == "dopri5") {
     sim::SimOptions o;
     o.T = kT;
     o.h = kH;
-    o.disturbance = {sim::Signal::sine(2, 1)};
-    const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
-    double iae = 0;
-    const double t = median_seconds(reps, 1, [&] { iae = simr.run().metrics.iae[0]; });
-    print(t, reps, iae);
-    return 0;
-  }
-  if (what == "dopri5") {
-    sim::SimOptions o;
-    o.T = kT;
-    o.h = argc > 3 ? std::atof(argv[3]) : 1e-2;
-    o.integrator = sim::Integrator::dopri5;
-    o.rtol = 1e-8;
-    o.atol = 1e-10;
+    if (what == "dopri5") {
+      o.h = argc > 3 ? std::atof(argv[3]) : 1e-2;
+      o.integrator = sim::Integrator::dopri5;
+      o.rtol = 1e-8;
+      o.atol = 1e-10;
+    }
     o.disturbance = {sim::Signal::sine(2, 1)};
     const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
     double iae = 0;
