@@ -12,13 +12,14 @@
 namespace adrc {
 namespace core {
 
-template <typename T, unsigned NX, unsigned NE, unsigned NU>
+// Skip: whether the sums skip structural zeros and ones (Sum, scalar.hpp).
+template <typename T, unsigned NX, unsigned NE, unsigned NU, bool Skip = detail::SoftFloat<T>::value>
 ADRC_CORE_INLINE Status control_law(const T (&F)[NU][NE], const T (&G)[NU][NX], const T (&u_min)[NU],
                           const T (&u_max)[NU], const T (&e)[NE], const T* x, T (&u)[NU]) {
   Status status = kOk;
   T un[NU];
   for (unsigned i = 0; i < NU; ++i) {
-    Sum<T> acc;  // F e + G x; -(a + b) is exactly (0 - a) - b
+    Sum<T, Skip> acc;  // F e + G x; -(a + b) is exactly (0 - a) - b
     detail::for_each_index<NE>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { acc.add(F[i][j], e[j]); });
     if (x != nullptr) detail::for_each_index<NX>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { acc.add(G[i][j], x[j]); });
     const T s = -acc.value();

@@ -35,7 +35,7 @@ class Controller : public detail::EsoState<T, NX + NQ, NU> {
 
  private:
   Status update(const T (&y)[NY], const T* x, T (&u)[NU]) {
-    return detail::eso_step(*g_, this->xhat_, this->u_hold_, y, x, u);
+    return detail::eso_step<detail::SoftFloat<T>::value>(*g_, this->xhat_, this->u_hold_, y, x, u);
   }
 
   const GainsType* g_;

@@ -49,8 +49,10 @@ ADRC_CORE_INLINE Status hold(Status s, const T (&u_hold)[NU], T (&u)[NU]) {
   return s;
 }
 
-// x is the measured state error (eq. 23) or null.
-template <typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
+// x is the measured state error (eq. 23) or null. Skip: whether the sums skip
+// the gains' structural zeros and ones (Sum, scalar.hpp): always for gains the
+// compiler knows, else only with software floating point.
+template <bool Skip, typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
 ADRC_CORE_INLINE Status eso_step(const Gains<T, NX, NQ, NU, NY>& g, T (&xhat)[NX + NQ], T (&u_hold)[NU],
                                  const T (&y)[NY], const T* x, T (&u)[NU]) {
   constexpr unsigned NE = NX + NQ;
@@ -63,10 +65,9 @@ ADRC_CORE_INLINE Status eso_step(const Gains<T, NX, NQ, NU, NY>& g, T (&xhat)[NX
     if (!ok) return hold(kInputFault, u_hold, u);
   }
 
-  // The sums skip structural zeros and ones of the gains (Sum, scalar.hpp).
   T nu[NY];  // innovation y - Ct e
   for_each_index<NY>([&](unsigned i) ADRC_CORE_LAMBDA_INLINE {
-    Sum<T> s(y[i]);
+    Sum<T, Skip> s(y[i]);
     for_each_index<NE>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { s.sub(g.Ct[i][j], xhat[j]); });
     nu[i] = s.value();
   });
@@ -74,17 +75,17 @@ ADRC_CORE_INLINE Status eso_step(const Gains<T, NX, NQ, NU, NY>& g, T (&xhat)[NX
   T ec_buf[NE];  // the estimate the control law uses: e + M nu (current form), else e
   if (current)
     for_each_index<NE>([&](unsigned i) ADRC_CORE_LAMBDA_INLINE {
-      Sum<T> s(xhat[i]);
+      Sum<T, Skip> s(xhat[i]);
       for_each_index<NY>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { s.add(g.M[i][j], nu[j]); });
       ec_buf[i] = s.value();
     });
   const T (&ec)[NE] = current ? ec_buf : xhat;
   T un[NU] = {};  // initialized for avr-gcc 5.4, which cannot see control_law fill it
-  const Status status = control_law<T, NX, NE, NU>(g.F, g.G, g.u_min, g.u_max, ec, measured ? x : nullptr, un);
+  const Status status = control_law<T, NX, NE, NU, Skip>(g.F, g.G, g.u_min, g.u_max, ec, measured ? x : nullptr, un);
   if (status & kStateFault) return hold(kStateFault, u_hold, u);
   T next[NE];  // e+ = Phi e_c + Gam u + Lp nu, fed with the applied u
   for_each_index<NE>([&](unsigned i) ADRC_CORE_LAMBDA_INLINE {
-    Sum<T> s;
+    Sum<T, Skip> s;
     for_each_index<NE>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { s.add(g.Phi[i][j], ec[j]); });
     for_each_index<NU>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { s.add(g.Gam[i][j], un[j]); });
     if (!current) for_each_index<NY>([&](unsigned j) ADRC_CORE_LAMBDA_INLINE { s.add(g.Lp[i][j], nu[j]); });

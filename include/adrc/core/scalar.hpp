@@ -4,7 +4,9 @@
 // For float and double the tests look at the IEEE 754 bits (an integer AND and
 // compare: on a chip without an FPU, such as the ATmega328P, a float compare is
 // a library call of some 40 cycles, a subtraction about 100). Any other T uses
-// the arithmetic forms. float and double are assumed IEEE 754 binary32 /
+// the arithmetic forms. Where the target has the FPU for the type
+// (detail::SoftFloat is false), compares and sums use the hardware instead: a
+// branch per coefficient costs more there than the multiplication it saves. float and double are assumed IEEE 754 binary32 /
 // binary64 (avr-gcc's double is binary32) with the same byte order as the
 // integers of their size, true of every target the project builds for.
 #pragma once
@@ -35,6 +37,37 @@ struct Ieee<8> {
   static constexpr Bits kExp = 0x7FF0000000000000ull, kAbs = 0x7FFFFFFFFFFFFFFFull,
                         kOne = 0x3FF0000000000000ull;
 };
+
+// Whether T's arithmetic is done in software on this target: float and double
+// on AVR (avr-gcc's double is binary32), and on an ARM core without an FPU for
+// that size (__ARM_FP bit 2: single precision, bit 3: double).
+template <typename T>
+struct SoftFloat {
+  static const bool value = false;
+};
+#if defined(__AVR__)
+template <>
+struct SoftFloat<float> {
+  static const bool value = true;
+};
+template <>
+struct SoftFloat<double> {
+  static const bool value = true;
+};
+#elif defined(__arm__)
+#if !defined(__ARM_FP) || !(__ARM_FP & 4)
+template <>
+struct SoftFloat<float> {
+  static const bool value = true;
+};
+#endif
+#if !defined(__ARM_FP) || !(__ARM_FP & 8)
+template <>
+struct SoftFloat<double> {
+  static const bool value = true;
+};
+#endif
+#endif
 
 template <typename F>
 ADRC_CORE_INLINE typename Ieee<sizeof(F)>::Bits bits(F x) {
@@ -101,8 +134,12 @@ template <typename T>
 ADRC_CORE_INLINE bool less(T a, T b) {
   return a < b;
 }
-ADRC_CORE_INLINE bool less(float a, float b) { return detail::order_key(a) < detail::order_key(b); }
-ADRC_CORE_INLINE bool less(double a, double b) { return detail::order_key(a) < detail::order_key(b); }
+ADRC_CORE_INLINE bool less(float a, float b) {
+  return detail::SoftFloat<float>::value ? detail::order_key(a) < detail::order_key(b) : a < b;
+}
+ADRC_CORE_INLINE bool less(double a, double b) {
+  return detail::SoftFloat<double>::value ? detail::order_key(a) < detail::order_key(b) : a < b;
+}
 
 // v is finite and lo <= v <= hi (lo, hi not NaN).
 template <typename T>
@@ -117,19 +154,24 @@ ADRC_CORE_INLINE bool in_range(T v, T lo, T hi) {
 // 1 * y = y exactly), except that a sum that is zero may have the other sign.
 // The gains of a sampled ESO are mostly such coefficients (Phi = I + A~ Ts,
 // B~u and C~ = [C 0] are sparse), which roughly halves the step on a chip
-// without an FPU.
-template <typename T>
+// without an FPU. Skip says whether to skip: where it is free or pays, that
+// is for coefficients the compiler knows (StaticController's gains fold
+// away) or with software floating point. The default, for gains read at run
+// time, skips only with software floating point: with an FPU every term is
+// then a multiply-add without a branch (the same value, up to the sign of a
+// zero).
+template <typename T, bool Skip = detail::SoftFloat<T>::value>
 class Sum {
  public:
   Sum() : s_(T(0)), any_(false) {}
   explicit Sum(T start) : s_(start), any_(true) {}
   ADRC_CORE_INLINE void add(T c, T x) {
-    if (is_zero(c)) return;
-    term(is_one(c) ? x : c * x);
+    if (Skip && is_zero(c)) return;
+    term(Skip && is_one(c) ? x : c * x);
   }
   ADRC_CORE_INLINE void sub(T c, T x) {
-    if (is_zero(c)) return;
-    const T p = is_one(c) ? x : c * x;
+    if (Skip && is_zero(c)) return;
+    const T p = Skip && is_one(c) ? x : c * x;
     if (any_)
       s_ -= p;
     else

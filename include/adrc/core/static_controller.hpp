@@ -29,10 +29,10 @@ class StaticController : public detail::EsoState<typename GainsT::Scalar, GainsT
   StaticController() {}
 
   Status step(const T (&y)[NY], T (&u)[NU]) {
-    return detail::eso_step(G, this->xhat_, this->u_hold_, y, static_cast<const T*>(nullptr), u);
+    return detail::eso_step<true>(G, this->xhat_, this->u_hold_, y, static_cast<const T*>(nullptr), u);
   }
   Status step(const T (&y)[NY], const T (&x)[NX], T (&u)[NU]) {
-    return detail::eso_step(G, this->xhat_, this->u_hold_, y, x, u);
+    return detail::eso_step<true>(G, this->xhat_, this->u_hold_, y, x, u);
   }
 
   const GainsT& gains() const { return G; }
