@@ -1,5 +1,6 @@
-// The core's sums skip the gains' structural zeros and ones (core::Sum,
-// scalar.hpp) and test finiteness on the bits. The claim is that this changes
+// The core's sums may skip the gains' structural zeros and ones (core::Sum,
+// scalar.hpp; on this host only with Skip forced on, as below) and test
+// finiteness on the bits. The claim is that this changes
 // no value: here the controller runs against the plain dense loops of the
 // update equations (core/gains.hpp), written out independently below, on
 // gains full of 0, 1 and -0 entries, in float and double, both ESO forms, with
@@ -84,6 +85,21 @@ struct Reference {
   }
 };
 
+// The step with the skipping sums forced on (Sum<T, true>), as on a chip
+// without an FPU or with compile-time gains, but with the gains read at run
+// time, so that the skips are taken on this host too.
+template <typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
+class Skipping : public core::detail::EsoState<T, NX + NQ, NU> {
+ public:
+  explicit Skipping(const core::Gains<T, NX, NQ, NU, NY>& g) : g_(g) {}
+  core::Status step(const T (&y)[NY], const T* x, T (&u)[NU]) {
+    return core::detail::eso_step<true>(g_, this->xhat_, this->u_hold_, y, x, u);
+  }
+
+ private:
+  const core::Gains<T, NX, NQ, NU, NY>& g_;
+};
+
 // Adds the number of saturated steps to *saturated.
 template <typename T, unsigned NX, unsigned NQ, unsigned NU, unsigned NY>
 void compare(std::uint64_t seed, core::EsoForm form, bool measured, int* saturated) {
@@ -121,7 +137,8 @@ void compare(std::uint64_t seed, core::EsoForm form, bool measured, int* saturat
     g.x_min[i] = T(-100);
     g.x_max[i] = T(100);
   }
-  C c(g);
+  C c(g);  // skips only with software floating point (Sum's default)
+  Skipping<T, NX, NQ, NU, NY> sk(g);
   Reference<T, NX, NQ, NU, NY> ref{g};
   for (int k = 0; k < 100; ++k) {
     T y[NY], x[NX], u[NU], ur[NU];
@@ -134,6 +151,12 @@ void compare(std::uint64_t seed, core::EsoForm form, bool measured, int* saturat
     *saturated += unsat ? 0 : 1;
     for (unsigned i = 0; i < NU; ++i) ASSERT_EQ(u[i], ur[i]) << "seed " << seed << " k = " << k << " u" << i;
     for (unsigned i = 0; i < NE; ++i) ASSERT_EQ(c.state()[i], ref.e[i]) << "seed " << seed << " k = " << k << " e" << i;
+    T us[NU];
+    const core::Status ss = sk.step(y, measured ? x : nullptr, us);
+    ASSERT_EQ(ss, st) << "k = " << k;
+    for (unsigned i = 0; i < NU; ++i) ASSERT_EQ(us[i], ur[i]) << "skipping, seed " << seed << " k = " << k << " u" << i;
+    for (unsigned i = 0; i < NE; ++i)
+      ASSERT_EQ(sk.state()[i], ref.e[i]) << "skipping, seed " << seed << " k = " << k << " e" << i;
   }
 }
 
