@@ -29,19 +29,25 @@ using MapM = Eigen::Map<Matrix>;
 constexpr double kRefineAbove = 1e-13;
 constexpr int kNewtonSteps = 4;
 
-// The SB02MD fast path (CARE only) is tried for n <= kFastMaxN when the
-// Cholesky estimate of rcond(R) is at least kFastMinRcondR (always for one
-// input; G = B R^{-1} B' then loses at most ~1e6 eps), and its X is kept only with a residual of at
-// most kFastAccept (~45 eps: on badly scaled data, e.g. the double integrator
-// with Q/R = 1e6 of test_lqr.cpp, SB02MD's residual is 3e-14 and its X off by
-// 8e-12, where SB02OD's is exact to 1e-14). Anything else goes to SB02OD,
-// which works on B and R without inverting R. For larger n the attempt rarely
-// passes the gate (residuals grow with n) and would only add its cost.
+// The fast path (CARE only) is Laub's Schur method: LAPACK DGEES orders the
+// real Schur form of the 2n Hamiltonian with SLICOT's SB02MV (stable
+// eigenvalues first), as SLICOT SB02MD does; X = U21 U11^{-1} then comes from
+// the LU solve the symmetry check needs anyway. SB02MD itself also scales the
+// blocks and estimates rcond(U11), work the checks below make redundant
+// (1.0 of its 3.7 us here). It is tried for n <= kFastMaxN when the Cholesky
+// estimate of rcond(R) is at least kFastMinRcondR (always for one input;
+// G = B R^{-1} B' then loses at most ~1e6 eps), and its X is kept only with a
+// residual of at most kFastAccept (~45 eps: on badly scaled data, e.g. the
+// double integrator with Q/R = 1e6 of test_lqr.cpp, the Schur method's
+// residual is 3e-14 and its X off by 8e-12, where SB02OD's is exact to
+// 1e-14). Anything else goes to SB02OD, which works on B and R without
+// inverting R. For larger n the attempt rarely passes the gate (residuals
+// grow with n) and would only add its cost.
 constexpr Eigen::Index kFastMaxN = 4;
 constexpr double kFastMinRcondR = 1e-6;
 constexpr double kFastAccept = 1e-14;
 
-// SB02MD's, SB02OD's and SB03MD's arrays and the verification's temporaries
+// The fast path's, SB02OD's and SB03MD's arrays and the verification's temporaries
 // live in one buffer per thread, grown on demand: after the first call of a
 // given size the solver part allocates nothing (for n > 2 the input checks and
 // the closed-loop eigenvalues, and always the fast path's LU pivots and the
@@ -155,9 +161,10 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
   //   verification: B'X or B'XA (m x n), gain G (m x n), XB (n x m), three
   //     Riccati terms and the residual (n x n each), A - BG (n x n), R or
   //     R + B'XB (m x m);
-  //   SB02MD fast path: R's Cholesky factor (m x m), W = L^{-1}B' (m x n),
-  //     G, U11, U21' and the unsymmetrized X (n x n each); S, U, WR/WI and
-  //     DWORK (6n) share SB02OD's S, U, ALFAR/ALFAI and DWORK;
+  //   fast path: R's Cholesky factor (m x m), W = L^{-1}B' (m x n), G, U11,
+  //     U21' and the unsymmetrized X (n x n each); the Hamiltonian and its
+  //     Schur form, U, WR/WI and DGEES's WORK (6n) share SB02OD's S, U,
+  //     ALFAR/ALFAI and DWORK;
   //   Newton refinement (SB03MD, JOB = 'X', FACT = 'N'): trial X, U and the
   //     right-hand side (n x n each), WR/WI (n each), DWORK max(n^2, 3n).
   const Int N = static_cast<Int>(n), M = static_cast<Int>(m), P = 0, one = 1;
@@ -236,13 +243,13 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
     return discrete ? (poles.cwiseAbs().array() < 1).all() : (poles.real().array() < 0).all();
   };
   double residual = std::numeric_limits<double>::infinity();
-  bool fast = false;  // x, g and poles come from SB02MD and passed every check
+  bool fast = false;  // x, g and poles come from the fast path and passed every check
 
-  // Fast path (small CARE, well-conditioned R): SB02MD, Laub's Schur method
-  // on the 2n Hamiltonian [A, -G; -Q, -A'], G = B R^{-1} B' (eq. 8). Its X is
-  // kept only if it passes the symmetry check, its residual is at most
-  // kFastAccept and A - BG is Hurwitz; otherwise everything below runs on
-  // SB02OD's extended pencil, as if the fast path had not been tried.
+  // Fast path (small CARE, well-conditioned R): Laub's Schur method on the 2n
+  // Hamiltonian [A, -G; -Q, -A'], G = B R^{-1} B' (eq. 8). Its X is kept only
+  // if it passes the symmetry check, its residual is at most kFastAccept and
+  // A - BG is Hurwitz; otherwise everything below runs on SB02OD's extended
+  // pencil, as if the fast path had not been tried.
   if (!discrete && n <= kFastMaxN) {
     MapM rl = ws.mat(m, m), w = ws.mat(m, n), gm = ws.mat(n, n), u11 = ws.mat(n, n), u21t = ws.mat(n, n),
          xraw = ws.mat(n, n);
@@ -262,22 +269,44 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
       }
     }
     if (g_ok) {
-      a = A;
-      x = Q;  // SB02MD overwrites Q with X
-      const Int ldw_md = 6 * N;  // <= ldwork
-      sb02md_("C", "D", "U", "G", "S", &N, a.data(), &N, gm.data(), &N, x.data(), &N, &rcond, alfar, alfai, s,
-              &n2, u, &n2, ws.i.data(), dwork, &ldw_md, ws.l.data(), &info, 1, 1, 1, 1, 1);
-      if (info == 0) {
-        // Symmetry of X = U21 U11^{-1} as the Schur vectors give it (SB02MD
-        // symmetrizes its X; symmetry is scale-free, so SCAL = 'G' does not
-        // matter): U11' X' = U21'.
+      // H in s (2n x 2n, column-major), from the upper triangles of G and Q,
+      // with SB02MD's scaling (SCAL = 'G'): if q = sqrt||Q||_1 > g =
+      // sqrt||G||_1 > 0, Q is divided and G multiplied by q/g, and the X of
+      // the scaled equation times q/g solves the original one.
+      const auto norm1 = [n](const auto& S) {  // 1-norm of the symmetric S (upper triangle)
+        double best = 0;
+        for (Eigen::Index j = 0; j < n; ++j) {
+          double c = 0;
+          for (Eigen::Index i = 0; i < n; ++i) c += std::abs(i <= j ? S(i, j) : S(j, i));
+          best = std::max(best, c);
+        }
+        return best;
+      };
+      const double qn = std::sqrt(norm1(Q)), gn = std::sqrt(norm1(gm));
+      const double scale = qn > gn && gn > 0 ? qn / gn : 1.0;
+      Eigen::Map<Matrix, 0, Eigen::OuterStride<>> H(s, n2, n2, Eigen::OuterStride<>(n2));
+      H.topLeftCorner(n, n) = A;
+      H.bottomRightCorner(n, n) = -A.transpose();
+      for (Eigen::Index j = 0; j < n; ++j)
+        for (Eigen::Index i = 0; i < n; ++i) {
+          const bool up = i <= j;
+          H(i, n + j) = -(up ? gm(i, j) : gm(j, i)) * scale;
+          H(n + i, j) = -(up ? Q(i, j) : Q(j, i)) / scale;
+        }
+      Int sdim = 0;
+      const Int lw = 3 * n2;  // <= ldwork
+      dgees_("V", "S", sb02mv_, &n2, s, &n2, &sdim, alfar, alfai, u, &n2, dwork, &lw, ws.l.data(), &info, 1, 1);
+      // n stable eigenvalues: none on the imaginary axis (else SB02OD reports it).
+      if (info == 0 && sdim == N) {
+        // X' = (U11')^{-1} U21'; symmetric to rounding if U is accurate.
         const Eigen::Map<Matrix, 0, Eigen::OuterStride<>> U(u, n2, n2, Eigen::OuterStride<>(n2));
         u11 = U.topLeftCorner(n, n);
         u21t = U.bottomLeftCorner(n, n).transpose();
         const Eigen::PartialPivLU<Eigen::Ref<Matrix>> lu(u11);
         xraw.noalias() = lu.transpose().solve(u21t);
         const double asym = (xraw - xraw.transpose()).norm();
-        if (x.allFinite() && xraw.allFinite() && asym <= kRiccatiResidualTol * xraw.norm()) {
+        if (xraw.allFinite() && asym <= kRiccatiResidualTol * xraw.norm()) {
+          x = (0.5 * scale) * (xraw + xraw.transpose());
           residual = evaluate(x);
           fast = residual <= kFastAccept && closed_loop_stable();
         }

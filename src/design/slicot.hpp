@@ -7,8 +7,7 @@
 // The workspace sizes below are the documented minima; they were checked
 // against SLICOT 5.0 (Debian's libslicot0 5.0+20101122) with guard values
 // after every array, for SB02OD with n <= 40, m <= 21 and both DICO values,
-// SB01BD with n <= 30, SB03MD with n <= 40, and SB02MD (DICO = 'C', LDWORK =
-// 6N) with n <= 40: nothing is written beyond.
+// SB01BD with n <= 30 and SB03MD with n <= 40: nothing is written beyond.
 #pragma once
 
 #include <cstddef>
@@ -43,23 +42,20 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
              adrc::design::fortran::Int* info, std::size_t dico_len, std::size_t jobb_len, std::size_t fact_len,
              std::size_t uplo_len, std::size_t jobl_len, std::size_t sort_len);
 
-// SLICOT SB02MD: continuous (DICO = 'C') or discrete algebraic Riccati
-// equation by Laub's Schur method on the 2N Hamiltonian (symplectic) matrix,
-// given G = B R^{-1} B' instead of B and R. UPLO = 'U': the upper triangles of
-// G and Q are read; Q is overwritten by X (symmetrized). SCAL = 'G' scales
-// the off-diagonal blocks by ||Q||_1 / ||G||_1, SORT = 'S' orders the stable
-// eigenvalues first. On exit WR/WI hold the eigenvalues of S, S its ordered
-// real Schur form and U the Schur vectors (X = U21 U11^{-1}). HINV is read
-// only for DICO = 'D'. Workspace: IWORK 2N, BWORK 2N, LDWORK >= max(1, 6N)
-// (continuous); S and U are 2N-by-2N.
-void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal, const char* sort,
-             const adrc::design::fortran::Int* n, double* a, const adrc::design::fortran::Int* lda, double* g,
-             const adrc::design::fortran::Int* ldg, double* q, const adrc::design::fortran::Int* ldq,
-             double* rcond, double* wr, double* wi, double* s, const adrc::design::fortran::Int* lds, double* u,
-             const adrc::design::fortran::Int* ldu, adrc::design::fortran::Int* iwork, double* dwork,
-             const adrc::design::fortran::Int* ldwork, adrc::design::fortran::Logical* bwork,
-             adrc::design::fortran::Int* info, std::size_t dico_len, std::size_t hinv_len, std::size_t uplo_len,
-             std::size_t scal_len, std::size_t sort_len);
+// LAPACK DGEES: real Schur form S = U' H U with the eigenvalues that SELECT
+// accepts ordered first (SORT = 'S'; SDIM counts them) and the Schur vectors
+// in U (JOBVS = 'V'). SELECT is called as SELECT(WR, WI). LWORK >= max(1, 3N),
+// BWORK: N.
+typedef adrc::design::fortran::Logical (*dgees_select2)(const double* wr, const double* wi);
+void dgees_(const char* jobvs, const char* sort, dgees_select2 select, const adrc::design::fortran::Int* n,
+            double* a, const adrc::design::fortran::Int* lda, adrc::design::fortran::Int* sdim, double* wr,
+            double* wi, double* vs, const adrc::design::fortran::Int* ldvs, double* work,
+            const adrc::design::fortran::Int* lwork, adrc::design::fortran::Logical* bwork,
+            adrc::design::fortran::Int* info, std::size_t jobvs_len, std::size_t sort_len);
+
+// SLICOT SB02MV: the ordering SB02MD uses for a continuous-time Hamiltonian,
+// true for an eigenvalue with a negative real part (REIG < 0).
+adrc::design::fortran::Logical sb02mv_(const double* reig, const double* ieig);
 
 // SLICOT SB01BD: pole assignment by state feedback (Varga's Schur method).
 // Computes F with eig(A + B F) = the given poles for the eigenvalues of A that
