@@ -39,7 +39,7 @@ constexpr int kNewtonSteps = 4;
 // G = B R^{-1} B' then loses at most ~1e6 eps), and its X is kept only with a
 // residual of at most kFastAccept (~45 eps: on badly scaled data, e.g. the
 // double integrator with Q/R = 1e6 of test_lqr.cpp, the Schur method's
-// residual is 3e-14 and its X off by 8e-12, where SB02OD's is exact to
+// residual, measured with SB02MD, is 3e-14 and its X off by 8e-12, where SB02OD's is exact to
 // 1e-14). Anything else goes to SB02OD, which works on B and R without
 // inverting R. For larger n the attempt rarely passes the gate (residuals
 // grow with n) and would only add its cost.

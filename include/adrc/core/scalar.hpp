@@ -6,9 +6,10 @@
 // a library call of some 40 cycles, a subtraction about 100). Any other T uses
 // the arithmetic forms. Where the target has the FPU for the type
 // (detail::SoftFloat is false), compares and sums use the hardware instead: a
-// branch per coefficient costs more there than the multiplication it saves. float and double are assumed IEEE 754 binary32 /
-// binary64 (avr-gcc's double is binary32) with the same byte order as the
-// integers of their size, true of every target the project builds for.
+// branch per coefficient costs more there than the multiplication it saves.
+// float and double are assumed IEEE 754 binary32 / binary64 (avr-gcc's double
+// is binary32) with the same byte order as the integers of their size, true of
+// every target the project builds for.
 #pragma once
 
 #if defined(__GNUC__)
