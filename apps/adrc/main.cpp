@@ -15,6 +15,7 @@
 #include "adrc/io/design_report.hpp"
 #include "adrc/io/emit_fixed_header.hpp"
 #include "adrc/io/emit_header.hpp"
+#include "adrc/io/plant_table.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
 #include "adrc/report/run.hpp"
@@ -104,6 +105,13 @@ int run_reproduce(const adrc::report::ReproduceOptions& o, bool json) {
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
+// `plants [--json]`: the builtin plants of the registry (docs/scenarios.md holds the same text).
+int run_plants(bool json) {
+  const std::string out = json ? adrc::io::plants_json().dump(2) + "\n" : adrc::io::plants_markdown();
+  std::cout << out << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,6 +174,12 @@ int main(int argc, char** argv) {
   reproduce->add_option("--scenarios", repro.scenario_dir,
                         "read paper_case_study.toml and paper_iwp.toml from DIR instead of the built-in copies");
 
+  bool plants_json = false;
+  CLI::App* plants = app.add_subcommand(
+      "plants", "List the builtin plants ([plant] builtin = ...): channels, parameters with units, defaults and "
+                "ranges (Markdown)");
+  plants->add_flag("--json", plants_json, "print one JSON array instead");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --help-all, --version
@@ -177,6 +191,7 @@ int main(int argc, char** argv) {
   try {
     if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
     if (run->parsed()) return run_run(file, csv_dir, run_json);
+    if (plants->parsed()) return run_plants(plants_json);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;
       if (no_write) repro.out.clear();

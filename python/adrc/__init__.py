@@ -48,7 +48,7 @@ STATUS_STATE_FAULT = _adrc.STATUS_STATE_FAULT
 __all__ = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError",
     "care", "dare", "lqr", "dlqr", "place", "acker", "ctrb", "obsv", "c2d",
-    "bandwidth_poles", "plant_model", "case_study_model", "iwp_model",
+    "bandwidth_poles", "plant_model", "case_study_model", "iwp_model", "plants",
     "design", "Design", "PlantModel", "Controller",
     "Signal", "PlantSpec", "SimOptions", "simulate", "Result",
     "Scenario", "load_scenario", "parse_scenario", "run_scenario", "ScenarioRun",
@@ -382,7 +382,7 @@ def case_study_model():
     -------
     PlantModel
     """
-    return _adrc.case_study_model()
+    return _adrc.plant_model("case_study")
 
 
 def iwp_model(**params):
@@ -397,21 +397,38 @@ def iwp_model(**params):
     -------
     PlantModel
     """
-    return _adrc.iwp_model(**params)
+    return _adrc.plant_model("iwp", **params)
+
+
+def plants():
+    """The builtin plants of the registry, one dict each.
+
+    Each has ``name``, ``description``, ``reference``, ``parameters`` (a list of
+    dicts with ``name``, ``unit``, ``description``, ``default``, ``range``,
+    ``min``, ``max``, ``choices``, ``derived``), the channels ``states``,
+    ``inputs``, ``outputs``, ``disturbances`` and ``measured`` (dicts with
+    ``name``, ``unit``, ``description``) and ``analytic_model`` (whether it has
+    an analytic design model). Use a name with :func:`design`,
+    :func:`simulate` and ``PlantSpec.builtin(name, **parameters)``.
+    """
+    return _adrc.plants()
+
+
+def _builtin_names():
+    return _adrc.plant_names()
 
 
 def _plant(plant):
     if isinstance(plant, PlantModel):
         return plant
     if isinstance(plant, str):
-        if plant == "case_study":
-            return case_study_model()
-        if plant == "iwp":
-            return iwp_model()
-        raise ValueError(f"plant must be 'case_study', 'iwp', a PlantModel or (A, Bu, Bf, C), got '{plant}'")
+        if plant in _builtin_names():
+            return _adrc.plant_model(plant)
+        raise ValueError(f"plant must be a builtin {_builtin_names()}, a PlantModel or (A, Bu, Bf, C), "
+                         f"got '{plant}'")
     if isinstance(plant, (tuple, list)) and len(plant) == 4:
         return plant_model(*plant)
-    raise TypeError("plant must be a PlantModel, 'case_study', 'iwp' or a tuple (A, Bu, Bf, C), "
+    raise TypeError("plant must be a PlantModel, a builtin's name or a tuple (A, Bu, Bf, C), "
                     f"got {type(plant).__name__}")
 
 
@@ -645,7 +662,7 @@ def simulate(plant, design=None, *, T=10.0, h=1e-4, integrator="rk4", rtol=1e-8,
     ScenarioError
         A scenario run (errors carry the file and case names).
     """
-    if isinstance(plant, (Scenario, str, _os.PathLike)) and plant not in ("case_study", "iwp"):
+    if isinstance(plant, (Scenario, str, _os.PathLike)) and plant not in _builtin_names():
         if design is not None:
             raise TypeError("simulate(scenario, ...) takes no design: the scenario designs its Gamma cases")
         s = _scenario(plant)
@@ -658,13 +675,13 @@ def simulate(plant, design=None, *, T=10.0, h=1e-4, integrator="rk4", rtol=1e-8,
     if not isinstance(design, Design):
         raise TypeError(f"simulate: design must be an adrc.Design, got {type(design).__name__}")
     if isinstance(plant, str):
-        spec = PlantSpec.case_study() if plant == "case_study" else PlantSpec.iwp()
+        spec = PlantSpec.builtin(plant)
     elif isinstance(plant, PlantSpec):
         spec = plant
     elif isinstance(plant, PlantModel):
         spec = PlantSpec.lti(plant, _np.zeros((0, 0)))
     else:
-        raise TypeError("simulate: plant must be 'case_study', a PlantSpec, a PlantModel or a scenario, "
+        raise TypeError("simulate: plant must be a builtin's name, a PlantSpec, a PlantModel or a scenario, "
                         f"got {type(plant).__name__}")
     o = _options(T, h, integrator, rtol, atol, mode, one_sample_delay, x0, xhat0, disturbance,
                  output_noise, state_noise, record_every, settle, settle_absolute, divergence_bound)

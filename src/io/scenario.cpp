@@ -25,7 +25,6 @@
 
 #include "adrc/design/compensator.hpp"
 #include "adrc/design/error.hpp"
-#include "adrc/design/paper_plants.hpp"
 
 namespace adrc::io {
 namespace {
@@ -50,85 +49,6 @@ void parse_name(Context& c, const toml::node& n) {
 }
 
 void parse_description(Context& c, const toml::node& n) { c.s.description = c.in.string(n, "description"); }
-
-design::IwpParameters iwp_parameters(const Reader& in, const toml::node& node) {
-  const std::string path = "[plant.parameters]";
-  const toml::table& t = in.table(node, path);
-  static const std::pair<std::string_view, double design::IwpParameters::*> fields[] = {
-      {"m_b", &design::IwpParameters::m_b}, {"m_w", &design::IwpParameters::m_w},
-      {"l_b", &design::IwpParameters::l_b}, {"l", &design::IwpParameters::l},
-      {"C_b", &design::IwpParameters::C_b}, {"C_w", &design::IwpParameters::C_w},
-      {"I_b", &design::IwpParameters::I_b}, {"I_w", &design::IwpParameters::I_w},
-      {"g", &design::IwpParameters::g}};
-  in.check_keys(t, path, {"m_b", "m_w", "l_b", "l", "C_b", "C_w", "I_b", "I_w", "g"});
-  design::IwpParameters p;
-  for (const auto& [key, member] : fields)
-    if (const toml::node* v = t.get(key)) p.*member = in.number(*v, path + " " + std::string(key));
-  return p;
-}
-
-void parse_plant(Context& c, const toml::node& node) {
-  const Reader& in = c.in;
-  const std::string path = "[plant]";
-  const toml::table& t = in.table(node, path);
-  in.check_keys(t, path, {"builtin", "parameters", "A", "B_u", "B_f", "C"});
-  design::PlantModel& p = c.s.spec.plant;
-
-  if (const toml::node* b = t.get("builtin")) {
-    const std::string name = in.string(*b, "[plant] builtin");
-    for (const char* k : {"A", "B_u", "B_f", "C"})
-      if (const toml::node* m = t.get(k))
-        in.fail(path + " " + k, m,
-                "give either builtin or the matrices A, B_u, C (and B_f), not both; builtin = \"" + name + "\"");
-    const toml::node* params = t.get("parameters");
-    if (name == "case_study") {
-      if (params) in.fail("[plant.parameters]", params, "only builtin = \"iwp\" takes parameters, got builtin = \"case_study\"");
-      p = design::case_study_model();
-    } else if (name == "iwp") {
-      const design::IwpParameters q = params ? iwp_parameters(in, *params) : design::IwpParameters{};
-      c.s.iwp = q;
-      try {
-        p = design::iwp_model(q);
-      } catch (const design::DesignError& e) {
-        in.fail("[plant.parameters]", params, e.what());
-      }
-    } else {
-      in.fail("[plant] builtin", b,
-              "unknown builtin \"" + name + "\", expected one of " + quoted_list({"case_study", "iwp"}));
-    }
-    c.s.builtin = name;
-  } else {
-    if (const toml::node* params = t.get("parameters"))
-      in.fail("[plant.parameters]", params, "parameters need builtin = \"iwp\"; the plant here is given by matrices");
-    const std::string hint = "a matrix (or give builtin = \"case_study\" | \"iwp\")";
-    const toml::node& a = in.required(t, "A", path, hint);
-    p.A = in.matrix(a, "[plant] A");
-    if (p.A.rows() != p.A.cols())
-      in.fail("[plant] A", &a, "expected a square n x n matrix, got " + shape_text(p.A.rows(), p.A.cols()) + " " +
-                                   render(a));
-    const auto n = p.A.rows();
-    const toml::node& bu = in.required(t, "B_u", path, "the n x m input matrix B_u");
-    p.Bu = in.matrix(bu, "[plant] B_u");
-    if (p.Bu.rows() != n)
-      in.fail("[plant] B_u", &bu, "expected n = " + std::to_string(n) + " rows (n x m), got " +
-                                      shape_text(p.Bu.rows(), p.Bu.cols()) + " " + render(bu));
-    if (const toml::node* bf = t.get("B_f")) {
-      p.Bf = in.matrix(*bf, "[plant] B_f");
-      if (p.Bf.rows() != n)
-        in.fail("[plant] B_f", bf, "expected n = " + std::to_string(n) + " rows (n x q), got " +
-                                       shape_text(p.Bf.rows(), p.Bf.cols()) + " " + render(*bf));
-    } else {
-      p.Bf = Matrix::Identity(n, n);  // the paper's full form, eq. (3)
-    }
-    const toml::node& cn = in.required(t, "C", path, "the r x n output matrix C");
-    p.C = in.matrix(cn, "[plant] C");
-    if (p.C.cols() != n)
-      in.fail("[plant] C", &cn, "expected n = " + std::to_string(n) + " columns (r x n), got " +
-                                    shape_text(p.C.rows(), p.C.cols()) + " " + render(cn));
-    c.s.builtin.clear();
-  }
-  c.dims = {p.A.rows(), p.Bu.cols(), p.Bf.cols(), p.C.rows()};
-}
 
 void parse_lq(Context& c, const toml::node& node) {
   const Reader& in = c.in;
@@ -299,7 +219,7 @@ struct Section {
 constexpr Section kSections[] = {
     {"name", true, parse_name},
     {"description", false, parse_description},
-    {"plant", true, parse_plant},
+    {"plant", true, detail::parse_plant},
     {"lq", true, parse_lq},
     {"observer", true, parse_observer},
     {"compensator", true, parse_compensator},

@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <string>
 
-#include "adrc/design/paper_plants.hpp"
 #include "toml_reader.hpp"
 
 namespace adrc::io {
@@ -146,85 +145,6 @@ std::vector<double> sized_vector(const Reader& in, const toml::table& t, std::st
   return std_vector(v);
 }
 
-void parse_true_plant(Context& c, const toml::table* t, sim::PlantSpec& p) {
-  const Reader& in = c.in;
-  const std::string path = "[simulation.plant]";
-  if (c.s.builtin == "case_study") {
-    p.kind = sim::PlantKind::case_study;
-    if (!t) return;
-    in.check_keys(*t, path, {"b"});
-    if (const toml::node* b = t->get("b")) p.case_study_b = in.number(*b, path + " b");
-  } else if (c.s.builtin == "iwp") {
-    p.kind = sim::PlantKind::iwp;
-    static_cast<design::IwpParameters&>(p.iwp) = c.s.iwp;
-    bool calibrate = true;
-    double target = 30.0;  // section 3.2.1: the speed loop's bandwidth
-    const toml::node* bw = nullptr;
-    if (t) {
-      in.check_keys(*t, path, {"actuator", "k_p", "k_i", "k_ii", "k_t", "speed_bandwidth"});
-      if (const toml::node* a = t->get("actuator"))
-        p.iwp.actuator = in.enumeration<sim::IwpActuator>(
-            *a, path + " actuator", {{"pi2_motor", sim::IwpActuator::pi2_motor}, {"ideal", sim::IwpActuator::ideal}});
-      const std::pair<std::string_view, double sim::IwpPlantParameters::*> gains[] = {
-          {"k_p", &sim::IwpPlantParameters::k_p},
-          {"k_i", &sim::IwpPlantParameters::k_i},
-          {"k_ii", &sim::IwpPlantParameters::k_ii}};
-      for (const auto& [key, member] : gains)
-        if (const toml::node* v = t->get(key)) {
-          p.iwp.*member = in.number(*v, path + " " + std::string(key));
-          if (p.iwp.*member < 0)
-            in.fail(path + " " + std::string(key), v, "expected a gain >= 0, got " + number_text(p.iwp.*member));
-        }
-      const toml::node* kt = t->get("k_t");
-      bw = t->get("speed_bandwidth");
-      if (kt && bw)
-        in.fail(path + " k_t", kt, "give either k_t or speed_bandwidth (k_t is then calibrated to it), not both");
-      if (kt) {
-        p.iwp.k_t = in.positive(*kt, path + " k_t");
-        calibrate = false;
-      }
-      if (bw) target = in.positive(*bw, path + " speed_bandwidth");
-    }
-    // k_t calibrated so that the speed loop (body held) has the target bandwidth.
-    if (calibrate && p.iwp.actuator == sim::IwpActuator::pi2_motor) {
-      try {
-        p.iwp = sim::with_calibrated_motor(p.iwp, target);
-      } catch (const std::exception& e) {
-        in.fail(path + " speed_bandwidth", bw,
-                "cannot calibrate the motor's torque constant k_t to a speed-loop bandwidth of " +
-                    number_text(target) + " rad/s: " + e.what());
-      }
-    }
-    try {
-      sim::validate(p.iwp);
-    } catch (const std::invalid_argument& e) {
-      in.fail(path, nullptr, e.what());
-    }
-  } else {
-    p.kind = sim::PlantKind::lti;
-    p.lti = c.s.spec.plant;  // the design model, unless overridden
-    if (!t) return;
-    in.check_keys(*t, path, {"A", "B_u", "C", "B_d"});
-    const Eigen::Index n = c.dims.n, m = c.dims.m, r = c.dims.r;
-    const auto mat = [&](std::string_view key, Eigen::Index rows, Eigen::Index cols, const std::string& meaning,
-                         design::Matrix& out) {
-      if (const toml::node* v = t->get(key)) {
-        out = in.matrix(*v, path + " " + std::string(key));
-        in.require_shape(out, rows, cols, path + " " + std::string(key), *v, meaning);
-      }
-    };
-    mat("A", n, n, "n x n, the design model's n", p.lti.A);
-    mat("B_u", n, m, "n x m", p.lti.Bu);
-    mat("C", r, n, "r x n", p.lti.C);
-    if (const toml::node* v = t->get("B_d")) {
-      p.lti_Bd = in.matrix(*v, path + " B_d");
-      if (p.lti_Bd.rows() != n)
-        in.fail(path + " B_d", v, "expected n = " + std::to_string(n) + " rows (n x n_d), got " +
-                                      shape_text(p.lti_Bd.rows(), p.lti_Bd.cols()));
-    }
-  }
-}
-
 }  // namespace
 
 void parse_simulation(Context& c, const toml::node& node) {
@@ -284,9 +204,8 @@ void parse_simulation(Context& c, const toml::node& node) {
   if (const toml::node* v = t.get("divergence_bound")) o.divergence_bound = in.positive(*v, path + " divergence_bound");
 
   const toml::node* pn = t.get("plant");
-  parse_true_plant(c, pn ? &in.table(*pn, "[simulation.plant]") : nullptr, sp.plant);
-  const unsigned nx = sim::plant_states(sp.plant), nd = sim::plant_disturbances(sp.plant),
-                 nm = sim::plant_measured_states(sp.plant);
+  sp.plant = parse_true_plant(c, pn ? &in.table(*pn, "[simulation.plant]") : nullptr);
+  const unsigned nx = sp.plant.plant().n(), nd = sp.plant.plant().p(), nm = sp.plant.plant().nm();
   o.x0 = sized_vector(in, t, "x0", path, nx, "the true plant's states");
   o.xhat0 = sized_vector(in, t, "xhat0", path, static_cast<std::size_t>(c.dims.n + c.dims.q),
                          "the ESO's n + q states");

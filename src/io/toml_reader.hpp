@@ -239,6 +239,17 @@ struct Context {
   Dims dims;
 };
 
+// [plant] (plant_section.cpp): the design model, through the plant registry.
+void parse_plant(Context& c, const toml::node& node);
+// [simulation.plant] (plant_section.cpp): the true plant; t may be null.
+sim::PlantSpec parse_true_plant(Context& c, const toml::table* t);
+// The keys of t (but skip) as parameters of info, each checked against its range.
+void read_parameters(const Reader& in, const toml::table& t, const std::string& path, const sim::PlantInfo& info,
+                     sim::ParameterValues& v, Keys skip);
+// info.prepare(v), its error reported at path.
+void prepare_parameters(const Reader& in, const toml::node* at, const std::string& path, const sim::PlantInfo& info,
+                        sim::ParameterValues& v);
+
 // [simulation] (simulation_section.cpp).
 void parse_simulation(Context& c, const toml::node& node);
 // [reference] (simulation_section.cpp): published values to compare against.

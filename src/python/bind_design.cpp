@@ -62,26 +62,6 @@ design::Design make_design(const design::PlantModel& plant, const Matrix& Q, con
   return design::design(s);
 }
 
-design::IwpParameters iwp_parameters(const py::dict& kw) {
-  design::IwpParameters p;
-  for (const auto& item : kw) {
-    const std::string k = py::str(item.first);
-    const double v = item.second.cast<double>();
-    if (k == "m_b") p.m_b = v;
-    else if (k == "m_w") p.m_w = v;
-    else if (k == "l_b") p.l_b = v;
-    else if (k == "l") p.l = v;
-    else if (k == "C_b") p.C_b = v;
-    else if (k == "C_w") p.C_w = v;
-    else if (k == "I_b") p.I_b = v;
-    else if (k == "I_w") p.I_w = v;
-    else if (k == "g") p.g = v;
-    else throw py::type_error("iwp_model: unknown parameter '" + k +
-                              "'; accepted: m_b, m_w, l_b, l, C_b, C_w, I_b, I_w, g");
-  }
-  return p;
-}
-
 }  // namespace
 
 void bind_design(py::module_& m) {
@@ -107,8 +87,6 @@ void bind_design(py::module_& m) {
                ", q=" + std::to_string(p.Bf.cols()) + ", r=" + std::to_string(p.C.rows()) + ")";
       });
 
-  m.def("case_study_model", &design::case_study_model);
-  m.def("iwp_model", [](const py::kwargs& kw) { return design::iwp_model(iwp_parameters(kw)); });
 
   m.def("care", [](const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) {
     return riccati_tuple(design::care(A, B, Q, R));

@@ -168,48 +168,6 @@ std::string mode_name(sim::ControllerMode m) {
   }
 }
 
-void set_iwp(sim::IwpPlantParameters& p, const std::string& k, const py::handle& v) {
-  if (k == "actuator") {
-    const std::string a = py::str(v);
-    if (a == "ideal") p.actuator = sim::IwpActuator::ideal;
-    else if (a == "pi2_motor") p.actuator = sim::IwpActuator::pi2_motor;
-    else bad_choice("actuator", a, "'ideal', 'pi2_motor'");
-    return;
-  }
-  if (k == "body_locked") {
-    p.body_locked = v.cast<bool>();
-    return;
-  }
-  const double x = v.cast<double>();
-  double* field = k == "m_b"    ? &p.m_b
-                  : k == "m_w"  ? &p.m_w
-                  : k == "l_b"  ? &p.l_b
-                  : k == "l"    ? &p.l
-                  : k == "C_b"  ? &p.C_b
-                  : k == "C_w"  ? &p.C_w
-                  : k == "I_b"  ? &p.I_b
-                  : k == "I_w"  ? &p.I_w
-                  : k == "g"    ? &p.g
-                  : k == "k_p"  ? &p.k_p
-                  : k == "k_i"  ? &p.k_i
-                  : k == "k_ii" ? &p.k_ii
-                  : k == "k_t"  ? &p.k_t
-                                : nullptr;
-  if (!field)
-    throw py::type_error("PlantSpec.iwp: unknown parameter '" + k +
-                         "'; accepted: m_b, m_w, l_b, l, C_b, C_w, I_b, I_w, g, k_p, k_i, k_ii, k_t, "
-                         "actuator, body_locked");
-  *field = x;
-}
-
-std::string kind_name(sim::PlantKind k) {
-  switch (k) {
-    case sim::PlantKind::iwp: return "iwp";
-    case sim::PlantKind::lti: return "lti";
-    default: return "case_study";
-  }
-}
-
 py::dict run_to_dict(report::ScenarioRun&& run) {
   py::dict out;
   out["name"] = run.scenario.name;
@@ -334,34 +292,6 @@ void bind_sim(py::module_& m) {
           out += (i ? " + " : "") + std::string(kinds[static_cast<int>(s.terms()[i].kind)]);
         return out + ")";
       });
-
-  py::class_<sim::PlantSpec>(m, "PlantSpec")
-      .def_static("case_study", [](double b) {
-        sim::PlantSpec p;
-        p.kind = sim::PlantKind::case_study;
-        p.case_study_b = b;
-        return p;
-      }, py::arg("b") = 10.5)
-      .def_static("iwp", [](const py::kwargs& kw) {
-        sim::PlantSpec p;
-        p.kind = sim::PlantKind::iwp;
-        for (const auto& item : kw) set_iwp(p.iwp, py::str(item.first), item.second);
-        sim::validate(p.iwp);
-        return p;
-      })
-      .def_static("lti", [](const design::PlantModel& truth, const design::Matrix& Bd) {
-        sim::PlantSpec p;
-        p.kind = sim::PlantKind::lti;
-        design::validate(truth);
-        p.lti = truth;
-        p.lti_Bd = Bd;
-        return p;
-      }, py::arg("truth"), py::arg("Bd"))
-      .def_property_readonly("kind", [](const sim::PlantSpec& p) { return kind_name(p.kind); })
-      .def_property_readonly("b", [](const sim::PlantSpec& p) { return p.case_study_b; })
-      .def_property_readonly("states", [](const sim::PlantSpec& p) { return sim::plant_states(p); })
-      .def_property_readonly("disturbances", [](const sim::PlantSpec& p) { return sim::plant_disturbances(p); })
-      .def("__repr__", [](const sim::PlantSpec& p) { return "PlantSpec(" + kind_name(p.kind) + ")"; });
 
   py::class_<sim::SimOptions>(m, "SimOptions")
       .def(py::init<>())

@@ -79,5 +79,6 @@ PYBIND11_MODULE(_adrc, m) {
   py::register_exception<adrc::report::OutputError>(m, "OutputError", base);
 
   adrc::python::bind_design(m);
+  adrc::python::bind_plants(m);
   adrc::python::bind_sim(m);
 }

@@ -338,8 +338,9 @@ TEST(ScenarioErrors, UnknownKeyInATable) {
 TEST(ScenarioErrors, UnknownIwpParameter) {
   Toml t;
   t.plant = "[plant]\nbuiltin = \"iwp\"\n[plant.parameters]\nmass = 1.0\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters] mass"), HasSubstr("unknown key"),
-                                          HasSubstr("float 1"), HasSubstr("m_b, m_w")));
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters] mass"), HasSubstr("unknown parameter"),
+                                          HasSubstr("float 1"), HasSubstr("builtin \"iwp\""),
+                                          HasSubstr("m_b [kg], m_w [kg]"), HasSubstr("(line 5)")));
 }
 
 TEST(ScenarioErrors, BadIwpParameterValue) {
@@ -373,8 +374,10 @@ TEST(ScenarioErrors, MissingPlantMatrix) {
 TEST(ScenarioErrors, UnknownBuiltin) {
   Toml t;
   t.plant = "[plant]\nbuiltin = \"pendulum\"\n";
+  // The list is the registry's (sim::plant_names(), sorted), which holds at least the paper's two.
   EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [plant] builtin"), HasSubstr("\"pendulum\""),
-                                          HasSubstr("\"case_study\", \"iwp\""), HasSubstr("(line 3)")));
+                                          HasSubstr("expected one of " + adrc::sim::plant_names()),
+                                          HasSubstr("\"case_study\""), HasSubstr("\"iwp\""), HasSubstr("(line 3)")));
 }
 
 TEST(ScenarioErrors, BuiltinAndMatrices) {
@@ -386,10 +389,12 @@ TEST(ScenarioErrors, BuiltinAndMatrices) {
 TEST(ScenarioErrors, ParametersForTheWrongPlant) {
   Toml t;
   t.plant = "[plant]\nbuiltin = \"case_study\"\n[plant.parameters]\ng = 9.8\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters]"), HasSubstr("only builtin = \"iwp\"")));
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters] g"), HasSubstr("unknown parameter"),
+                                          HasSubstr("builtin \"case_study\""), HasSubstr("its parameters: b, b0")));
   t.plant += "";
   t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nC = [[1, 0]]\n[plant.parameters]\ng = 9.8\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters]"), HasSubstr("need builtin = \"iwp\"")));
+  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters]"), HasSubstr("needs builtin"),
+                                          HasSubstr("given by matrices")));
 }
 
 // ---------------------------------------------------------------- files and syntax

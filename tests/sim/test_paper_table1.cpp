@@ -22,7 +22,8 @@ sim::Metrics run(int column, const sim::Signal& d, sim::Integrator integ = sim::
   o.mode = sim::ControllerMode::continuous;
   o.integrator = integ;
   o.disturbance = {d};
-  return sim::simulate_case_study(des, o, 10.5).metrics;
+  sim::PlantSpec plant = sim::builtin_plant("case_study");  // b = 10.5, eq. (15)
+  return sim::simulate(plant, des, o).metrics;
 }
 
 TEST(Table1, SinColumnMatchesThePaper) {

@@ -22,7 +22,7 @@
 #include "adrc/design/design.hpp"
 #include "adrc/design/paper_plants.hpp"
 #include "adrc/sim/options.hpp"
-#include "adrc/sim/plant_spec.hpp"
+#include "adrc/sim/plant_registry.hpp"
 #include "adrc/sim/signal.hpp"
 
 namespace adrc::io {
@@ -63,12 +63,22 @@ struct Reference {
   std::vector<std::string> approximate;
 };
 
+// Where the design model spec.plant came from ([plant] model).
+struct ModelOrigin {
+  enum class Kind { matrices, analytic, linearized } kind = Kind::matrices;
+  // linearized: the operating point (x*, u*, d*), f(x*, u*, d*) and the
+  // Jacobians' estimated absolute error (design/linearize.hpp).
+  design::Vector x, u, d, f0;
+  double error_estimate = 0;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string source;         // file name, for messages
-  std::string builtin;        // "case_study", "iwp", or "" for matrices
-  design::IwpParameters iwp;  // builtin = "iwp": [plant.parameters]
+  std::string builtin;        // a registered plant's name ([plant] builtin), or "" for matrices
+  sim::PlantSpec plant;       // [plant]: the plant and its [plant.parameters]
+  ModelOrigin model;          // how spec.plant was obtained from it
   design::DesignSpec spec;    // spec.Gamma is unset; see cases
   std::vector<GammaCase> cases;
   std::optional<SimulationSpec> simulation;

@@ -4,12 +4,15 @@
 //
 // make_lti() builds one from design::PlantModel matrices (the true plant,
 // which may differ from the design model); B_d defaults to the model's B_f,
-// the channels the ESO's extended states stand for.
+// the channels the ESO's extended states stand for. LtiModel and lti_plant()
+// are the same plant at run-time size, as scenarios and Python build it.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "adrc/design/augment.hpp"
+#include "adrc/sim/dynamic_plant.hpp"
 #include "adrc/sim/error.hpp"
 
 namespace adrc::sim::plants {
@@ -70,4 +73,19 @@ Lti<N, NU, NY, ND> make_lti(const design::PlantModel& m, const design::Matrix& B
   return p;
 }
 
+// x' = A x + B_u u + B_d d, y = C x at run-time size.
+struct LtiModel final : DynamicModel {
+  design::Matrix A, Bu, Bd, C;
+  LtiModel(const design::PlantModel& model, const design::Matrix& Bd_);
+  std::unique_ptr<DynamicModel> clone() const override { return std::make_unique<LtiModel>(*this); }
+  void f(double t, const double* x, const double* u, const double* d, double* dx) const override;
+  void h(const double* x, double* y) const override;
+};
+
 }  // namespace adrc::sim::plants
+
+namespace adrc::sim {
+// The plant "lti": truth's A, B_u, C with B_d = Bd (or truth.Bf if Bd has no
+// columns); its design model is truth itself. Throws SimError on bad shapes.
+PlantSpec lti_plant(const design::PlantModel& truth, const design::Matrix& Bd = design::Matrix());
+}  // namespace adrc::sim
