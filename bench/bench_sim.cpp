@@ -69,7 +69,7 @@ void BM_Adrc(benchmark::State& state) {
   const Sim s = make_sim(the_design());
   for (auto _ : state) {
     sim::Result r = s.run();
-    benchmark::DoNotOptimize(r.metrics.iae[0]);
+    benchmark::DoNotOptimize(r.metrics["iae"][0]);
   }
   state.counters["s_per_step"] = per_step();
 }
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   const design::Design d = the_design();
   const cs_params p = c_params(d);
   const double iae_c = baseline_case_study(&p, kH, kSteps);
-  const double iae_adrc = make_sim(d).run().metrics.iae[0];
+  const double iae_adrc = make_sim(d).run().metrics["iae"][0];
   std::printf("IAE  C loop %.12e   adrc %.12e   rel. diff %.2e\n", iae_c, iae_adrc,
               std::abs(iae_adrc - iae_c) / iae_c);
 

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     o.disturbance = {sim::Signal::sine(2, 1)};
     const sim::Simulator<sim::plants::CaseStudy, 2, 1> simr(sim::plants::CaseStudy{}, d, o);
     double iae = 0;
-    const double t = median_seconds(reps, 1, [&] { iae = simr.run().metrics.iae[0]; });
+    const double t = median_seconds(reps, 1, [&] { iae = simr.run().metrics["iae"][0]; });
     print(t, reps, iae);
     return 0;
   }

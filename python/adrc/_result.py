@@ -2,9 +2,13 @@
 
 import numpy as np
 
-#: Per-channel metrics of ``sim::Metrics`` (include/adrc/sim/options.hpp).
-METRICS = ("iae", "ise", "itae", "peak_abs_e", "settling_time", "settled", "settle_band",
-           "int_abs_u", "int_u2", "max_abs_u")
+from . import _adrc
+
+#: The metric table of the C++ library (include/adrc/sim/metrics.hpp): dicts
+#: with name, label, unit, description and of ("output", "input" or "run").
+METRIC_TABLE = tuple(_adrc.metric_table())
+#: Per-channel metrics (arrays; "run" metrics are floats).
+METRICS = tuple(m["name"] for m in METRIC_TABLE if m["of"] != "run")
 TRACES = ("t", "x", "y", "ehat", "u", "d", "saturated")
 
 
@@ -59,10 +63,15 @@ class Result:
     @property
     def metrics(self):
         """The metrics as a dict (first channel as floats, like the CLI's tables)."""
-        out = {k: (float(getattr(self, k)[0]) if len(getattr(self, k)) else None) for k in METRICS
-               if k != "settled"}
-        out["settled"] = bool(self.settled[0]) if len(self.settled) else None
-        out["saturated_fraction"] = float(self.saturated_fraction)
+        out = {}
+        for m in METRIC_TABLE:
+            v = getattr(self, m["name"])
+            if m["of"] == "run":
+                out[m["name"]] = float(v)
+            elif v.dtype == bool:
+                out[m["name"]] = bool(v[0]) if len(v) else None
+            else:
+                out[m["name"]] = float(v[0]) if len(v) else None
         return out
 
     def __repr__(self):

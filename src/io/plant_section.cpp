@@ -188,13 +188,27 @@ void equation_parameters(const Reader& in, const toml::table& t, const std::stri
   }
 }
 
+// Compiles e; a fault of its texts is reported as the EquationError words it
+// (naming the equation, the position and the symbol), at the line of the key
+// the text is in (dx, y, parameters, ...).
 sim::PlantSpec compile_equations(const Reader& in, const toml::node& at, const sim::EquationSpec& e) {
   try {
     return sim::equation_plant(e);
-  } catch (const sim::EquationError& err) {  // its message starts with e.where
-    std::string what = err.what();
-    if (what.rfind(e.where, 0) == 0) what.erase(0, e.where.size() + (what.size() > e.where.size() && what[e.where.size()] == ' '));
-    in.fail(e.where, &at, what);
+  } catch (const sim::EquationError& err) {
+    const std::string what = err.what();  // "<where> <field>...: ..."
+    std::string field;
+    if (what.rfind(e.where + " ", 0) == 0) {
+      const std::size_t b = e.where.size() + 1;
+      field = what.substr(b, what.find_first_of(".[: ", b) - b);
+    }
+    if (field == "derivatives") field = "dx";
+    if (field == "outputs") field = "y";
+    const toml::node* where = &at;
+    if (const auto* t = at.as_table())
+      if (const toml::node* n = t->get(field)) where = n;
+    std::string msg = in.source() + ": " + what;
+    if (where->source().begin.line > 0) msg += " (line " + std::to_string(where->source().begin.line) + ")";
+    throw ScenarioError(msg);
   }
 }
 

@@ -17,24 +17,16 @@
 namespace adrc::io {
 
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names = {"iae",           "ise",       "itae",   "peak_abs_e",
-                                                 "settling_time", "int_abs_u", "int_u2", "max_abs_u",
-                                                 "saturated_fraction"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const sim::MetricInfo& m : sim::kMetrics)
+      if (m.format != sim::MetricFormat::flag) v.emplace_back(m.name);
+    return v;
+  }();
   return names;
 }
 
-double metric_value(const sim::Metrics& m, const std::string& name) {
-  if (name == "iae") return m.iae.at(0);
-  if (name == "ise") return m.ise.at(0);
-  if (name == "itae") return m.itae.at(0);
-  if (name == "peak_abs_e") return m.peak_abs_e.at(0);
-  if (name == "settling_time") return m.settling_time.at(0);
-  if (name == "int_abs_u") return m.int_abs_u.at(0);
-  if (name == "int_u2") return m.int_u2.at(0);
-  if (name == "max_abs_u") return m.max_abs_u.at(0);
-  if (name == "saturated_fraction") return m.saturated_fraction;
-  throw std::invalid_argument("metric_value: unknown metric \"" + name + "\"");
-}
+double metric_value(const sim::Metrics& m, const std::string& name) { return m[name].at(0); }
 
 namespace detail {
 namespace {

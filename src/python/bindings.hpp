@@ -27,6 +27,9 @@ py::array take_vector(std::vector<double>&& v, const std::vector<py::ssize_t>& s
 // turns it into adrc.Result). The vectors are moved out of r.
 py::dict result_to_dict(sim::Result&& r);
 
+// The metric table as a list of dicts (python/adrc/_result.py reads it).
+py::list metric_table();
+
 // Throws py::value_error listing the accepted names.
 [[noreturn]] void bad_choice(const std::string& what, const std::string& got, const std::string& accepted);
 

@@ -5,6 +5,7 @@
 #include "adrc/design/error.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/staged_dir.hpp"
+#include "adrc/sim/equations.hpp"
 #include "adrc/sim/error.hpp"
 #include "bindings.hpp"
 
@@ -23,19 +24,18 @@ py::dict result_to_dict(sim::Result&& r) {
     const auto n = static_cast<py::ssize_t>(v.size());
     return take_vector(std::move(v), {n});
   };
-  out["iae"] = vec(m.iae);
-  out["ise"] = vec(m.ise);
-  out["itae"] = vec(m.itae);
-  out["peak_abs_e"] = vec(m.peak_abs_e);
-  out["settling_time"] = vec(m.settling_time);
-  out["settle_band"] = vec(m.settle_band);
-  out["int_abs_u"] = vec(m.int_abs_u);
-  out["int_u2"] = vec(m.int_u2);
-  out["max_abs_u"] = vec(m.max_abs_u);
-  py::array_t<bool> settled(static_cast<py::ssize_t>(m.settled.size()));
-  for (std::size_t i = 0; i < m.settled.size(); ++i) settled.mutable_at(static_cast<py::ssize_t>(i)) = m.settled[i] != 0;
-  out["settled"] = settled;
-  out["saturated_fraction"] = m.saturated_fraction;
+  for (std::size_t k = 0; k < sim::kMetricCount; ++k) {  // the metric table, one array per metric
+    const sim::MetricInfo& info = sim::kMetrics[k];
+    if (info.method == sim::MetricMethod::settled) {
+      py::array_t<bool> flags(static_cast<py::ssize_t>(m.value[k].size()));
+      for (std::size_t i = 0; i < m.value[k].size(); ++i) flags.mutable_at(static_cast<py::ssize_t>(i)) = m.value[k][i] != 0;
+      out[py::str(std::string(info.name))] = flags;
+    } else if (info.of == sim::MetricOf::run) {
+      out[py::str(std::string(info.name))] = m.value[k].at(0);
+    } else {
+      out[py::str(std::string(info.name))] = vec(m.value[k]);
+    }
+  }
   out["steps"] = m.steps;
 
   sim::Trace& t = r.trace;
@@ -54,6 +54,20 @@ py::dict result_to_dict(sim::Result&& r) {
   out["saturated"] = sat;
   out["sampled"] = r.sampled;
   out["Ts"] = r.Ts;
+  return out;
+}
+
+py::list metric_table() {
+  py::list out;
+  for (const sim::MetricInfo& m : sim::kMetrics) {
+    py::dict d;
+    d["name"] = std::string(m.name);
+    d["label"] = std::string(m.label);
+    d["unit"] = std::string(m.unit);
+    d["description"] = std::string(m.description);
+    d["of"] = m.of == sim::MetricOf::output ? "output" : (m.of == sim::MetricOf::input ? "input" : "run");
+    out.append(d);
+  }
   return out;
 }
 
@@ -77,6 +91,9 @@ PYBIND11_MODULE(_adrc, m) {
   py::register_exception<adrc::io::ScenarioError>(m, "ScenarioError", base);
   py::register_exception<adrc::sim::SimError>(m, "SimError", base);
   py::register_exception<adrc::report::OutputError>(m, "OutputError", base);
+  py::register_exception<adrc::sim::EquationError>(m, "EquationError", base);
+  m.def("metric_table", &adrc::python::metric_table,
+        "The metric table (include/adrc/sim/metrics.hpp): name, label, unit, description, of");
 
   adrc::python::bind_design(m);
   adrc::python::bind_plants(m);

@@ -125,7 +125,7 @@ Grid tradeoff_grid(const ScenarioRun& run) {
     std::vector<std::string> row{run.scenario.cases[gi].name, fixed(loop(run.designs[gi]).slowest_rate, 4)};
     for (std::size_t k = 0; k < ds.size(); ++k) {
       const sim::Metrics& m = run.cell(gi, k).result.metrics;
-      row.insert(row.end(), {sci(m.iae[0]), sci(m.int_u2[0]), sci(m.max_abs_u[0])});
+      row.insert(row.end(), {sci(m["iae"][0]), sci(m["int_u2"][0]), sci(m["max_abs_u"][0])});
     }
     g.rows.push_back(std::move(row));
   }
@@ -168,18 +168,35 @@ std::vector<Comparison> compare(const ScenarioRun& run) {
   return out;
 }
 
+namespace {
+// One cell of a metric's column in the text table (output/input 0).
+std::string metric_cell(const sim::Metrics& m, std::size_t k) {
+  const sim::MetricInfo& info = sim::kMetrics[k];
+  const double v = m.value[k].at(0);
+  switch (info.format) {
+    case sim::MetricFormat::seconds:  // '>' when not settled by T
+      return (info.method == sim::MetricMethod::settling_time && m["settled"].at(0) == 0 ? ">" : "") + fixed(v, 3);
+    case sim::MetricFormat::percent: return fixed(100 * v, 2);
+    default: return sci(v);
+  }
+}
+}  // namespace
+
 std::string metrics_text(const ScenarioRun& run) {
   Grid g;
-  g.header = {"Gamma",  "d",       "IAE",    "ISE",    "ITAE",  "peak|e|",
-              "settle [s]", "int|u|", "int u^2", "max|u|", "sat [%]", "slowest (model) [1/s]"};
+  g.header = {"Gamma", "d"};
+  for (const sim::MetricInfo& info : sim::kMetrics)
+    if (info.format != sim::MetricFormat::flag) g.header.emplace_back(info.label);
+  g.header.push_back("slowest (model) [1/s]");
   const auto& ds = run.scenario.simulation->disturbances;
   for (std::size_t gi = 0; gi < run.scenario.cases.size(); ++gi)
     for (std::size_t k = 0; k < ds.size(); ++k) {
       const sim::Metrics& m = run.cell(gi, k).result.metrics;
-      g.rows.push_back({run.scenario.cases[gi].name, ds[k].name, sci(m.iae[0]), sci(m.ise[0]), sci(m.itae[0]),
-                        sci(m.peak_abs_e[0]), (m.settled[0] ? "" : ">") + fixed(m.settling_time[0], 3),
-                        sci(m.int_abs_u[0]), sci(m.int_u2[0]), sci(m.max_abs_u[0]),
-                        fixed(100 * m.saturated_fraction, 2), fixed(loop(run.designs[gi]).slowest_rate, 4)});
+      std::vector<std::string> row{run.scenario.cases[gi].name, ds[k].name};
+      for (std::size_t j = 0; j < sim::kMetricCount; ++j)
+        if (sim::kMetrics[j].format != sim::MetricFormat::flag) row.push_back(metric_cell(m, j));
+      row.push_back(fixed(loop(run.designs[gi]).slowest_rate, 4));
+      g.rows.push_back(std::move(row));
     }
   const auto& o = run.scenario.simulation->options;
   const bool sampled = !run.cells.empty() && run.cells.front().result.sampled;
@@ -202,21 +219,24 @@ nlohmann::json metrics_json(const ScenarioRun& run) {
     for (std::size_t k = 0; k < ds.size(); ++k) {
       const sim::Result& r = run.cell(gi, k).result;
       const sim::Metrics& m = r.metrics;
-      cases.push_back({{"Gamma", run.scenario.cases[gi].name},
-                       {"disturbance", ds[k].name},
-                       {"iae", m.iae},
-                       {"ise", m.ise},
-                       {"itae", m.itae},
-                       {"peak_abs_e", m.peak_abs_e},
-                       {"settling_time", m.settling_time},
-                       {"settled", std::vector<bool>(m.settled.begin(), m.settled.end())},
-                       {"int_abs_u", m.int_abs_u},
-                       {"int_u2", m.int_u2},
-                       {"max_abs_u", m.max_abs_u},
-                       {"saturated_fraction", m.saturated_fraction},
-                       {"steps", m.steps},
-                       {"sampled", r.sampled},
-                       {"slowest_rate", loop(run.designs[gi]).slowest_rate}});
+      nlohmann::json c = {{"Gamma", run.scenario.cases[gi].name}, {"disturbance", ds[k].name}};
+      for (std::size_t mi = 0; mi < sim::kMetricCount; ++mi) {  // the metric table, in its order
+        const sim::MetricInfo& info = sim::kMetrics[mi];
+        const std::string name(info.name);
+        if (info.method == sim::MetricMethod::settled) {
+          std::vector<bool> flags;
+          for (double v : m.value[mi]) flags.push_back(v != 0);
+          c[name] = flags;
+        } else if (info.of == sim::MetricOf::run) {
+          c[name] = m.value[mi].at(0);
+        } else {
+          c[name] = m.value[mi];
+        }
+      }
+      c["steps"] = m.steps;
+      c["sampled"] = r.sampled;
+      c["slowest_rate"] = loop(run.designs[gi]).slowest_rate;
+      cases.push_back(std::move(c));
     }
   j["cases"] = cases;
   return j;

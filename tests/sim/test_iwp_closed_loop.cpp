@@ -56,8 +56,8 @@ TEST(IwpClosedLoop, IdealActuatorIsTheDesignModel) {
     const auto o = pulse_options(J);
     const auto r = sim::simulate_plant<2, 1>(P, d, o);
     const auto rl = sim::simulate_lti(design::iwp_model(), d, o, Bd);
-    EXPECT_NEAR(r.metrics.iae[0] / rl.metrics.iae[0], 1.0, 1e-4) << c.g2;
-    EXPECT_NEAR(r.metrics.peak_abs_e[0] / rl.metrics.peak_abs_e[0], 1.0, 1e-4) << c.g2;
+    EXPECT_NEAR(r.metrics["iae"][0] / rl.metrics["iae"][0], 1.0, 1e-4) << c.g2;
+    EXPECT_NEAR(r.metrics["peak_abs_e"][0] / rl.metrics["peak_abs_e"][0], 1.0, 1e-4) << c.g2;
   }
 }
 
@@ -80,10 +80,10 @@ TEST(IwpClosedLoop, Pi2ActuatorIsStabilizedAndGammaHelps) {
     const auto ri = sim::simulate_plant<2, 1>(Pi, d, o);
     ASSERT_GE(r.trace.size(), 2u);
     EXPECT_LT(std::abs(r.trace.y_at(r.trace.size() - 1, 0)), 1e-4) << c.g2;
-    EXPECT_LT(r.metrics.peak_abs_e[0], 0.05) << c.g2;
-    EXPECT_LT(r.metrics.iae[0], last_iae) << c.g2;
-    EXPECT_GE(r.metrics.iae[0], ri.metrics.iae[0]) << c.g2;
-    last_iae = r.metrics.iae[0];
+    EXPECT_LT(r.metrics["peak_abs_e"][0], 0.05) << c.g2;
+    EXPECT_LT(r.metrics["iae"][0], last_iae) << c.g2;
+    EXPECT_GE(r.metrics["iae"][0], ri.metrics["iae"][0]) << c.g2;
+    last_iae = r.metrics["iae"][0];
   }
 }
 

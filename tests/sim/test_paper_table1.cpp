@@ -36,7 +36,7 @@ TEST(Table1, SinColumnMatchesThePaper) {
   constexpr double tol[4] = {0.05, 0.05, 0.05, 0.15};
   for (int c = 0; c < 4; ++c) {
     const sim::Metrics m = run(c, sim::Signal::sine(2, 1));
-    EXPECT_NEAR(m.iae[0], paper[c], tol[c] * paper[c]) << "Gamma = diag(1, " << kG22[c] << ")";
+    EXPECT_NEAR(m["iae"][0], paper[c], tol[c] * paper[c]) << "Gamma = diag(1, " << kG22[c] << ")";
     EXPECT_EQ(m.steps, 100000u);
   }
 }
@@ -48,8 +48,8 @@ TEST(Table1, PulseColumnKeepsThePapersOrdering) {
   // as Gamma grows, for both columns.
   double prev_pulse = INFINITY, prev_sin = INFINITY;
   for (int c = 0; c < 4; ++c) {
-    const double pulse = run(c, sim::Signal::pulse(0.1, 0.5, 1)).iae[0];
-    const double sine = run(c, sim::Signal::sine(2, 1)).iae[0];
+    const double pulse = run(c, sim::Signal::pulse(0.1, 0.5, 1))["iae"][0];
+    const double sine = run(c, sim::Signal::sine(2, 1))["iae"][0];
     EXPECT_LT(pulse, prev_pulse) << "Gamma = diag(1, " << kG22[c] << ")";
     EXPECT_LT(sine, prev_sin) << "Gamma = diag(1, " << kG22[c] << ")";
     EXPECT_GT(pulse, 0.0);
@@ -71,13 +71,13 @@ TEST(Table1, Dopri5AgreesWithRk4) {
       const sim::Metrics a = run(c, d), b = run(c, d, sim::Integrator::dopri5);
       const std::string what = "Gamma = diag(1, " + std::to_string(kG22[c]) + "), " +
                                (d.smooth() ? "sine" : "pulse");
-      EXPECT_NEAR(b.iae[0], a.iae[0], 1e-8 * a.iae[0]) << what;
-      EXPECT_NEAR(b.ise[0], a.ise[0], 1e-8 * a.ise[0]) << what;
-      EXPECT_NEAR(b.itae[0], a.itae[0], 1e-8 * a.itae[0]) << what;
-      EXPECT_NEAR(b.int_u2[0], a.int_u2[0], 1e-8 * a.int_u2[0]) << what;
-      EXPECT_NEAR(b.int_abs_u[0], a.int_abs_u[0], 1e-6 * a.int_abs_u[0]) << what;
-      EXPECT_EQ(a.saturated_fraction, 0.0) << what;  // max |u| ~ 0.2 << 10
-      EXPECT_EQ(b.saturated_fraction, 0.0) << what;
+      EXPECT_NEAR(b["iae"][0], a["iae"][0], 1e-8 * a["iae"][0]) << what;
+      EXPECT_NEAR(b["ise"][0], a["ise"][0], 1e-8 * a["ise"][0]) << what;
+      EXPECT_NEAR(b["itae"][0], a["itae"][0], 1e-8 * a["itae"][0]) << what;
+      EXPECT_NEAR(b["int_u2"][0], a["int_u2"][0], 1e-8 * a["int_u2"][0]) << what;
+      EXPECT_NEAR(b["int_abs_u"][0], a["int_abs_u"][0], 1e-6 * a["int_abs_u"][0]) << what;
+      EXPECT_EQ(a["saturated_fraction"][0], 0.0) << what;  // max |u| ~ 0.2 << 10
+      EXPECT_EQ(b["saturated_fraction"][0], 0.0) << what;
     }
   }
 }

@@ -139,10 +139,10 @@ TEST(SimMetrics, IntegralsOfAnExponentialDecay) {
   const double itae = c.x0 * (1 / (l * l) - E * (T / l + 1 / (l * l)));
   // RK4 on lambda = 2, h = 1e-4: truncation (h lambda)^4 / 120 ~ 1e-16 per unit
   // time; what remains is rounding over 3e4 steps: 1e-11 relative.
-  EXPECT_NEAR(m.iae[0], iae, 1e-11 * iae);
-  EXPECT_NEAR(m.ise[0], ise, 1e-11 * ise);
-  EXPECT_NEAR(m.itae[0], itae, 1e-11 * itae);
-  EXPECT_DOUBLE_EQ(m.peak_abs_e[0], c.x0);
+  EXPECT_NEAR(m["iae"][0], iae, 1e-11 * iae);
+  EXPECT_NEAR(m["ise"][0], ise, 1e-11 * ise);
+  EXPECT_NEAR(m["itae"][0], itae, 1e-11 * itae);
+  EXPECT_DOUBLE_EQ(m["peak_abs_e"][0], c.x0);
   EXPECT_EQ(m.steps, 30000u);
 }
 
@@ -153,23 +153,23 @@ TEST(SimMetrics, SettlingTimeOfAnExponentialDecay) {
   // the metric is the first grid point inside, so within one step h after it.
   const sim::Metrics rel = c.run().metrics;
   const double ts = std::log(50.0) / c.lambda;
-  EXPECT_EQ(rel.settled[0], 1);
-  EXPECT_DOUBLE_EQ(rel.settle_band[0], 0.02 * c.x0);
-  EXPECT_GE(rel.settling_time[0], ts);
-  EXPECT_LE(rel.settling_time[0], ts + h * (1 + 1e-6));
+  EXPECT_EQ(rel["settled"][0], 1);
+  EXPECT_DOUBLE_EQ(rel["settle_band"][0], 0.02 * c.x0);
+  EXPECT_GE(rel["settling_time"][0], ts);
+  EXPECT_LE(rel["settling_time"][0], ts + h * (1 + 1e-6));
   // Absolute band 0.1: from t = ln(x0 / 0.1) / lambda.
   sim::SettleBand abs_band;
   abs_band.absolute = 0.1;
   const sim::Metrics ab = c.run(abs_band).metrics;
   const double ta = std::log(c.x0 / 0.1) / c.lambda;
-  EXPECT_GE(ab.settling_time[0], ta);
-  EXPECT_LE(ab.settling_time[0], ta + h * (1 + 1e-6));
+  EXPECT_GE(ab["settling_time"][0], ta);
+  EXPECT_LE(ab["settling_time"][0], ta + h * (1 + 1e-6));
   // A band the decay never enters by T: not settled, settling_time = T.
   sim::SettleBand tight;
   tight.absolute = 0.5 * c.x0 * std::exp(-c.lambda * c.T);
   const sim::Metrics nt = c.run(tight).metrics;
-  EXPECT_EQ(nt.settled[0], 0);
-  EXPECT_DOUBLE_EQ(nt.settling_time[0], c.T);
+  EXPECT_EQ(nt["settled"][0], 0);
+  EXPECT_DOUBLE_EQ(nt["settling_time"][0], c.T);
 }
 
 TEST(SimMetrics, SaturatedFractionForAKnownTime) {
@@ -187,9 +187,9 @@ TEST(SimMetrics, SaturatedFractionForAKnownTime) {
   const double h = o.h, t0 = 0.25;
   // RK4 weights (1, 2, 2, 1) / 6 with stages 1-2 unsaturated: (2 + 1) / 6 h.
   // 1e-9 for rounding of the integral over 1e4 steps.
-  EXPECT_NEAR(m.saturated_fraction * o.T, (o.T - t0) - h / 2, 1e-9);
-  EXPECT_DOUBLE_EQ(m.max_abs_u[0], 1e-12);
-  EXPECT_NEAR(m.int_abs_u[0], 1e-12 * (o.T - t0), 1e-12 * h);
+  EXPECT_NEAR(m["saturated_fraction"][0] * o.T, (o.T - t0) - h / 2, 1e-9);
+  EXPECT_DOUBLE_EQ(m["max_abs_u"][0], 1e-12);
+  EXPECT_NEAR(m["int_abs_u"][0], 1e-12 * (o.T - t0), 1e-12 * h);
 }
 
 // ---- option checks and divergence ------------------------------------------
@@ -272,13 +272,11 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 bool identical(const sim::Result& a, const sim::Result& b) {
   const sim::Trace &s = a.trace, &t = b.trace;
   const sim::Metrics &m = a.metrics, &n = b.metrics;
-  return same_bits(s.t, t.t) && same_bits(s.x, t.x) && same_bits(s.y, t.y) && same_bits(s.ehat, t.ehat) &&
-         same_bits(s.u, t.u) && same_bits(s.d, t.d) && same_bits(s.saturated, t.saturated) &&
-         same_bits(m.iae, n.iae) && same_bits(m.ise, n.ise) && same_bits(m.itae, n.itae) &&
-         same_bits(m.peak_abs_e, n.peak_abs_e) && same_bits(m.settling_time, n.settling_time) &&
-         same_bits(m.int_abs_u, n.int_abs_u) && same_bits(m.int_u2, n.int_u2) &&
-         same_bits(m.max_abs_u, n.max_abs_u) &&
-         std::memcmp(&m.saturated_fraction, &n.saturated_fraction, sizeof(double)) == 0;
+  bool metrics = m.value.size() == n.value.size();
+  for (std::size_t k = 0; metrics && k < m.value.size(); ++k) metrics = same_bits(m.value[k], n.value[k]);
+  return metrics && same_bits(s.t, t.t) && same_bits(s.x, t.x) && same_bits(s.y, t.y) &&
+         same_bits(s.ehat, t.ehat) && same_bits(s.u, t.u) && same_bits(s.d, t.d) &&
+         same_bits(s.saturated, t.saturated);
 }
 
 TEST(SimDeterminism, SameScenarioAndSeedAreBitIdentical) {
@@ -295,7 +293,7 @@ TEST(SimDeterminism, SameScenarioAndSeedAreBitIdentical) {
   const sim::Result a = run(7), b = run(7), c = run(8);
   EXPECT_TRUE(identical(a, b));
   EXPECT_FALSE(identical(a, c));  // the seed matters, so the comparison can fail
-  EXPECT_NE(a.metrics.iae[0], c.metrics.iae[0]);
+  EXPECT_NE(a.metrics["iae"][0], c.metrics["iae"][0]);
 }
 
 }  // namespace

@@ -113,7 +113,7 @@ TEST(SimSampled, FloatControllerStaysCloseToDouble) {
   // sum to a few hundred epsilons at most: 1e3 FLT_EPSILON relative to max |x|.
   EXPECT_LT(max_dx, 1e3 * FLT_EPSILON * max_x);
   EXPECT_GT(max_dx, 0.0);  // the float path really ran in float
-  EXPECT_NEAR(rd.metrics.iae[0], rf.metrics.iae[0], 1e3 * FLT_EPSILON * rd.metrics.iae[0]);
+  EXPECT_NEAR(rd.metrics["iae"][0], rf.metrics["iae"][0], 1e3 * FLT_EPSILON * rd.metrics["iae"][0]);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ struct SimulationSpec {
 
 // [reference]: published values to compare against, keyed
 // metric -> disturbance case -> Gamma case, e.g. iae.sin["diag(1,10)"].
-// Metrics: the names of sim::Metrics' per-output fields (first output).
+// Metrics: the names of the metric table (sim/metrics.hpp), of output/input 0.
 struct Reference {
   std::string source;   // e.g. "Kang, Paek & Rim (2022), Table 1"
   std::string table;    // e.g. "table1"
@@ -85,9 +85,11 @@ struct Scenario {
   Reference reference;        // empty values if absent
 };
 
-// The metric names [reference] accepts, in report order.
+// The metric names [reference] accepts, in the metric table's order
+// (sim/metrics.hpp; all but the settling flags).
 const std::vector<std::string>& metric_names();
-// The value of a named metric (metric_names()) for output/input 0.
+// The value of a named metric for output/input 0; throws std::invalid_argument
+// listing the metrics for an unknown name.
 double metric_value(const sim::Metrics& m, const std::string& name);
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source = "<string>");

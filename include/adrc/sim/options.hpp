@@ -1,5 +1,5 @@
-// What a simulation takes (SimOptions) and gives back (Result: Metrics and an
-// optional, decimated Trace). Runtime-sized (std::vector) so the CLI and the
+// What a simulation takes (SimOptions) and gives back (Result: Metrics, the
+// metric table's values (metrics.hpp), and an optional, decimated Trace). Runtime-sized (std::vector) so the CLI and the
 // non-template entry points (simulate.hpp) can pass them around; the
 // simulation loop itself works on fixed-size arrays (simulator.hpp).
 #pragma once
@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "adrc/sim/metrics.hpp"
 #include "adrc/sim/signal.hpp"
+#include "adrc/sim/trace.hpp"
 
 namespace adrc::sim {
 
@@ -53,47 +55,6 @@ struct SimOptions {
   // A plant or ESO state with |value| > divergence_bound, or non-finite, ends
   // the run with SimError naming the time.
   double divergence_bound = 1e6;
-};
-
-// Integrated quantities are integrated with the same RK stages as the plant
-// (extra ODE states); peaks, settling and max |u| are taken at the grid
-// points (every step, not decimated). The error is e = y - v = y (v = 0),
-// the true, noise-free output.
-struct Metrics {
-  std::vector<double> iae;     // int |e| dt, eq. (19), per output
-  std::vector<double> ise;     // int e^2 dt
-  std::vector<double> itae;    // int t |e| dt
-  std::vector<double> peak_abs_e;
-  // Earliest grid time after which |e| stays within the settling band; if
-  // |e(T)| is outside it, settled = false and settling_time = T.
-  std::vector<double> settling_time;
-  std::vector<unsigned char> settled;
-  std::vector<double> settle_band;  // the band used
-  std::vector<double> int_abs_u;  // int |u| dt, per input
-  std::vector<double> int_u2;     // int u^2 dt
-  std::vector<double> max_abs_u;
-  double saturated_fraction = 0;  // (1/T) int [any input saturated] dt
-  std::size_t steps = 0;          // grid steps taken
-};
-
-// Row k of a matrix field holds the values at t[k]; x, y, ehat, u, d are
-// row-major with nx, ny, ne, nu, nd columns.
-struct Trace {
-  std::size_t nx = 0, ny = 0, ne = 0, nu = 0, nd = 0;
-  std::vector<double> t;
-  std::vector<double> x;     // plant state (the state error e of eq. 2 for the paper's plants)
-  std::vector<double> y;     // true output = output error (v = 0)
-  std::vector<double> ehat;  // ESO estimate, all n + q states
-  std::vector<double> u;     // applied (saturated) input
-  std::vector<double> d;     // disturbance
-  std::vector<unsigned char> saturated;
-
-  std::size_t size() const { return t.size(); }
-  double x_at(std::size_t k, std::size_t i) const { return x[k * nx + i]; }
-  double y_at(std::size_t k, std::size_t i) const { return y[k * ny + i]; }
-  double ehat_at(std::size_t k, std::size_t i) const { return ehat[k * ne + i]; }
-  double u_at(std::size_t k, std::size_t i) const { return u[k * nu + i]; }
-  double d_at(std::size_t k, std::size_t i) const { return d[k * nd + i]; }
 };
 
 struct Result {

@@ -17,16 +17,16 @@
 // With a measured-state design (ActsOn::measured, a G term) the controller is
 // given plant.measured_state(x) + state noise.
 //
-// The grid (grid.hpp) lands on every breakpoint of the signals; metrics are
-// integrated with the same RK stages or taken at the grid points
-// (options.hpp). With dopri5 the integrals are extra ODE states (they enter
+// The grid (grid.hpp) lands on every breakpoint of the signals; the metric
+// table's entries (metrics.hpp, metric_block.hpp) are integrated with the same
+// RK stages or taken at the grid points. With dopri5 the integrals are extra ODE states (they enter
 // its error control); with RK4 they are kept beside the ODE state and summed
 // with RK4's weights in odeint's order, m += dt/6 k1 + dt/3 k2 + dt/3 k3 +
 // dt/6 k4, which is what odeint would compute for them as extra states,
 // without carrying them through the stages. Signals are evaluated once per
 // distinct stage time (RK4's two midpoint stages share one). Nothing
 // allocates per step; a trace, if requested, grows by push_back every
-// record_every grid points.
+// record_every grid points (trace.hpp). The steppers are in advance.hpp.
 #pragma once
 
 #include <array>
@@ -36,20 +36,20 @@
 #include <string>
 #include <vector>
 
-#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
-#include <boost/numeric/odeint/stepper/generation.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta4_classic.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
-
 #include "adrc/core/continuous.hpp"
 #include "adrc/core/controller.hpp"
 #include "adrc/design/design.hpp"
 #include "adrc/design/to_gains.hpp"
+#include "adrc/sim/advance.hpp"
 #include "adrc/sim/error.hpp"
 #include "adrc/sim/grid.hpp"
+#include "adrc/sim/metric_block.hpp"
 #include "adrc/sim/options.hpp"
 #include "adrc/sim/plant.hpp"
 #include "adrc/sim/signal.hpp"
+#include "adrc/sim/sim_inputs.hpp"
+#include "adrc/sim/stage_cache.hpp"
+#include "adrc/sim/trace.hpp"
 
 namespace adrc::sim {
 
@@ -61,65 +61,6 @@ namespace adrc::sim {
 #define ADRC_SIM_HOT inline
 #endif
 
-namespace detail {
-
-inline std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-// Fixed-step classic RK4 over one grid interval: exactly four right-hand-side
-// calls per interval, in stage order (the metric integrals rely on it).
-template <class State>
-struct Rk4Advance {
-  using state_type = State;
-  static constexpr bool kMetricsInState = false;
-  boost::numeric::odeint::runge_kutta4_classic<State> stepper;
-  template <class Sys>
-  void operator()(Sys sys, State& s, double t0, double t1, bool /*rhs_changed*/) {
-    stepper.do_step(sys, s, t0, t1 - t0);
-  }
-};
-
-// Error-controlled Dormand-Prince 5(4) from t0 to exactly t1; the step size
-// carries over between intervals. The FSAL derivative is dropped whenever the
-// right-hand side changed at t0 (a breakpoint or a new sample).
-template <class State>
-struct Dopri5Advance {
-  using state_type = State;
-  static constexpr bool kMetricsInState = true;
-  using Controlled =
-      boost::numeric::odeint::controlled_runge_kutta<boost::numeric::odeint::runge_kutta_dopri5<State>>;
-  Controlled stepper;
-  double dt;
-  Dopri5Advance(double atol, double rtol, double h)
-      : stepper(typename Controlled::error_checker_type(atol, rtol)), dt(h) {}
-  template <class Sys>
-  void operator()(Sys sys, State& s, double t0, double t1, bool rhs_changed) {
-    using boost::numeric::odeint::fail;
-    if (rhs_changed) stepper.reset();
-    const double span = t1 - t0;
-    double t = t0;
-    int rejects = 0;
-    for (;;) {
-      const double left = t1 - t;
-      const bool last = dt >= left;
-      double step = last ? left : dt;
-      if (stepper.try_step(sys, s, t, step) == fail) {
-        dt = step;
-        if (++rejects > 10000 || !(dt > 1e-12 * span))
-          throw SimError("dopri5: step size underflow at t = " + num(t) + " (dt = " + num(dt) + ")");
-        continue;
-      }
-      if (!last || step > dt) dt = step;  // a truncated last step must not shrink dt
-      if (last) break;
-    }
-  }
-};
-
-}  // namespace detail
-
 template <class Plant, unsigned NX, unsigned NQ, typename CtlScalar = double>
 class Simulator {
   static_assert(is_plant_v<Plant>, "Plant must model the plant concept of sim/plant.hpp");
@@ -129,9 +70,8 @@ class Simulator {
                             NM = Plant::NM, NE = NX + NQ;
   static_assert(N >= 1 && NU >= 1 && NY >= 1 && ND >= 1 && NM >= 1 && NM <= N,
                 "plant dimensions must be >= 1 and NM <= N");
-  // Offsets of the metric integrals in the metric block of the ODE state.
-  static constexpr unsigned kIae = 0, kIse = NY, kItae = 2 * NY, kAbsU = 3 * NY, kU2 = 3 * NY + NU,
-                            kSat = 3 * NY + 2 * NU, NMET = kSat + 1;
+  using Block = MetricBlock<NY, NU>;
+  static constexpr unsigned NMET = Block::NINT;  // the metric integrals
   using ContState = std::array<double, N + NE + NMET>;  // dopri5: metrics in the state
   using ContStateRk4 = std::array<double, N + NE>;     // rk4: metrics beside it
   using SampState = std::array<double, N + NMET>;
@@ -141,12 +81,7 @@ class Simulator {
   Simulator(const Plant& plant, const design::Design& d, const SimOptions& o)
       : plant_(plant), opt_(o) {
     const auto bad = [](const std::string& m) { throw SimError("simulation: " + m); };
-    if (!(std::isfinite(o.h) && o.h > 0)) bad("h must be finite and > 0, got " + detail::num(o.h));
-    if (!(std::isfinite(o.T) && o.T > 0)) bad("T must be finite and > 0, got " + detail::num(o.T));
-    if (!(o.divergence_bound > 0)) bad("divergence_bound must be > 0");
-    if (o.integrator == Integrator::dopri5 && !(o.rtol > 0 && o.atol > 0))
-      bad("dopri5 needs rtol > 0 and atol > 0");
-
+    check_options(o);
     sampled_ = o.mode == ControllerMode::sampled ||
                (o.mode == ControllerMode::automatic && d.eso.has_value());
     if (sampled_) {
@@ -165,11 +100,7 @@ class Simulator {
       bad("the design feeds back a measured state of size n = " + std::to_string(NX) +
           ", the plant measures " + std::to_string(NM) + " states");
 
-    fill(x0_, o.x0, "x0");
-    fill(xhat0_, o.xhat0, "xhat0");
-    signals(dist_, o.disturbance, "disturbance", true);
-    has_ynoise_ = signals(ynoise_, o.output_noise, "output_noise", !sampled_);
-    has_xnoise_ = signals(xnoise_, o.state_noise, "state_noise", !sampled_);
+    in_ = Inputs(o, sampled_);
   }
 
   bool sampled() const { return sampled_; }
@@ -190,7 +121,7 @@ class Simulator {
       tr->nu = NU;
       tr->nd = ND;
       const std::size_t n = static_cast<std::size_t>(opt_.T / opt_.h) / opt_.record_every + 8 +
-                            breakpoints_.size();
+                            in_.breakpoints.size();
       tr->t.reserve(n);
     }
     if (sampled_) {
@@ -214,61 +145,7 @@ class Simulator {
   }
 
  private:
-  // ---- setup ---------------------------------------------------------------
-  template <std::size_t K>
-  static void fill(std::array<double, K>& out, const std::vector<double>& in, const char* name) {
-    out.fill(0.0);
-    if (in.empty()) return;
-    if (in.size() != K)
-      throw SimError(std::string("simulation: ") + name + " has " + std::to_string(in.size()) +
-                     " entries, expected " + std::to_string(K));
-    for (std::size_t i = 0; i < K; ++i) {
-      if (!std::isfinite(in[i]))
-        throw SimError(std::string("simulation: ") + name + "[" + std::to_string(i) + "] is not finite");
-      out[i] = in[i];
-    }
-  }
-
-  // Copies, validates and collects the breakpoints; returns whether any is non-empty.
-  template <std::size_t K>
-  bool signals(std::array<Signal, K>& out, const std::vector<Signal>& in, const char* name,
-               bool breaks) {
-    if (!in.empty() && in.size() != K)
-      throw SimError(std::string("simulation: ") + name + " has " + std::to_string(in.size()) +
-                     " channels, expected " + std::to_string(K));
-    bool any = false;
-    for (std::size_t i = 0; i < in.size(); ++i) {
-      out[i] = in[i];
-      const std::string what = std::string(name) + "[" + std::to_string(i) + "]";
-      if (breaks) {
-        in[i].validate(opt_.h, what);
-        in[i].breakpoints(opt_.T, breakpoints_);
-        in[i].periodic_breakpoints(periods_);
-      } else {
-        in[i].validate(0.0, what);  // only sampled at the sample instants
-      }
-      any = any || !in[i].empty();
-      smooth_signals_ = smooth_signals_ && in[i].smooth();
-    }
-    return any;
-  }
-
   // ---- right-hand sides ------------------------------------------------------
-  ADRC_SIM_HOT void integrands(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
-                  double* dm) const {
-    for (unsigned i = 0; i < NY; ++i) {
-      const double a = std::abs(y[i]);
-      dm[kIae + i] = a;
-      dm[kIse + i] = y[i] * y[i];
-      dm[kItae + i] = t * a;
-    }
-    for (unsigned j = 0; j < NU; ++j) {
-      dm[kAbsU + j] = std::abs(u[j]);
-      dm[kU2 + j] = u[j] * u[j];
-    }
-    dm[kSat] = sat ? 1.0 : 0.0;
-  }
-
   // u from the ESO state e and the plant state x; xn: the state noise (measured designs).
   ADRC_SIM_HOT core::Status control(const double (&x)[N], const double (&e)[NE], const double (&xn)[NM],
                        double (&u)[NU]) const {
@@ -276,39 +153,16 @@ class Simulator {
     if (measured_) {
       double xm[NM];
       plant_.measured_state(x, xm);
-      if (has_xnoise_)
+      if (in_.has_xnoise)
         for (unsigned i = 0; i < NM; ++i) xm[i] += xn[i];
       return core::continuous_output(cg_, e, xm, u);
     }
     return core::continuous_output(cg_, e, static_cast<const double*>(nullptr), u);
   }
 
-  // What the stages of one grid step share: the signal values at the last
-  // stage time, the RK4 stage integrands, the fault flag. Piecewise-constant
-  // terms take the step's midpoint, so with any of them the cached values are
-  // dropped at every step; with smooth signals only, they carry over (RK4's
-  // last stage, at t0 + (t1 - t0) = t1 exactly, is the next step's first).
-  struct Stage {
-    double t = std::numeric_limits<double>::quiet_NaN();
-    double d[ND] = {}, yn[NY] = {}, xn[NM] = {};
-    double m[4][NMET] = {};
-    unsigned k = 0;
-    bool fault = false;
-    void new_step(bool keep_signals) {
-      if (!keep_signals) t = std::numeric_limits<double>::quiet_NaN();
-      k = 0;
-    }
-  };
+  using Stage = StageCache<ND, NY, NM, NMET>;
 
-  ADRC_SIM_HOT void eval_signals(double t, double tm, Stage& st) const {
-    if (t == st.t) return;
-    st.t = t;
-    for (unsigned i = 0; i < ND; ++i) st.d[i] = dist_[i].value_in_step(t, tm);
-    if (has_ynoise_)
-      for (unsigned i = 0; i < NY; ++i) st.yn[i] = ynoise_[i].value_in_step(t, tm);
-    if (has_xnoise_ && measured_)
-      for (unsigned i = 0; i < NM; ++i) st.xn[i] = xnoise_[i].value_in_step(t, tm);
-  }
+  ADRC_SIM_HOT void eval_signals(double t, double tm, Stage& st) const { st.eval(in_, measured_, t, tm); }
 
   template <class State>
   struct ContSys {
@@ -333,7 +187,7 @@ class Simulator {
     // ESO and integrands before the plant: a plant calling libm (sin) then
     // has little live across those calls.
     double ym[NY];
-    for (unsigned i = 0; i < NY; ++i) ym[i] = has_ynoise_ ? y[i] + sg.yn[i] : y[i];
+    for (unsigned i = 0; i < NY; ++i) ym[i] = in_.has_ynoise ? y[i] + sg.yn[i] : y[i];
     double de[NE];
     core::eso_derivative(cg_, e, ym, u, de);
     for (unsigned i = 0; i < NE; ++i) dz[N + i] = de[i];
@@ -344,7 +198,7 @@ class Simulator {
       dm = sg.m[sg.k & 3u];
       ++sg.k;
     }
-    integrands(t, y, u, (st & core::kSaturated) != 0, dm);
+    Block::integrands(t, y, u, (st & core::kSaturated) != 0, dm);
     double dx[N];
     plant_(t, x, u, sg.d, dx);
     for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
@@ -365,19 +219,16 @@ class Simulator {
     double y[NY];
     plant_.output(x, y);
     double d[ND];
-    for (unsigned i = 0; i < ND; ++i) d[i] = dist_[i].value_in_step(t, tm);
+    for (unsigned i = 0; i < ND; ++i) d[i] = in_.dist[i].value_in_step(t, tm);
     double dx[N];
     plant_(t, x, u, d, dx);
     for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
-    integrands(t, y, u, sat, dz.data() + N);
+    Block::integrands(t, y, u, sat, dz.data() + N);
   }
 
   // ---- grid-point bookkeeping -----------------------------------------------
   struct Accum {
-    double peak[NY] = {};
-    double settle_t[NY] = {};
-    bool pending[NY] = {};
-    double max_u[NU] = {};
+    typename Block::Accum metrics;
     std::size_t points = 0;
   };
 
@@ -391,59 +242,25 @@ class Simulator {
                    "] = " + detail::num(v) + " (bound " + detail::num(opt_.divergence_bound) + ")");
   }
 
-  void observe(Accum& a, double t, const double (&x)[N], const double (&e)[NE], const double (&u)[NU],
+  ADRC_SIM_HOT void observe(Accum& a, double t, const double (&x)[N], const double (&e)[NE], const double (&u)[NU],
                bool sat, Trace* tr, bool last) const {
     double y[NY];
     plant_.output(x, y);
-    for (unsigned i = 0; i < NY; ++i) {
-      const double v = std::abs(y[i]);
-      if (v > a.peak[i]) a.peak[i] = v;
-      const double band = opt_.settle.absolute > 0 ? opt_.settle.absolute : opt_.settle.relative * a.peak[i];
-      if (v > band) {
-        a.pending[i] = true;
-      } else if (a.pending[i]) {
-        a.pending[i] = false;
-        a.settle_t[i] = t;
-      }
-    }
-    for (unsigned j = 0; j < NU; ++j) {
-      const double v = std::abs(u[j]);
-      if (v > a.max_u[j]) a.max_u[j] = v;
-    }
+    Block::observe(a.metrics, t, y, u, opt_.settle);
     if (tr && (a.points % opt_.record_every == 0 || last)) {
-      tr->t.push_back(t);
-      for (unsigned i = 0; i < N; ++i) tr->x.push_back(x[i]);
-      for (unsigned i = 0; i < NY; ++i) tr->y.push_back(y[i]);
-      for (unsigned i = 0; i < NE; ++i) tr->ehat.push_back(e[i]);
-      for (unsigned j = 0; j < NU; ++j) tr->u.push_back(u[j]);
-      for (unsigned i = 0; i < ND; ++i) tr->d.push_back(dist_[i](t));
-      tr->saturated.push_back(sat ? 1 : 0);
+      double d[ND];
+      for (unsigned i = 0; i < ND; ++i) d[i] = in_.dist[i](t);
+      record(*tr, t, x, y, e, u, d, sat);
     }
     ++a.points;
   }
 
   void finish(const Accum& a, const double* m, std::size_t steps, Result& r) const {
-    Metrics& M = r.metrics;
-    for (unsigned i = 0; i < NY; ++i) {
-      M.iae.push_back(m[kIae + i]);
-      M.ise.push_back(m[kIse + i]);
-      M.itae.push_back(m[kItae + i]);
-      M.peak_abs_e.push_back(a.peak[i]);
-      M.settled.push_back(a.pending[i] ? 0 : 1);
-      M.settling_time.push_back(a.pending[i] ? opt_.T : a.settle_t[i]);
-      M.settle_band.push_back(opt_.settle.absolute > 0 ? opt_.settle.absolute
-                                                       : opt_.settle.relative * a.peak[i]);
-    }
-    for (unsigned j = 0; j < NU; ++j) {
-      M.int_abs_u.push_back(m[kAbsU + j]);
-      M.int_u2.push_back(m[kU2 + j]);
-      M.max_abs_u.push_back(a.max_u[j]);
-    }
-    M.saturated_fraction = m[kSat] / opt_.T;
-    M.steps = steps;
+    Block::finish(a.metrics, m, opt_.T, opt_.settle, r.metrics);
+    r.metrics.steps = steps;
   }
 
-  Grid make_grid() const { return Grid(opt_.h, opt_.T, breakpoints_, periods_); }
+  Grid make_grid() const { return Grid(opt_.h, opt_.T, in_.breakpoints, in_.periods); }
 
   // ---- the two loops ---------------------------------------------------------
   template <class Advance>
@@ -452,8 +269,8 @@ class Simulator {
     constexpr bool in_state = Advance::kMetricsInState;
     static_assert(std::tuple_size<State>::value == N + NE + (in_state ? NMET : 0), "state layout");
     State z{};
-    for (unsigned i = 0; i < N; ++i) z[i] = x0_[i];
-    for (unsigned i = 0; i < NE; ++i) z[N + i] = xhat0_[i];
+    for (unsigned i = 0; i < N; ++i) z[i] = in_.x0[i];
+    for (unsigned i = 0; i < NE; ++i) z[N + i] = in_.xhat0[i];
     double met[NMET] = {};  // the integrals when they are not in z
     Grid grid = make_grid();
     Accum acc;
@@ -464,8 +281,8 @@ class Simulator {
       double x[N], e[NE], u[NU], xn[NM] = {};
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
       for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
-      if (has_xnoise_ && measured_)
-        for (unsigned i = 0; i < NM; ++i) xn[i] = xnoise_[i](t);
+      if (in_.has_xnoise && measured_)
+        for (unsigned i = 0; i < NM; ++i) xn[i] = in_.xnoise[i](t);
       const core::Status st = control(x, e, xn, u);
       observe(acc, t, x, e, u, (st & core::kSaturated) != 0, tr, last);
     };
@@ -473,7 +290,7 @@ class Simulator {
     while (!grid.done()) {
       const double t0 = grid.current().t;
       const GridPoint& g = grid.next();
-      sg.new_step(smooth_signals_);
+      sg.new_step(in_.smooth_signals);
       adv(ContSys<State>{this, 0.5 * (t0 + g.t), &sg}, z, t0, g.t, changed);
       ++steps;
       if (sg.fault)
@@ -501,11 +318,11 @@ class Simulator {
   template <class Advance>
   void run_sampled(Advance& adv, Result& r, Trace* tr) const {
     SampState z{};
-    for (unsigned i = 0; i < N; ++i) z[i] = x0_[i];
+    for (unsigned i = 0; i < N; ++i) z[i] = in_.x0[i];
     core::Controller<CtlScalar, NX, NQ, NU, NY> ctl(sg_);
     {
       CtlScalar e0[NE], u0[NU] = {};
-      for (unsigned i = 0; i < NE; ++i) e0[i] = static_cast<CtlScalar>(xhat0_[i]);
+      for (unsigned i = 0; i < NE; ++i) e0[i] = static_cast<CtlScalar>(in_.xhat0[i]);
       ctl.reset(e0, u0);
     }
     Accum acc;
@@ -518,7 +335,7 @@ class Simulator {
       plant_.output(x, y);
       CtlScalar yc[NY];
       for (unsigned i = 0; i < NY; ++i)
-        yc[i] = static_cast<CtlScalar>(has_ynoise_ ? y[i] + ynoise_[i](t) : y[i]);
+        yc[i] = static_cast<CtlScalar>(in_.has_ynoise ? y[i] + in_.ynoise[i](t) : y[i]);
       CtlScalar uc[NU];
       core::Status st;
       if constexpr (NM == NX) {
@@ -527,7 +344,7 @@ class Simulator {
           plant_.measured_state(x, xm);
           CtlScalar xc[NM];
           for (unsigned i = 0; i < NM; ++i)
-            xc[i] = static_cast<CtlScalar>(has_xnoise_ ? xm[i] + xnoise_[i](t) : xm[i]);
+            xc[i] = static_cast<CtlScalar>(in_.has_xnoise ? xm[i] + in_.xnoise[i](t) : xm[i]);
           st = ctl.step(yc, xc, uc);
         } else {
           st = ctl.step(yc, uc);
@@ -580,20 +397,15 @@ class Simulator {
     finish(acc, z.data() + N, steps, r);
   }
 
+  using Inputs = SimInputs<N, NE, ND, NY, NM>;
   Plant plant_;
   SimOptions opt_;
-  bool sampled_ = false, measured_ = false, has_ynoise_ = false, has_xnoise_ = false;
-  bool smooth_signals_ = true;  // every disturbance and noise signal is Signal::smooth()
+  bool sampled_ = false, measured_ = false;
   double Ts_ = 0;
   std::uint64_t ks_ = 1;
   ContGains cg_{};
   SampGains sg_{};
-  std::array<double, N> x0_{};
-  std::array<double, NE> xhat0_{};
-  std::array<Signal, ND> dist_{};
-  std::array<Signal, NY> ynoise_{};
-  std::array<Signal, NM> xnoise_{};
-  std::vector<double> breakpoints_, periods_;
+  Inputs in_;
 };
 
 }  // namespace adrc::sim

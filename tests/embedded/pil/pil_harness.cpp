@@ -190,7 +190,7 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     if (!grid.done() && g.regular && g.k % ks == 0) sample(g.t);
   }
   f.iae_pil = z[N];
-  f.iae_host = host.metrics.iae[0];
+  f.iae_host = host.metrics["iae"][0];
   if (f.samples != u_host.size())
     fail(f, "the PIL ran " + std::to_string(f.samples) + " samples, the host trace has " + std::to_string(u_host.size()));
 

@@ -1,0 +1,78 @@
+// The two ways the simulator advances its ODE over one grid interval [t0, t1]
+// (Boost.Odeint): fixed-step classic RK4 (four right-hand-side calls in stage
+// order, which the metric integrals rely on) and error-controlled
+// Dormand-Prince 5(4) with the step size carried over between intervals.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4_classic.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "adrc/sim/error.hpp"
+
+namespace adrc::sim {
+
+namespace detail {
+
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Fixed-step classic RK4 over one grid interval: exactly four right-hand-side
+// calls per interval, in stage order (the metric integrals rely on it).
+template <class State>
+struct Rk4Advance {
+  using state_type = State;
+  static constexpr bool kMetricsInState = false;
+  boost::numeric::odeint::runge_kutta4_classic<State> stepper;
+  template <class Sys>
+  void operator()(Sys sys, State& s, double t0, double t1, bool /*rhs_changed*/) {
+    stepper.do_step(sys, s, t0, t1 - t0);
+  }
+};
+
+// Error-controlled Dormand-Prince 5(4) from t0 to exactly t1; the step size
+// carries over between intervals. The FSAL derivative is dropped whenever the
+// right-hand side changed at t0 (a breakpoint or a new sample).
+template <class State>
+struct Dopri5Advance {
+  using state_type = State;
+  static constexpr bool kMetricsInState = true;
+  using Controlled =
+      boost::numeric::odeint::controlled_runge_kutta<boost::numeric::odeint::runge_kutta_dopri5<State>>;
+  Controlled stepper;
+  double dt;
+  Dopri5Advance(double atol, double rtol, double h)
+      : stepper(typename Controlled::error_checker_type(atol, rtol)), dt(h) {}
+  template <class Sys>
+  void operator()(Sys sys, State& s, double t0, double t1, bool rhs_changed) {
+    using boost::numeric::odeint::fail;
+    if (rhs_changed) stepper.reset();
+    const double span = t1 - t0;
+    double t = t0;
+    int rejects = 0;
+    for (;;) {
+      const double left = t1 - t;
+      const bool last = dt >= left;
+      double step = last ? left : dt;
+      if (stepper.try_step(sys, s, t, step) == fail) {
+        dt = step;
+        if (++rejects > 10000 || !(dt > 1e-12 * span))
+          throw SimError("dopri5: step size underflow at t = " + num(t) + " (dt = " + num(dt) + ")");
+        continue;
+      }
+      if (!last || step > dt) dt = step;  // a truncated last step must not shrink dt
+      if (last) break;
+    }
+  }
+};
+
+}  // namespace detail
+
+}  // namespace adrc::sim

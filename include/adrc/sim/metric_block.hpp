@@ -1,0 +1,145 @@
+// The simulator's side of the metric table (metrics.hpp) at fixed sizes: the
+// integrands of every integrated metric, the grid-point accumulators, and the
+// final values in table order. Unrolled over the table at compile time, so a
+// run computes exactly the table's entries with no per-entry dispatch.
+#pragma once
+
+#include <cstddef>
+#include <utility>
+
+#include "adrc/sim/metrics.hpp"
+#include "adrc/sim/options.hpp"
+
+#if defined(__GNUC__)
+#define ADRC_METRIC_HOT __attribute__((always_inline)) inline
+#else
+#define ADRC_METRIC_HOT inline
+#endif
+
+namespace adrc::sim {
+
+template <unsigned NY, unsigned NU>
+struct MetricBlock {
+  static constexpr unsigned channels(MetricOf of) {
+    return of == MetricOf::output ? NY : (of == MetricOf::input ? NU : 1u);
+  }
+  static constexpr bool integrated(const MetricInfo& m) {
+    return m.method == MetricMethod::integral || m.method == MetricMethod::time_fraction;
+  }
+  static constexpr bool grid_max(const MetricInfo& m) { return m.method == MetricMethod::grid_max; }
+  // Offsets of metric K's channels in the integral block / the grid-max block.
+  static constexpr unsigned integral_offset(std::size_t K) {
+    unsigned o = 0;
+    for (std::size_t k = 0; k < K; ++k)
+      if (integrated(kMetrics[k])) o += channels(kMetrics[k].of);
+    return o;
+  }
+  static constexpr unsigned max_offset(std::size_t K) {
+    unsigned o = 0;
+    for (std::size_t k = 0; k < K; ++k)
+      if (grid_max(kMetrics[k])) o += channels(kMetrics[k].of);
+    return o;
+  }
+  static constexpr unsigned NINT = integral_offset(kMetricCount);  // integrals (ODE states under dopri5)
+  static constexpr unsigned NMAX = max_offset(kMetricCount);
+
+  // The integrands at (t, e = y, u, saturated) into dm[0 .. NINT).
+  static ADRC_METRIC_HOT void integrands(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
+                                         double* dm) {
+    integrands_of(t, y, u, sat, dm, std::make_index_sequence<kMetricCount>{});
+  }
+
+  // Grid-point accumulators.
+  struct Accum {
+    double max[NMAX > 0 ? NMAX : 1] = {};
+    double peak[NY] = {};  // max |e|, for the relative settling band
+    double settle_t[NY] = {};
+    bool pending[NY] = {};
+  };
+
+  static ADRC_METRIC_HOT void observe(Accum& a, double t, const double (&y)[NY], const double (&u)[NU],
+                                      const SettleBand& band) {
+    observe_of(a, y, u, std::make_index_sequence<kMetricCount>{});
+    for (unsigned i = 0; i < NY; ++i) {
+      const double v = std::abs(y[i]);
+      if (v > a.peak[i]) a.peak[i] = v;
+      const double b = band.absolute > 0 ? band.absolute : band.relative * a.peak[i];
+      if (v > b) {
+        a.pending[i] = true;
+      } else if (a.pending[i]) {
+        a.pending[i] = false;
+        a.settle_t[i] = t;
+      }
+    }
+  }
+
+  // The values in table order from the integrals m and the accumulators.
+  static void finish(const Accum& a, const double* m, double T, const SettleBand& band, Metrics& out) {
+    for (std::size_t k = 0; k < kMetricCount; ++k) {
+      const MetricInfo& info = kMetrics[k];
+      const unsigned c = channels(info.of);
+      std::vector<double>& v = out.value[k];
+      v.assign(c, 0.0);
+      for (unsigned i = 0; i < c; ++i) {
+        switch (info.method) {
+          case MetricMethod::integral: v[i] = m[integral_offset(k) + i]; break;
+          case MetricMethod::time_fraction: v[i] = m[integral_offset(k) + i] / T; break;
+          case MetricMethod::grid_max: v[i] = a.max[max_offset(k) + i]; break;
+          case MetricMethod::settling_time: v[i] = a.pending[i] ? T : a.settle_t[i]; break;
+          case MetricMethod::settled: v[i] = a.pending[i] ? 0.0 : 1.0; break;
+          case MetricMethod::settle_band: v[i] = band.absolute > 0 ? band.absolute : band.relative * a.peak[i]; break;
+        }
+      }
+    }
+  }
+
+ private:
+  template <std::size_t K>
+  static ADRC_METRIC_HOT void integrand(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
+                                        double* dm) {
+    constexpr MetricInfo m = kMetrics[K];
+    if constexpr (integrated(m)) {
+      constexpr unsigned o = integral_offset(K);
+      if constexpr (m.method == MetricMethod::time_fraction) {
+        dm[o] = sat ? 1.0 : 0.0;
+      } else if constexpr (m.of == MetricOf::output) {
+        for (unsigned i = 0; i < NY; ++i) dm[o + i] = m.integrand(t, y[i]);
+      } else if constexpr (m.of == MetricOf::input) {
+        for (unsigned j = 0; j < NU; ++j) dm[o + j] = m.integrand(t, u[j]);
+      }
+    }
+  }
+  template <std::size_t... K>
+  static ADRC_METRIC_HOT void integrands_of(double t, const double (&y)[NY], const double (&u)[NU], bool sat,
+                                            double* dm, std::index_sequence<K...>) {
+    (integrand<K>(t, y, u, sat, dm), ...);
+  }
+
+  template <std::size_t K>
+  static ADRC_METRIC_HOT void observe_max(Accum& a, const double (&y)[NY], const double (&u)[NU]) {
+    constexpr MetricInfo m = kMetrics[K];
+    if constexpr (grid_max(m)) {
+      constexpr unsigned o = max_offset(K);
+      if constexpr (m.of == MetricOf::output) {
+        for (unsigned i = 0; i < NY; ++i) {
+          const double v = std::abs(y[i]);
+          if (v > a.max[o + i]) a.max[o + i] = v;
+        }
+      } else if constexpr (m.of == MetricOf::input) {
+        for (unsigned j = 0; j < NU; ++j) {
+          const double v = std::abs(u[j]);
+          if (v > a.max[o + j]) a.max[o + j] = v;
+        }
+      }
+    }
+  }
+  template <std::size_t... K>
+  static ADRC_METRIC_HOT void observe_of(Accum& a, const double (&y)[NY], const double (&u)[NU],
+                                         std::index_sequence<K...>) {
+    (observe_max<K>(a, y, u), ...);
+  }
+};
+
+}  // namespace adrc::sim
+
+#undef ADRC_METRIC_HOT
