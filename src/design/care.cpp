@@ -401,7 +401,7 @@ RiccatiSolution solve_riccati(const char* who, bool discrete, const Matrix& A, c
                   " (SB02OD rcond " + format_number(rcond) + ")");
   }
   sol.X = x;
-  sol.G = g;
+  sol.K = g;
   sol.poles = poles;
   sol.residual = residual;
   return sol;

@@ -17,6 +17,7 @@ DiscreteEso discretize_eso(const AugmentedModel& aug, const Matrix& L, double Ts
   detail::require_shape("observer", "L", L, aug.A.rows(), aug.C.rows());
   const auto ne = aug.A.rows(), m = aug.Bu.cols(), r = aug.C.rows();
   DiscreteEso e;
+  e.method = method;
   e.form = form;
   e.Ts = Ts;
   e.Ct = aug.C;

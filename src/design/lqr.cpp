@@ -9,7 +9,7 @@ namespace {
 
 LqrResult from(RiccatiSolution&& s) {
   LqrResult r;
-  r.K = std::move(s.G);
+  r.K = std::move(s.K);
   r.P = std::move(s.X);
   r.poles = std::move(s.poles);
   r.residual = s.residual;

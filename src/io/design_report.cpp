@@ -112,9 +112,18 @@ std::string render_text(const Scenario& s, const std::vector<design::Design>& de
   out += fmt::format("Scenario {} ({})\n", s.name, s.source);
   if (!s.description.empty()) out += fmt::format("  {}\n", s.description);
   const auto& p = sp.plant;
-  field(out, "plant", fmt::format("{}: n = {}, m = {}, q = {}, r = {}",
-                                 s.builtin.empty() ? std::string("matrices") : "builtin \"" + s.builtin + "\"",
-                                 p.A.rows(), p.Bu.cols(), p.Bf.cols(), p.C.rows()));
+  const std::string kind = !s.builtin.empty() ? "builtin \"" + s.builtin + "\""
+                           : (s.plant.info && s.plant.plant().name == "equations" ? std::string("equations")
+                                                                                  : std::string("matrices"));
+  field(out, "plant", fmt::format("{}: n = {}, m = {}, q = {}, r = {}", kind, p.A.rows(), p.Bu.cols(), p.Bf.cols(),
+                                 p.C.rows()));
+  if (s.model.kind == ModelOrigin::Kind::analytic) field(out, "design model", "analytic");
+  if (s.model.kind == ModelOrigin::Kind::linearized)
+    field(out, "design model",
+          fmt::format("linearized at x* = {}, u* = {}, d* = {}: f(x*, u*, d*) = {}, estimated Jacobian error {}",
+                      format_matrix(s.model.x.transpose()), format_matrix(s.model.u.transpose()),
+                      s.model.d.size() ? format_matrix(s.model.d.transpose()) : std::string("[]"),
+                      format_matrix(s.model.f0.transpose()), format_number(s.model.error_estimate)));
   field(out, "controller",
        sp.Ts ? fmt::format("sampled, Ts = {} s, ESO {} discretization, {} form", format_number(*sp.Ts),
                            discretization_name(sp.discretization),
@@ -168,6 +177,21 @@ json report_json(const Scenario& s, const std::vector<design::Design>& designs) 
   j["source"] = s.source;
   j["sampled"] = sampled;
   j["Ts"] = sampled ? json(*s.spec.Ts) : json(nullptr);
+  {
+    const design::PlantModel& p = s.spec.plant;
+    json m = {{"A", matrix_json(p.A)}, {"B_u", matrix_json(p.Bu)}, {"B_f", matrix_json(p.Bf)}, {"C", matrix_json(p.C)}};
+    if (s.model.kind == ModelOrigin::Kind::linearized) {
+      m["origin"] = "linearized";
+      m["operating_point"] = {{"x", std::vector<double>(s.model.x.data(), s.model.x.data() + s.model.x.size())},
+                              {"u", std::vector<double>(s.model.u.data(), s.model.u.data() + s.model.u.size())},
+                              {"d", std::vector<double>(s.model.d.data(), s.model.d.data() + s.model.d.size())}};
+      m["f0"] = std::vector<double>(s.model.f0.data(), s.model.f0.data() + s.model.f0.size());
+      m["error_estimate"] = s.model.error_estimate;
+    } else {
+      m["origin"] = s.model.kind == ModelOrigin::Kind::analytic ? "analytic" : "matrices";
+    }
+    j["model"] = std::move(m);
+  }
   j["K_lq"] = designs.empty() ? json(nullptr) : matrix_json(designs[0].lq.K);
   j["L"] = designs.empty() ? json(nullptr) : matrix_json(designs[0].L);
   j["observer_poles"] =

@@ -30,7 +30,7 @@ int frac_bits(double b) {
 }
 
 // One term g * src of a fixed-point sum.
-struct Term {
+struct Product {
   std::string field;  // e.g. "Phi(1,0)", for the quantization report
   double g;           // the exact (double) gain
   std::string src;    // C++ expression of the source, an int32 in Q fsrc
@@ -90,12 +90,12 @@ class FixedEmitter {
 
   // Statements computing `var` (int32, Q fd) = sum of the terms; sets the
   // one-step error bounds of var (real units) and appends to the report.
-  std::string sum(const std::string& var, int fd, const std::vector<Term>& terms, Err& err) {
+  std::string sum(const std::string& var, int fd, const std::vector<Product>& terms, Err& err) {
     std::string code;
     const double ulp = std::ldexp(1.0, -fd);
     err = Err{};
     bool first = true;
-    for (const Term& t : terms) {
+    for (const Product& t : terms) {
       if (t.g == 0) continue;
       std::string expr;
       bool negate = false;
@@ -203,7 +203,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
                               const HeaderOptions& o) {
   FixedEmitter em(s, c);
   const std::string name = o.name.empty() ? make_header_name(s, c) + "_fixed" : o.name;
-  if (const std::string why = detail::emit_refusal(s, d, name); !why.empty()) em.fail(why);
+  if (const std::string why = detail::emit_refusal(d, name); !why.empty()) em.fail(why);
   const design::DiscreteEso& e = *d.eso;
   const auto NX = d.lq.K.cols(), NU = d.lq.K.rows(), NE = d.aug.A.rows(), NY = d.aug.C.rows();
   const bool measured = d.G.size() > 0;
@@ -256,7 +256,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
   std::vector<double> r_uo(NU), q_uo(NU), r_ev(NE), q_ev(NE);
   body += "    // nu = y - Ct e (eq. 4)\n";
   for (Eigen::Index i = 0; i < NY; ++i) {
-    std::vector<Term> t{{"y", 1.0, fmt::format("y[{}]", i), qy[i], Y(i), 0.0, 0.0}};
+    std::vector<Product> t{{"y", 1.0, fmt::format("y[{}]", i), qy[i], Y(i), 0.0, 0.0}};
     for (Eigen::Index j = 0; j < NE; ++j)
       t.push_back({fmt::format("Ct({},{})", i, j), -e.Ct(i, j), fmt::format("e_[{}]", j), qe[j], E(j), 0.0, 0.0});
     body += em.sum(fmt::format("nu{}", i), qnu[i], t, r_nu[i]);
@@ -265,7 +265,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
   if (current) {
     body += "    // e_c = e + M nu (current form)\n";
     for (Eigen::Index i = 0; i < NE; ++i) {
-      std::vector<Term> t{{"e", 1.0, fmt::format("e_[{}]", i), qe[i], E(i), 0.0, 0.0}};
+      std::vector<Product> t{{"e", 1.0, fmt::format("e_[{}]", i), qe[i], E(i), 0.0, 0.0}};
       for (Eigen::Index j = 0; j < NY; ++j)
         t.push_back({fmt::format("M({},{})", i, j), e.M(i, j), fmt::format("nu{}", j), qnu[j], Nu(j),
                      r_nu[j].total, r_nu[j].round});
@@ -278,7 +278,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
   body += measured ? "    // u = sat(-F e_c - G x) (eqs. 5-7, 23)\n" : "    // u = sat(-F e_c) (eqs. 5-7)\n";
   std::vector<long long> umin_acc, umax_acc;
   for (Eigen::Index i = 0; i < NU; ++i) {
-    std::vector<Term> t;
+    std::vector<Product> t;
     for (Eigen::Index j = 0; j < NE; ++j)
       t.push_back({fmt::format("F({},{})", i, j), -d.F(i, j), ec(j), qec[j], Ec(j), r_ec[j].total, r_ec[j].round});
     for (Eigen::Index j = 0; j < NX; ++j)
@@ -296,7 +296,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
   }
   body += current ? "    // e+ = Phi e_c + Gam u\n" : "    // e+ = Phi e + Gam u + Lp nu\n";
   for (Eigen::Index i = 0; i < NE; ++i) {
-    std::vector<Term> t;
+    std::vector<Product> t;
     for (Eigen::Index j = 0; j < NE; ++j)
       t.push_back({fmt::format("Phi({},{})", i, j), e.Phi(i, j), ec(j), qec[j], Ec(j), r_ec[j].total,
                    r_ec[j].round});

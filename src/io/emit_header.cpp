@@ -147,7 +147,7 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
                         const HeaderOptions& o) {
   const Emitter em(s, c, o);
   const std::string name = o.name.empty() ? make_header_name(s, c) : o.name;
-  if (const std::string why = detail::emit_refusal(s, d, name); !why.empty()) em.fail(why);
+  if (const std::string why = detail::emit_refusal(d, name); !why.empty()) em.fail(why);
   const design::DiscreteEso& e = *d.eso;
   const double rho = d.sampled->spectral_radius;
   const double ts = to_scalar(e.Ts, o.scalar);
@@ -214,7 +214,7 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
   h += "   K_LQ = " + format_matrix(d.lq.K) + ", L = " + format_matrix(d.L) + "\n";
   h += "   F = " + format_matrix(d.F) + (measured ? ", G = " + format_matrix(d.G) : std::string()) + "\n";
   h += fmt::format("   Sampling:          Ts = {} s ({} Hz), {} ESO, {} form\n", format_number(e.Ts),
-                   format_number(1.0 / e.Ts), discretization_name(s.spec.discretization), form);
+                   format_number(1.0 / e.Ts), discretization_name(e.method), form);
   h += "   Observer poles:    " + format_poles(sorted_continuous_poles(d.observer_poles)) + " (continuous)\n";
   h += "   Closed-loop poles: " + format_poles(sorted_continuous_poles(d.continuous.poles)) +
        " (continuous linearization)\n";

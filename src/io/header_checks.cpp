@@ -30,7 +30,7 @@ const char* discretization_name(design::EsoDiscretization d) {
   return "?";
 }
 
-std::string emit_refusal(const Scenario& s, const design::Design& d, const std::string& name) {
+std::string emit_refusal(const design::Design& d, const std::string& name) {
   if (!is_identifier(name))
     return "name \"" + name + "\" is not a C++ identifier; expected letters, digits and '_', not starting with a "
            "digit";
@@ -41,7 +41,7 @@ std::string emit_refusal(const Scenario& s, const design::Design& d, const std::
   if (!(rho < 1))
     return fmt::format("the sampled closed loop is not stable: spectral radius {} at Ts = {} s ({} ESO); expected "
                        "< 1 (try another discretization or a shorter Ts)",
-                       rho, d.eso->Ts, discretization_name(s.spec.discretization));
+                       rho, d.eso->Ts, discretization_name(d.eso->method));
   const auto NU = d.lq.K.rows();
   if (d.u_min.size() != NU || d.u_max.size() != NU)
     return "limits.u_min / limits.u_max are not set; expected finite input limits (" + std::to_string(NU) +

@@ -22,6 +22,6 @@ const char* discretization_name(design::EsoDiscretization d);
 // identifier, a continuous design (the core steps at a fixed Ts), a sampled
 // closed loop that is not stable (spectral radius >= 1), and input limits
 // that are missing or not finite (the chip needs a bound).
-std::string emit_refusal(const Scenario& s, const design::Design& d, const std::string& name);
+std::string emit_refusal(const design::Design& d, const std::string& name);
 
 }  // namespace adrc::io::detail

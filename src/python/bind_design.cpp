@@ -28,7 +28,7 @@ using design::Vector;
 namespace {
 
 py::tuple riccati_tuple(const design::RiccatiSolution& s) {
-  return py::make_tuple(s.X, s.poles, s.G, s.residual);
+  return py::make_tuple(s.X, s.poles, s.K, s.residual);
 }
 
 py::tuple lqr_tuple(const design::LqrResult& r) { return py::make_tuple(r.K, r.P, r.poles, r.residual); }

@@ -10,7 +10,7 @@ namespace {
 
 // A table of strings, rendered aligned (text) or as GitHub Markdown; the
 // first column is left-aligned, the others right-aligned.
-struct Grid {
+struct TextTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
 
@@ -85,10 +85,10 @@ const Comparison* find(const std::vector<Comparison>& cs, const std::string& met
   return nullptr;
 }
 
-Grid comparison_grid(const ScenarioRun& run, const std::string& metric) {
+TextTable comparison_grid(const ScenarioRun& run, const std::string& metric) {
   const std::vector<Comparison> cs = compare(run);
   const std::vector<std::string> cols = columns(run, metric);
-  Grid g;
+  TextTable g;
   g.header.push_back("Gamma");
   for (const auto& d : cols)
     for (const char* h : {"paper", "ours", "diff"}) g.header.push_back("d=" + d + " " + h);
@@ -115,8 +115,8 @@ Grid comparison_grid(const ScenarioRun& run, const std::string& metric) {
   return g;
 }
 
-Grid tradeoff_grid(const ScenarioRun& run) {
-  Grid g;
+TextTable tradeoff_grid(const ScenarioRun& run) {
+  TextTable g;
   g.header = {"Gamma", "slowest mode, design model [1/s]"};
   const auto& ds = run.scenario.simulation->disturbances;
   for (const auto& d : ds)
@@ -183,7 +183,7 @@ std::string metric_cell(const sim::Metrics& m, std::size_t k) {
 }  // namespace
 
 std::string metrics_text(const ScenarioRun& run) {
-  Grid g;
+  TextTable g;
   g.header = {"Gamma", "d"};
   for (const sim::MetricInfo& info : sim::kMetrics)
     if (info.format != sim::MetricFormat::flag) g.header.emplace_back(info.label);

@@ -336,6 +336,48 @@ def check_reproduce_atomic():
     expect_bad_input(p, "does not exist")
 
 
+def check_plants():
+    # `adrc plants` is the registry; docs/scenarios.md holds its output between
+    # the markers, so a new plant file must also regenerate the docs.
+    p = run("plants")
+    expect_ok(p)
+    with open(os.path.join(SOURCE, "docs", "scenarios.md"), encoding="utf-8") as f:
+        doc = f.read()
+    begin, end = "<!-- plants:begin -->\n", "<!-- plants:end -->"
+    expect(begin in doc and end in doc, "docs/scenarios.md lacks the plants markers")
+    section = doc[doc.index(begin) + len(begin):doc.index(end)]
+    expect(section == p.stdout, "docs/scenarios.md's plant section differs from `adrc plants`; "
+                                "regenerate it (docs/plants.md)")
+    p = run("plants", "--json")
+    expect_ok(p)
+    plants = json.loads(p.stdout)
+    names = [q["name"] for q in plants]
+    expect(names == sorted(names) and {"case_study", "iwp"} <= set(names), f"plant names {names}")
+    for q in plants:
+        for key in ("parameters", "states", "inputs", "outputs", "disturbances", "measured"):
+            expect(key in q, f"{q['name']}: no {key}")
+        expect(len(q["outputs"]) >= 1 and len(q["inputs"]) >= 1, f"{q['name']}: channels")
+        expect(f"### `{q['name']}`" in section, f"{q['name']} missing from the docs")
+
+
+def check_examples():
+    # Every scenario of scenarios/examples/ designs and runs: a table row per
+    # Gamma case and disturbance case.
+    folder = os.path.join(SOURCE, "scenarios", "examples")
+    files = sorted(f for f in os.listdir(folder) if f.endswith(".toml"))
+    expect(len(files) >= 3, f"scenarios/examples/ has {len(files)} scenarios")
+    for f in files:
+        path = os.path.join("scenarios", "examples", f)
+        p = run("design", path)
+        expect_ok(p)
+        p = run("run", path, "--json")
+        expect_progress(p)
+        cases = load_json(p)["cases"]
+        expect(len(cases) >= 1, f"{f}: no cases")
+        for c in cases:
+            expect(all(v >= 0 for v in c["iae"]) and c["iae"][0] > 0, f"{f}: IAE {c['iae']}")
+
+
 CHECKS = {
     "CaseStudyText": check_case_study_text,
     "IwpText": check_iwp_text,
@@ -354,6 +396,8 @@ CHECKS = {
     "Reproduce": check_reproduce,
     "ReproduceText": check_reproduce_text,
     "ReproduceAtomic": check_reproduce_atomic,
+    "Plants": check_plants,
+    "Examples": check_examples,
 }
 
 if CHECK not in CHECKS:

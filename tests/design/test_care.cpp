@@ -95,8 +95,8 @@ void expect_valid(const RiccatiSolution& s, const Matrix& A, const Matrix& B, co
   const Eigen::Index n = A.rows();
   ASSERT_EQ(s.X.rows(), n);
   ASSERT_EQ(s.X.cols(), n);
-  ASSERT_EQ(s.G.rows(), B.cols());
-  ASSERT_EQ(s.G.cols(), n);
+  ASSERT_EQ(s.K.rows(), B.cols());
+  ASSERT_EQ(s.K.cols(), n);
   ASSERT_EQ(s.poles.size(), n);
   EXPECT_EQ((s.X - s.X.transpose()).norm(), 0.0) << "X is returned symmetrized";
   const Matrix Rk = discrete ? Matrix(R + B.transpose() * s.X * B) : R;
@@ -105,8 +105,8 @@ void expect_valid(const RiccatiSolution& s, const Matrix& A, const Matrix& B, co
   EXPECT_LE(s.residual, kRiccatiResidualTol);
   EXPECT_NEAR(s.residual, res, 1e-14 + tol);
   const Matrix G = Rk.fullPivLu().solve(discrete ? Matrix(B.transpose() * s.X * A) : Matrix(B.transpose() * s.X));
-  EXPECT_LE((s.G - G).norm(), tol * G.norm() + 1e-300);
-  const Eigen::VectorXcd eig = Eigen::EigenSolver<Matrix>(A - B * s.G, false).eigenvalues();
+  EXPECT_LE((s.K - G).norm(), tol * G.norm() + 1e-300);
+  const Eigen::VectorXcd eig = Eigen::EigenSolver<Matrix>(A - B * s.K, false).eigenvalues();
   for (Eigen::Index i = 0; i < n; ++i) {
     if (discrete)
       EXPECT_LT(std::abs(eig(i)), 1.0);
@@ -185,7 +185,7 @@ TEST(DareClosedForm, Scalar) {
     const double x = (p + std::sqrt(p * p + 4 * c.b * c.b * c.q * c.r)) / (2 * c.b * c.b);
     EXPECT_NEAR(s.X(0, 0), x, 1e-13 * x) << c.a << " " << c.b << " " << c.q << " " << c.r;
     const double g = c.b * x * c.a / (c.r + c.b * c.b * x);
-    EXPECT_NEAR(s.G(0, 0), g, 1e-13 * (1 + std::abs(g)));
+    EXPECT_NEAR(s.K(0, 0), g, 1e-13 * (1 + std::abs(g)));
     expect_valid(s, A, B, Q, R, true);
   }
 }

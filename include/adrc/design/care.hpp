@@ -1,8 +1,10 @@
 // Algebraic Riccati equations, solved with SLICOT SB02OD (generalized Schur
 // method on the extended pencil), names and conventions as python-control.
-// A small CARE (n <= 4) with a well-conditioned R is first tried with SLICOT
-// SB02MD (Schur method on the Hamiltonian); its X is kept only if it passes
-// the checks below with a residual <= 1e-14, else SB02OD solves it.
+// A small CARE (n <= 4) with a well-conditioned R is first tried with SB02MD's
+// own steps (the Schur method on the Hamiltonian): SB02MD's scaling, LAPACK
+// DGEES ordered by SLICOT's SB02MV, X from the LU solve of the symmetry check;
+// its X is kept only if it passes the checks below with a residual <= 1e-14,
+// else SB02OD solves it.
 //
 //   continuous (eq. 8):  A'X + XA - XBR^{-1}B'X + Q = 0
 //   discrete:            A'XA - X - A'XB(R + B'XB)^{-1}B'XA + Q = 0
@@ -23,8 +25,11 @@ namespace adrc::design {
 
 struct RiccatiSolution {
   Matrix X;              // stabilizing solution, symmetric
-  ComplexVector poles;   // closed-loop eigenvalues of A - B G
-  Matrix G;              // gain: R^{-1}B'X (CARE), (R + B'XB)^{-1}B'XA (DARE)
+  ComplexVector poles;   // closed-loop eigenvalues of A - B K
+  // The gain K = R^{-1}B'X (CARE), (R + B'XB)^{-1}B'XA (DARE): python-control's
+  // and Octave's G of [X, L, G] = care(...), named K here as lqr's, so that G
+  // stays the measured-state gain of the design (Design::G, eq. 23).
+  Matrix K;
   double residual = 0;   // ||Riccati(X)||_F / (sum of the terms' norms)
 };
 

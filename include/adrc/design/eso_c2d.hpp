@@ -26,6 +26,7 @@ namespace adrc::design {
 enum class EsoDiscretization { euler, zoh, matched };
 
 struct DiscreteEso {
+  EsoDiscretization method = EsoDiscretization::euler;  // how Phi, Gam, Lp were obtained
   core::EsoForm form = core::EsoForm::predictor;
   double Ts = 0;
   Matrix Phi, Gam, Lp, M, Ct;

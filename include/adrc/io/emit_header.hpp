@@ -1,14 +1,18 @@
 // Code generation: the gains of one sampled design as a self-contained C++14
 // header for the runtime core (`adrc design FILE --emit-header OUT.h`), for
 // firmware (avr-gcc 5.4, arm-none-eabi-gcc) and the Arduino library. The
-// header includes only "adrc/core/controller.hpp" and defines, in a namespace
-// named after the scenario and the Gamma case (or HeaderOptions::name):
+// header includes only "adrc/core/static_controller.hpp" and defines, in a
+// namespace named after the scenario and the Gamma case (or HeaderOptions::name):
 //
 //   typedef float Scalar;                         // or double
-//   static const unsigned NX, NQ, NU, NY;
+//   constexpr unsigned NX, NQ, NU, NY;
 //   typedef adrc::core::Gains<Scalar, NX, NQ, NU, NY> GainsType;
-//   typedef adrc::core::Controller<Scalar, NX, NQ, NU, NY> ControllerType;
-//   static const GainsType gains = {...};         // Phi, Gam, Lp, M, Ct, F, G, limits, Ts
+//   template <int = 0> struct Holder { static constexpr GainsType gains = {...}; };
+//   static constexpr const GainsType& gains = Holder<>::gains;  // Phi, Gam, Lp, M, Ct, F, G, limits, Ts
+//   typedef adrc::core::StaticController<GainsType, Holder<>::gains> ControllerType;
+//
+// (the gains are a compile-time constant of the controller, which folds their
+// structural zeros and ones away).
 //
 // with a comment recording the scenario, Gamma, Ts and the design's poles.
 // Every number is printed so that it reads back bit-exactly: %.9g with an f
@@ -41,7 +45,7 @@ struct HeaderOptions {
   HeaderScalar scalar = HeaderScalar::float32;
   // C++ namespace of the generated constants; empty: make_header_name(s, c).
   std::string name;
-  // Valid measurement ranges written into the gains (core::Controller holds
+  // Valid measurement ranges written into the gains (the controller holds
   // its output and raises kInputFault outside them). Empty: +-the largest
   // finite value of the scalar type, so only NaN and +-Inf fault.
   std::vector<double> y_min, y_max;  // NY each
