@@ -26,7 +26,9 @@
 #include "adrc/design/design.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
+#include "adrc/sim/equation_plant.hpp"
 #include "adrc/sim/plants/case_study.hpp"
+#include "adrc/sim/simulate.hpp"
 #include "adrc/sim/simulator.hpp"
 #include "case_study_setup.hpp"
 
@@ -74,6 +76,51 @@ void BM_Adrc(benchmark::State& state) {
   state.counters["s_per_step"] = per_step();
 }
 
+// The same run through the plant registry (sim::simulate of the builtin
+// "case_study", b = 10.5): what a scenario file runs.
+sim::SimOptions options() {
+  sim::SimOptions o;
+  o.T = kT;
+  o.h = kH;
+  o.disturbance = {sim::Signal::sine(2, 1)};
+  return o;
+}
+
+void BM_AdrcRegistry(benchmark::State& state) {
+  const design::Design d = the_design();
+  const sim::PlantSpec plant = sim::builtin_plant("case_study");
+  const sim::SimOptions o = options();
+  for (auto _ : state) {
+    sim::Result r = sim::simulate(plant, d, o);
+    benchmark::DoNotOptimize(r.metrics["iae"][0]);
+  }
+  state.counters["s_per_step"] = per_step();
+}
+
+// The case study as equations (muparser, sim/equations.hpp), same design and options.
+sim::EquationSpec case_study_equations() {
+  sim::EquationSpec e;
+  e.where = "[plant.equations]";
+  e.states = {"x1", "x2"};
+  e.inputs = {"u"};
+  e.disturbances = {"d"};
+  e.parameters = {{"b", 10.5}};
+  e.derivatives = {"x2", "(x1 + x2 + sin(x1) + sin(x2))/40 + d + b*u"};
+  e.outputs = {"x1"};
+  return e;
+}
+
+void BM_AdrcEquations(benchmark::State& state) {
+  const design::Design d = the_design();
+  const sim::PlantSpec plant = sim::equation_plant(case_study_equations());
+  const sim::SimOptions o = options();
+  for (auto _ : state) {
+    sim::Result r = sim::simulate(plant, d, o);
+    benchmark::DoNotOptimize(r.metrics["iae"][0]);
+  }
+  state.counters["s_per_step"] = per_step();
+}
+
 // Console output plus the median real time of each benchmark.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
@@ -92,6 +139,8 @@ class MedianReporter : public benchmark::ConsoleReporter {
 
 BENCHMARK(BM_CLoop)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Adrc)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_AdrcRegistry)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_AdrcEquations)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 
 int main(int argc, char** argv) {
   std::vector<char*> args(argv, argv + argc);
@@ -121,5 +170,15 @@ int main(int argc, char** argv) {
   };
   line(rep.median_real, "real");
   line(rep.median_cpu, "cpu ");
+  // The registry and the equation form against the typed builtin, same run.
+  const auto vs = [](const std::map<std::string, double>& m, const char* what) {
+    const auto a = m.find("BM_Adrc"), r = m.find("BM_AdrcRegistry"), e = m.find("BM_AdrcEquations");
+    if (a == m.end() || r == m.end() || e == m.end()) return;
+    std::printf("median %s ns/step  builtin %.1f   registry %.1f (x%.3f)   equations %.1f (x%.3f, goal <= 2)\n", what,
+                a->second * 1e6 / kSteps, r->second * 1e6 / kSteps, r->second / a->second, e->second * 1e6 / kSteps,
+                e->second / a->second);
+  };
+  vs(rep.median_real, "real");
+  vs(rep.median_cpu, "cpu ");
   return 0;
 }

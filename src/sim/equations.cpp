@@ -95,6 +95,10 @@ struct EquationSystem::Impl {
   // is const in muparser but caches its stack; an Impl is reached through a
   // pointer from the const members, so one object serves one thread at a time.
   mutable mu::Parser f, h;
+  // Outputs that are a state's bare name (y = x1, the common case) are copied
+  // without the interpreter: y_state[j] is the state's index, or -1.
+  std::vector<int> y_state;
+  bool y_direct = false;  // every output is a bare state
 
   // validated: s is the spec of a constructed system (a copy): compile the
   // combined expressions only, skipping the checks and the cross-check.
@@ -132,6 +136,16 @@ EquationSystem::Impl::Impl(const EquationSpec& s, bool validated)
   const unsigned slots = 1 + n + m + p;
   for (unsigned k = 0; k < slots; ++k) vars[k] = 0.5 + 0.25 * k;  // a generic point for the cross-check
   for (unsigned k = 0; k < q; ++k) par()[k] = spec.parameters[k].second;
+  y_direct = true;
+  for (const std::string& text : spec.outputs) {
+    const std::size_t b = text.find_first_not_of(" \t"), e = text.find_last_not_of(" \t");
+    const std::string bare = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+    int idx = -1;
+    for (unsigned i = 0; i < n; ++i)
+      if (spec.states[i] == bare) idx = static_cast<int>(i);
+    y_state.push_back(idx);
+    y_direct = y_direct && idx >= 0;
+  }
   if (validated) {
     define(f, true);
     define(h, false);
@@ -360,6 +374,16 @@ void EquationSystem::derivative(double t, const double* x, const double* u, cons
 
 void EquationSystem::output(const double* x, double* y) const {
   Impl& s = *impl_;
+  if (s.y_direct) {  // the value muparser would return, exactly
+    for (std::size_t j = 0; j < s.y_state.size(); ++j) {
+      y[j] = x[s.y_state[j]];
+      if (!std::isfinite(y[j])) {
+        std::copy_n(x, s.n, s.x());  // the message reports the state
+        s.fail_nonfinite(Impl::y_label(static_cast<unsigned>(j)), s.spec.outputs[j], y[j], false);
+      }
+    }
+    return;
+  }
   std::copy_n(x, s.n, s.x());
   int count = 0;
   const double* v = s.h.Eval(count);
