@@ -18,6 +18,7 @@
 #include "adrc/io/plant_table.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
+#include "adrc/report/figures.hpp"
 #include "adrc/report/run.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
@@ -77,21 +78,38 @@ void progress(std::size_t done, std::size_t total, const std::string& what) {
     std::cerr << "adrc: [" << done + 1 << "/" << total << "] " << what << "\n";
 }
 
-// `run FILE [--csv DIR] [--json]`: every Gamma case under every disturbance case.
-int run_run(const std::string& file, const std::string& csv_dir, bool json) {
+// `run FILE [--csv DIR] [--out DIR] [--json]`: every Gamma case under every
+// disturbance case. --out writes the traces and one figure per disturbance
+// case (output 0 and input 0, one curve per Gamma case).
+int run_run(const std::string& file, const std::string& csv_dir, const std::string& out_dir, bool json) {
   adrc::io::Scenario s = adrc::io::load_scenario(file);
-  const bool record = !csv_dir.empty();
+  const bool record = !csv_dir.empty() || !out_dir.empty();
   if (record && s.simulation && s.simulation->options.record_every == 0) s.simulation->options.record_every = 1;
-  std::optional<adrc::report::StagedDir> dir;  // checked before the runs
-  if (record) dir.emplace(csv_dir);
+  std::optional<adrc::report::StagedDir> csv, out;  // checked before the runs
+  if (!csv_dir.empty()) csv.emplace(csv_dir);
+  if (!out_dir.empty()) out.emplace(out_dir);
   const adrc::report::ScenarioRun run = adrc::report::run_scenario(s, record, progress);
-  if (dir) {
-    for (const auto& c : run.cells) dir->write(adrc::report::trace_path(run, c), adrc::report::trace_csv(c.result.trace));
-    dir->commit();
+  for (auto* dir : {csv ? &*csv : nullptr, out ? &*out : nullptr})
+    if (dir)
+      for (const auto& c : run.cells) dir->write(adrc::report::trace_path(run, c), adrc::report::trace_csv(c.result.trace));
+  if (out) {
+    const adrc::sim::PlantInfo& truth = s.simulation->plant.plant();
+    const auto label = [](const adrc::sim::Channel& c, const char* what) {
+      return std::string(what) + " " + adrc::report::plain_text(c.name + (c.unit.empty() ? "" : " [" + c.unit + "]"));
+    };
+    std::vector<adrc::report::FigureSpec> figs;
+    for (const auto& d : s.simulation->disturbances)
+      figs.push_back({adrc::report::slug(d.name) + ".png", adrc::report::plain_text(s.name + ": d = " + d.name), &run,
+                      d.name, 0,
+                      label(truth.outputs.at(0), "y ="), label(truth.inputs.at(0), "u =")});
+    adrc::report::render_figures(*out, figs);
   }
-  const std::string out = json ? adrc::report::metrics_json(run).dump(2) + "\n" : adrc::report::metrics_text(run);
-  std::cout << out << std::flush;
-  if (record && !json) std::cout << "traces written to " << csv_dir << "\n" << std::flush;
+  if (csv) csv->commit();
+  if (out) out->commit();
+  const std::string text = json ? adrc::report::metrics_json(run).dump(2) + "\n" : adrc::report::metrics_text(run);
+  std::cout << text << std::flush;
+  if (csv && !json) std::cout << "traces written to " << csv_dir << "\n" << std::flush;
+  if (out && !json) std::cout << "traces and figures written to " << out_dir << "\n" << std::flush;
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
@@ -156,6 +174,10 @@ int main(int argc, char** argv) {
              "the metrics (IAE, ISE, ITAE, peak |e|, settling time, int |u|, int u^2, max |u|, saturation)");
   run->add_option("FILE", file, "scenario file with a [simulation] table (docs/scenarios.md)")->required();
   run->add_option("--csv", csv_dir, "write the traces (t, y, e, ehat, u, d, saturated) as CSV files into DIR");
+  std::string run_out;
+  run->add_option("--out", run_out,
+                  "write the traces and one PNG per disturbance case (output and input, one curve per Gamma "
+                  "case; gnuplot) into DIR, atomically");
   run->add_flag("--json", run_json, "print the metrics as one JSON object");
 
   adrc::report::ReproduceOptions repro;
@@ -190,7 +212,7 @@ int main(int argc, char** argv) {
 
   try {
     if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
-    if (run->parsed()) return run_run(file, csv_dir, run_json);
+    if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;

@@ -24,6 +24,19 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
+}  // namespace
+
+std::string plain_text(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+namespace {
+
 const char* kSettings =
     "set terminal pngcairo size 900,720 enhanced font 'Sans,10'\n"
     "set datafile separator ','\n"
@@ -43,8 +56,8 @@ std::string figure_block(const FigureSpec& f) {
   std::string y_plot, u_plot;
   for (std::size_t g = 0; g < run.scenario.cases.size(); ++g) {
     const std::string data = quote(trace_path(run, run.cell(g, k)));
-    const std::string title = quote(g == 0 ? run.scenario.cases[g].name + " ADRC"
-                                           : "{/Symbol G} = " + run.scenario.cases[g].name);
+    const std::string title = quote(g == 0 ? plain_text(run.scenario.cases[g].name) + " ADRC"
+                                           : "{/Symbol G} = " + plain_text(run.scenario.cases[g].name));
     y_plot += fmt::format("{}{} using 1:2 with lines lw 1.5 title {}", g ? ", " : "", data, title);
     u_plot += fmt::format("{}{} using 1:{} with lines lw 1.5 title {}", g ? ", " : "", data, col_u, title);
   }

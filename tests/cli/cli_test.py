@@ -376,6 +376,18 @@ def check_examples():
         expect(len(cases) >= 1, f"{f}: no cases")
         for c in cases:
             expect(all(v >= 0 for v in c["iae"]) and c["iae"][0] > 0, f"{f}: IAE {c['iae']}")
+    # --out: traces and one PNG per disturbance case, written atomically.
+    out = os.path.join(WORK, "examples-out")
+    if os.path.exists(out):
+        import shutil
+        shutil.rmtree(out)
+    p = run("run", os.path.join("scenarios", "examples", files[0]), "--out", out)
+    expect_progress(p)
+    pngs = [n for n in os.listdir(out) if n.endswith(".png")] if os.path.isdir(out) else []
+    expect(len(pngs) >= 1, f"--out wrote no figure: {os.listdir(out) if os.path.isdir(out) else 'no folder'}")
+    for n in pngs:
+        with open(os.path.join(out, n), "rb") as fh:
+            expect(fh.read(8) == b"\x89PNG\r\n\x1a\n", f"{n} is not a PNG")
 
 
 CHECKS = {

@@ -21,6 +21,11 @@ struct FigureSpec {
   std::string u_label;
 };
 
+// s as literal text in gnuplot's enhanced mode: _ ^ { } @ & ~ escaped, so
+// that "dc_motor" is not set with a subscript. For names and units from user
+// files; the labels of FigureSpec are enhanced text (e.g. "y = e_1").
+std::string plain_text(const std::string& s);
+
 // Writes figures.gp next to the traces (trace_path) in dir and runs gnuplot
 // on it. Throws OutputError if gnuplot is missing or fails (with its stderr).
 void render_figures(const StagedDir& dir, const std::vector<FigureSpec>& figures);
