@@ -10,13 +10,21 @@ Design functions follow python-control's names and conventions:
 :func:`design`, the runtime controller :class:`Controller`, simulation
 :func:`simulate` and :func:`run_scenario`, figures :mod:`adrc.plot`.
 
+Plants: the builtins of the registry (:func:`plants`), a :class:`PlantModel`
+(an LTI truth), equations given as strings (:func:`equations`) or a Python
+function (:func:`callable_plant`); :func:`design` takes the design model of
+any of them (analytic, or linearized at an operating point).
+
 Errors of the C++ library arrive as :class:`DesignError`,
-:class:`ScenarioError`, :class:`SimError` (subclasses of :class:`Error`, a
-``ValueError``) with the C++ message; a wrong shape or dtype is a
-``ValueError`` or ``TypeError`` raised before C++ is called.
+:class:`ScenarioError`, :class:`SimError`, :class:`EquationError`
+(subclasses of :class:`Error`, a ``ValueError``) with the C++ message; a
+wrong shape or dtype is a ``ValueError`` or ``TypeError`` raised before C++
+is called.
 """
 
+import operator as _operator
 import os as _os
+import warnings as _warnings
 
 import numpy as _np
 
@@ -31,7 +39,8 @@ DesignError = _adrc.DesignError
 ScenarioError = _adrc.ScenarioError
 SimError = _adrc.SimError
 OutputError = _adrc.OutputError
-for _e in (Error, DesignError, ScenarioError, SimError, OutputError):
+EquationError = _adrc.EquationError
+for _e in (Error, DesignError, ScenarioError, SimError, OutputError, EquationError):
     _e.__module__ = "adrc"
 
 PlantModel = _adrc.PlantModel
@@ -46,11 +55,11 @@ STATUS_INPUT_FAULT = _adrc.STATUS_INPUT_FAULT
 STATUS_STATE_FAULT = _adrc.STATUS_STATE_FAULT
 
 __all__ = [
-    "Error", "DesignError", "ScenarioError", "SimError", "OutputError",
+    "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
     "care", "dare", "lqr", "dlqr", "place", "acker", "ctrb", "obsv", "c2d",
     "bandwidth_poles", "plant_model", "case_study_model", "iwp_model", "plants",
     "design", "Design", "PlantModel", "Controller",
-    "Signal", "PlantSpec", "SimOptions", "simulate", "Result",
+    "Signal", "PlantSpec", "SimOptions", "simulate", "Result", "equations", "callable_plant",
     "Scenario", "load_scenario", "parse_scenario", "run_scenario", "ScenarioRun",
     "reproduce",
 ]
@@ -418,24 +427,223 @@ def _builtin_names():
     return _adrc.plant_names()
 
 
-def _plant(plant):
-    if isinstance(plant, PlantModel):
-        return plant
+def _names(x, what):
+    """A list of symbol names: a str is one name."""
+    if isinstance(x, str):
+        return [x]
+    try:
+        out = list(x)
+    except TypeError:
+        raise TypeError(f"equations: {what} must be a list of names, got {type(x).__name__}") from None
+    for k, v in enumerate(out):
+        if not isinstance(v, str):
+            raise TypeError(f"equations: {what}[{k}] must be a str, got {type(v).__name__}")
+    return out
+
+
+def equations(states, inputs, dx, y, disturbances=(), parameters=None):
+    """A plant given as equations: ``dx_i/dt = f_i(t, x, u, d)``, ``y_j = h_j(x)``.
+
+    The expressions are compiled once, here, by muparser (C++
+    ``adrc::sim::equation_plant``, include/adrc/sim/equations.hpp, the same
+    code as a scenario's ``[plant.equations]``): ``+ - * / ^``, comparisons,
+    ``c ? a : b``, ``sin cos tan asin acos atan atan2 sinh cosh tanh exp ln
+    log log2 log10 sqrt abs sign rint min max sum avg``, the constants
+    ``_pi`` and ``_e``; the symbols are the states, inputs, disturbances and
+    parameters by name, and ``t`` (time, in ``dx`` only).
+
+    Parameters
+    ----------
+    states : list of str
+        State names, in order (a str is one name).
+    inputs : list of str
+        Input names.
+    dx : list of str or dict
+        One expression per state, in the order of ``states``, or a dict
+        ``{state: expression}`` with every state.
+    y : list of str
+        Output expressions of the states and parameters (a str is one output).
+    disturbances : list of str, optional
+        Disturbance input names (the channels of ``simulate(disturbance=...)``).
+    parameters : dict, optional
+        ``{name: value}``; :meth:`PlantSpec.with_parameters` changes them.
+
+    Returns
+    -------
+    PlantSpec
+        Named ``'equations'``; its channels are the names given. It has no
+        analytic design model: :func:`design` linearizes it (at
+        ``operating_point``, default zero).
+
+    Raises
+    ------
+    EquationError
+        Any fault of the text (syntax, an unknown symbol or function, a
+        reserved name, a wrong number of equations), naming the equation
+        (``dx.x2``, ``outputs[0]``), the 0-based position and the token. A
+        non-finite value during a simulation raises it too, naming the
+        equation, t and the values.
+
+    Examples
+    --------
+    >>> import adrc
+    >>> p = adrc.equations(["x1", "x2"], ["u"],
+    ...                    ["x2", "(x1 + x2 + sin(x1) + sin(x2)) / 40 + d + b * u"],
+    ...                    ["x1"], disturbances=["d"], parameters={"b": 10.5})
+    >>> p.n, p.m, p.p, p.r
+    (2, 1, 1, 1)
+    """
+    st = _names(states, "states")
+    if isinstance(dx, dict):
+        for k in dx:
+            if k not in st:
+                raise ValueError(f"equations: dx['{k}'] is not a state; the states: {', '.join(st)}")
+        missing = [k for k in st if k not in dx]
+        if missing:
+            raise ValueError(f"equations: dx has no equation for state {', '.join(missing)} (one per state)")
+        texts = [dx[k] for k in st]
+    elif isinstance(dx, str):
+        texts = [dx]
+    else:
+        try:
+            texts = list(dx)
+        except TypeError:
+            raise TypeError("equations: dx must be a list of expressions or a dict {state: expression}, "
+                            f"got {type(dx).__name__}") from None
+    for k, v in enumerate(texts):
+        if not isinstance(v, str):
+            label = f"dx.{st[k]}" if k < len(st) else f"dx[{k}]"
+            raise TypeError(f"equations: {label} must be a str, got {type(v).__name__}")
+    params = []
+    if parameters is not None:
+        if not isinstance(parameters, dict):
+            raise TypeError(f"equations: parameters must be a dict {{name: value}}, "
+                            f"got {type(parameters).__name__}")
+        for k, v in parameters.items():
+            if not isinstance(k, str):
+                raise TypeError(f"equations: parameter names must be str, got {type(k).__name__}")
+            params.append((k, _arrays.real_scalar(v, f"parameters['{k}']")))
+    return _adrc.equations(st, _names(inputs, "inputs"), texts, _names(y, "y"),
+                           _names(disturbances, "disturbances"), params, "adrc.equations")
+
+
+def _count(v, name, low):
+    try:
+        k = _operator.index(v)
+    except TypeError:
+        raise TypeError(f"callable_plant: {name} must be an int, got {type(v).__name__}") from None
+    if k < low:
+        raise ValueError(f"callable_plant: {name} must be >= {low}, got {k}")
+    return k
+
+
+def callable_plant(f, n, m, p=0, output=None, r=1):
+    """A plant given as a Python function ``dx = f(t, x, u, d)``.
+
+    The simulation calls ``f`` at every integrator stage (4 times per RK4
+    step) from C++, taking the GIL for each call: a simulation of a callable
+    plant does not run in parallel with other Python threads. The cost per
+    call is in docs/python.md.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(t, x, u, d)`` with ``t`` a float and ``x`` (n,), ``u`` (m,),
+        ``d`` (p,) fresh float64 arrays (f may keep them); returns ``dx`` of
+        shape (n,): an array, list or tuple of finite reals.
+    n, m : int
+        Number of states and inputs (a simulation needs n <= 4, m <= 2).
+    p : int, optional
+        Number of disturbance inputs (<= 4), the channels of
+        ``simulate(disturbance=...)``.
+    output : callable, optional
+        ``y = output(x)`` of shape (r,); default ``y = x[:r]`` (computed in
+        C++, no Python call).
+    r : int, optional
+        Number of outputs (<= 2 to simulate).
+
+    Returns
+    -------
+    PlantSpec
+        Named ``'callable'``, channels ``x1..``, ``u1..``, ``y1..``,
+        ``d1..``; no analytic design model (:func:`design` linearizes it).
+
+    Raises
+    ------
+    TypeError, ValueError
+        ``f`` or ``output`` not callable, bad sizes.
+
+    Notes
+    -----
+    An exception raised in ``f`` or ``output`` ends the simulation with
+    :class:`SimError` naming the call (``f(t = ..., x = [...], ...)``), the
+    exception and the line that raised it, chained from the original (its
+    traceback is kept; ``KeyboardInterrupt`` is re-raised as it is). A
+    result of the wrong shape, a non-number or a non-finite value raises
+    :class:`SimError` naming the call and the entry.
+
+    Examples
+    --------
+    >>> import math, adrc
+    >>> def f(t, x, u, d):
+    ...     return [x[1], (x[0] + x[1] + math.sin(x[0]) + math.sin(x[1])) / 40 + d[0] + 10.5 * u[0]]
+    >>> p = adrc.callable_plant(f, n=2, m=1, p=1)
+    """
+    if not callable(f):
+        raise TypeError(f"callable_plant: f must be callable, got {type(f).__name__}")
+    if output is not None and not callable(output):
+        raise TypeError(f"callable_plant: output must be callable or None, got {type(output).__name__}")
+    return _adrc.callable_plant(f, _count(n, "n", 1), _count(m, "m", 1), _count(p, "p", 0), output,
+                                _count(r, "r", 1))
+
+
+def _operating_point(op, spec):
+    """(x, u, d) from None, a dict with keys x, u, d, or a tuple (x, u, d); missing parts are None (zero)."""
+    if op is None:
+        return None, None, None
+    if isinstance(op, dict):
+        for k in op:
+            if k not in ("x", "u", "d"):
+                raise ValueError(f"operating_point: unknown key '{k}', expected 'x', 'u', 'd'")
+        parts = [op.get("x"), op.get("u"), op.get("d")]
+    elif isinstance(op, (tuple, list)) and len(op) == 3:
+        parts = list(op)
+    else:
+        raise TypeError("operating_point must be a dict {'x': ..., 'u': ..., 'd': ...} or a tuple (x, u, d), "
+                        f"got {type(op).__name__}" + (f" of length {len(op)}" if isinstance(op, (tuple, list)) else ""))
+    sizes = (spec.n, spec.m, spec.p)
+    return tuple(None if v is None else _arrays.vector(v, f"operating_point {k}", size)
+                 for v, k, size in zip(parts, "xud", sizes))
+
+
+def _plant(plant, model=None, operating_point=None, Bf=None):
+    """The design model: a PlantModel as is, a builtin's or a PlantSpec's design model."""
+    options = model is not None or operating_point is not None or Bf is not None
+    if isinstance(plant, PlantModel) or (isinstance(plant, (tuple, list)) and len(plant) == 4):
+        if options:
+            raise ValueError("design: model, operating_point and Bf apply to a builtin or a PlantSpec; "
+                             "a PlantModel is a design model already")
+        return plant if isinstance(plant, PlantModel) else plant_model(*plant)
     if isinstance(plant, str):
-        if plant in _builtin_names():
+        if plant not in _builtin_names():
+            raise ValueError(f"plant must be a builtin {_builtin_names()}, a PlantSpec, a PlantModel or "
+                             f"(A, Bu, Bf, C), got '{plant}'")
+        if not options:
             return _adrc.plant_model(plant)
-        raise ValueError(f"plant must be a builtin {_builtin_names()}, a PlantModel or (A, Bu, Bf, C), "
-                         f"got '{plant}'")
-    if isinstance(plant, (tuple, list)) and len(plant) == 4:
-        return plant_model(*plant)
-    raise TypeError("plant must be a PlantModel, a builtin's name or a tuple (A, Bu, Bf, C), "
+        plant = PlantSpec.builtin(plant)
+    if isinstance(plant, PlantSpec):
+        x, u, d = _operating_point(operating_point, plant)
+        bf = None if Bf is None else _arrays.matrix(Bf, "Bf", "column")
+        return plant.design_model("" if model is None else str(model), x, u, d, bf)
+    raise TypeError("plant must be a PlantModel, a builtin's name, a PlantSpec or a tuple (A, Bu, Bf, C), "
                     f"got {type(plant).__name__}")
 
 
 # ---------------------------------------------------------------- ADRC design
 
 def design(plant, Q, R, observer=None, Gamma=None, Ts=None, *, L=None, u_min=None, u_max=None,
-           acts_on="estimate", discretization="euler", form="predictor"):
+           acts_on="estimate", discretization="euler", form="predictor", model=None,
+           operating_point=None, Bf=None):
     """The error-based ADRC design of the paper, eqs. (3)-(8).
 
     LQ feedback from the CARE, the GESO gain L, the compensator
@@ -445,7 +653,10 @@ def design(plant, Q, R, observer=None, Gamma=None, Ts=None, *, L=None, u_min=Non
 
     Parameters
     ----------
-    plant : PlantModel, 'case_study', 'iwp' or tuple (A, Bu, Bf, C)
+    plant : PlantModel, str, PlantSpec or tuple (A, Bu, Bf, C)
+        A design model, or a plant whose design model is used: a builtin's
+        name (:func:`plants`), or a :class:`PlantSpec` (a builtin with
+        parameters, :func:`equations`, :func:`callable_plant`).
     Q : array_like, (n, n)
         LQ state weight, >= 0.
     R : array_like, (m, m) or scalar
@@ -468,6 +679,17 @@ def design(plant, Q, R, observer=None, Gamma=None, Ts=None, *, L=None, u_min=Non
         ESO discretization when ``Ts`` is set (docs/discretization.md).
     form : {'predictor', 'current'}
         Discrete ESO form.
+    model : {'analytic', 'linearized'}, optional
+        For a builtin or a PlantSpec: its analytic design model, or the
+        linearization of its dynamics (design::linearize, central
+        differences with Richardson extrapolation). Default: analytic if the
+        plant has one, else linearized (as ``[plant] model`` in a scenario).
+    operating_point : dict or tuple, optional
+        Where to linearize: ``{'x': x, 'u': u, 'd': d}`` (missing parts zero)
+        or a tuple ``(x, u, d)``; default all zero.
+    Bf : array_like, (n, q), optional
+        The linearized model's B_f; default a unit column on every row
+        where B_u is nonzero (the input's channels, ``sim::input_channels``).
 
     Returns
     -------
@@ -492,7 +714,7 @@ def design(plant, Q, R, observer=None, Gamma=None, Ts=None, *, L=None, u_min=Non
     >>> d.F.round(4)
     array([[0.4497, 1.3186, 0.1   ]])
     """
-    p = _plant(plant)
+    p = _plant(plant, model, operating_point, Bf)
     n, m = p.n, p.m
     Q = _arrays.matrix(Q, "Q", "square")
     R = _arrays.matrix(R, "R", "square")
@@ -569,28 +791,69 @@ def _signals(x, name):
     return out
 
 
-def _options(T, h, integrator, rtol, atol, mode, one_sample_delay, x0, xhat0, disturbance,
-             output_noise, state_noise, record_every, settle, settle_absolute, divergence_bound):
-    o = SimOptions()
-    o.T = _arrays.real_scalar(T, "T")
-    o.h = _arrays.real_scalar(h, "h")
-    o.integrator = str(integrator)
-    o.rtol = _arrays.real_scalar(rtol, "rtol")
-    o.atol = _arrays.real_scalar(atol, "atol")
-    o.mode = str(mode)
-    o.one_sample_delay = bool(one_sample_delay)
-    o.x0 = [] if x0 is None else list(_arrays.vector(x0, "x0"))
-    o.xhat0 = [] if xhat0 is None else list(_arrays.vector(xhat0, "xhat0"))
-    o.disturbance = _signals(disturbance, "disturbance")
-    o.output_noise = _signals(output_noise, "output_noise")
-    o.state_noise = _signals(state_noise, "state_noise")
-    if int(record_every) < 0:
-        raise ValueError(f"record_every must be >= 0, got {record_every}")
-    o.record_every = int(record_every)
-    o.settle_relative = _arrays.real_scalar(settle, "settle")
-    o.settle_absolute = _arrays.real_scalar(settle_absolute, "settle_absolute")
-    o.divergence_bound = _arrays.real_scalar(divergence_bound, "divergence_bound")
+# The keywords of simulate() that set a SimOptions field: None means the
+# C++ default (a default-constructed adrc::sim::SimOptions, read below), or
+# the scenario's value for simulate(scenario, ...).
+_SIM_KEYWORDS = ("T", "h", "integrator", "rtol", "atol", "mode", "one_sample_delay", "x0", "xhat0",
+                 "disturbance", "output_noise", "state_noise", "record_every", "settle",
+                 "settle_absolute", "divergence_bound")
+_MODES = ("auto", "continuous", "sampled")
+
+
+def _set_mode(o, mode):
+    m = str(mode)
+    if m == "automatic":
+        _warnings.warn("simulate: mode='automatic' is spelled 'auto' (as in scenario files and the CLI)",
+                       DeprecationWarning, stacklevel=3)
+        m = "auto"
+    if m not in _MODES:
+        raise ValueError(f"mode must be one of {', '.join(repr(k) for k in _MODES)}, got '{m}'")
+    if m == "auto":
+        try:
+            o.mode = "auto"
+        except ValueError:  # the binding's older spelling (src/python/bind_sim.cpp)
+            o.mode = "automatic"
+    else:
+        o.mode = m
+
+
+def _options(o, kw):
+    """Set the given (not None) simulate() keywords kw on SimOptions o."""
+    scalar = {"T": "T", "h": "h", "rtol": "rtol", "atol": "atol", "settle": "settle_relative",
+              "settle_absolute": "settle_absolute", "divergence_bound": "divergence_bound"}
+    for k, v in kw.items():
+        if v is None:
+            continue
+        if k in scalar:
+            setattr(o, scalar[k], _arrays.real_scalar(v, k))
+        elif k == "integrator":
+            o.integrator = str(v)
+        elif k == "mode":
+            _set_mode(o, v)
+        elif k == "one_sample_delay":
+            o.one_sample_delay = bool(v)
+        elif k in ("x0", "xhat0"):
+            setattr(o, k, list(_arrays.vector(v, k)))
+        elif k in ("disturbance", "output_noise", "state_noise"):
+            setattr(o, k, _signals(v, k))
+        elif k == "record_every":
+            try:
+                every = _operator.index(v)
+            except TypeError:
+                raise TypeError(f"record_every must be an int, got {type(v).__name__}") from None
+            if every < 0:
+                raise ValueError(f"record_every must be >= 0, got {v}")
+            o.record_every = every
     return o
+
+
+def _sim_defaults():
+    """The C++ defaults of the simulate() keywords, for its docstring."""
+    o = SimOptions()
+    return {"T": o.T, "h": o.h, "integrator": o.integrator, "rtol": o.rtol, "atol": o.atol,
+            "mode": "auto" if o.mode == "automatic" else o.mode, "one_sample_delay": o.one_sample_delay,
+            "record_every": o.record_every, "settle": o.settle_relative,
+            "settle_absolute": o.settle_absolute, "divergence_bound": o.divergence_bound}
 
 
 def _scenario(s):
@@ -601,77 +864,108 @@ def _scenario(s):
     raise TypeError(f"expected a Scenario or a scenario file path, got {type(s).__name__}")
 
 
-def simulate(plant, design=None, *, T=10.0, h=1e-4, integrator="rk4", rtol=1e-8, atol=1e-10,
-             mode="automatic", one_sample_delay=False, x0=None, xhat0=None, disturbance=None,
-             output_noise=None, state_noise=None, record_every=1, settle=0.02,
-             settle_absolute=0.0, divergence_bound=1e6, gamma=None, case=None):
+def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, atol=None, mode=None,
+             one_sample_delay=None, x0=None, xhat0=None, disturbance=None, output_noise=None,
+             state_noise=None, record_every=None, settle=None, settle_absolute=None,
+             divergence_bound=None, gamma=None, case=None):
     """Simulate a closed loop: a true plant under an ADRC design.
 
     Two forms:
 
     * ``simulate(plant, design, T=..., disturbance=..., ...)``: the true plant
-      (``'case_study'``, a :class:`PlantSpec` or a :class:`PlantModel`, an
-      LTI truth) under ``design``; C++ ``adrc::sim::simulate``
+      under ``design``; C++ ``adrc::sim::simulate``
       (include/adrc/sim/simulate.hpp).
     * ``simulate(scenario, gamma=NAME, case=NAME)``: one cell of a scenario
       file's [simulation] table (a path or a :class:`Scenario`); C++
       ``adrc::report::run_scenario``. ``gamma`` and ``case`` (the disturbance
-      case) may be omitted when the scenario has only one of them.
+      case) may be omitted when the scenario has only one of them. Options
+      given here override the scenario's (except ``disturbance``: the case
+      gives it).
 
-    The GIL is released while C++ simulates.
+    Every option left ``None`` takes the C++ default (``adrc::sim::SimOptions``,
+    include/adrc/sim/options.hpp; the values below are read from it), or the
+    scenario's value. The GIL is released while C++ simulates (a
+    :func:`callable_plant` takes it back for each call of its function).
 
     Parameters
     ----------
-    plant : str, PlantSpec, PlantModel, Scenario or path
+    plant : str, PlantSpec, PlantModel, callable, Scenario or path
+        A builtin's name (:func:`plants`); a :class:`PlantSpec`
+        (``PlantSpec.builtin(name, **parameters)``, :func:`equations`,
+        :func:`callable_plant`); a :class:`PlantModel` (an LTI truth); a
+        function ``f(t, x, u, d) -> dx``, as ``callable_plant(f, n, m, p)``
+        with n, m and y = x[:r] from the design and p the number of
+        ``disturbance`` signals; or a scenario.
     design : Design
         Continuous designs run continuously, sampled ones through the
         runtime :class:`Controller` with a zero-order hold (``mode``).
     T, h : float
         End time and step [s]; the grid also lands on every breakpoint.
-    integrator : {'rk4', 'dopri5'}
+        Default {T} and {h}.
+    integrator : {{'rk4', 'dopri5'}}
+        Default '{integrator}'.
     rtol, atol : float
-        dopri5 only.
-    mode : {'automatic', 'continuous', 'sampled'}
+        dopri5 only; default {rtol} and {atol}.
+    mode : {{'auto', 'continuous', 'sampled'}}
+        'auto': sampled if the design has Ts, else continuous (the
+        scenario files' ``controller``). Default '{mode}'.
     one_sample_delay : bool
-        Sampled: u computed at t_k applied from t_{k+1}.
+        Sampled: u computed at t_k applied from t_{{k+1}}. Default {one_sample_delay}.
     x0 : array_like, optional
-        Plant initial state (the state error for the paper's plants).
+        Plant initial state (the state error for the paper's plants); default zero.
     xhat0 : array_like, optional
-        ESO initial state (n + q).
+        ESO initial state (n + q); default zero.
     disturbance, output_noise, state_noise : Signal or list of Signal
-        One per channel.
+        One per channel; default none (zero).
     record_every : int
-        Trace every k-th grid point (0: no trace).
+        Trace every k-th grid point, plus t = 0 and T; 0: no trace (only
+        the metrics). Default {record_every}, as in C++ and scenario files:
+        give ``record_every=1`` (or more) for ``r.t``, ``r.y``, ... and
+        :mod:`adrc.plot`.
     settle, settle_absolute : float
         Settling band: absolute if > 0, else relative to the peak |e|.
+        Default {settle} and {settle_absolute}.
     divergence_bound : float
+        A state beyond it ends the run with SimError. Default {divergence_bound}.
 
     Returns
     -------
     Result
         Traces ``t`` (N,), ``x`` (N, nx), ``y`` (N, ny), ``ehat`` (N, n+q),
-        ``u`` (N, nu), ``d`` (N, nd), ``saturated`` (N,) as ndarrays; metrics
-        ``iae``, ``ise``, ``itae``, ``peak_abs_e``, ``settling_time``,
-        ``int_abs_u``, ``int_u2``, ``max_abs_u`` (per channel, ndarrays) and
-        ``saturated_fraction``.
+        ``u`` (N, nu), ``d`` (N, nd), ``saturated`` (N,) as ndarrays (N = 0
+        without a trace); metrics ``iae``, ``ise``, ``itae``, ``peak_abs_e``,
+        ``settling_time``, ``int_abs_u``, ``int_u2``, ``max_abs_u`` (per
+        channel, ndarrays) and ``saturated_fraction``.
 
     Raises
     ------
     SimError
-        Bad options or a diverged run.
+        Bad options, a diverged run, or a callable plant's error.
+    EquationError
+        An equation plant evaluated to a non-finite value.
     ScenarioError
         A scenario run (errors carry the file and case names).
     """
+    kw = {"T": T, "h": h, "integrator": integrator, "rtol": rtol, "atol": atol, "mode": mode,
+          "one_sample_delay": one_sample_delay, "x0": x0, "xhat0": xhat0, "disturbance": disturbance,
+          "output_noise": output_noise, "state_noise": state_noise, "record_every": record_every,
+          "settle": settle, "settle_absolute": settle_absolute, "divergence_bound": divergence_bound}
     if isinstance(plant, (Scenario, str, _os.PathLike)) and plant not in _builtin_names():
         if design is not None:
             raise TypeError("simulate(scenario, ...) takes no design: the scenario designs its Gamma cases")
+        if disturbance is not None:
+            raise TypeError("simulate(scenario, ...) takes no disturbance: choose a disturbance case with case=")
         s = _scenario(plant)
         sel = s.select([gamma] if gamma is not None else [], [case] if case is not None else [])
-        run = run_scenario(sel, record=record_every > 0)
+        if sel.has_simulation:
+            sel.options = _options(sel.options, kw)
+        run = run_scenario(sel, record=sel.has_simulation and sel.options.record_every > 0)
         if len(run.results) != 1:
             raise ValueError(f"{s.source}: {len(run.results)} cells; choose one with gamma= "
                              f"{[c[0] for c in s.cases]} and case= {s.disturbances}")
         return run.results[0]
+    if gamma is not None or case is not None:
+        raise TypeError("simulate: gamma= and case= choose a scenario's cell; the plant here is not a scenario")
     if not isinstance(design, Design):
         raise TypeError(f"simulate: design must be an adrc.Design, got {type(design).__name__}")
     if isinstance(plant, str):
@@ -680,12 +974,16 @@ def simulate(plant, design=None, *, T=10.0, h=1e-4, integrator="rk4", rtol=1e-8,
         spec = plant
     elif isinstance(plant, PlantModel):
         spec = PlantSpec.lti(plant, _np.zeros((0, 0)))
+    elif callable(plant):
+        spec = callable_plant(plant, design.n, design.m, len(_signals(disturbance, "disturbance")), r=design.r)
     else:
-        raise TypeError("simulate: plant must be a builtin's name, a PlantSpec, a PlantModel or a scenario, "
-                        f"got {type(plant).__name__}")
-    o = _options(T, h, integrator, rtol, atol, mode, one_sample_delay, x0, xhat0, disturbance,
-                 output_noise, state_noise, record_every, settle, settle_absolute, divergence_bound)
+        raise TypeError("simulate: plant must be a builtin's name, a PlantSpec, a PlantModel, a function "
+                        f"f(t, x, u, d) or a scenario, got {type(plant).__name__}")
+    o = _options(SimOptions(), kw)
     return Result(_adrc.simulate(spec, design, o), design=design)
+
+
+simulate.__doc__ = simulate.__doc__.format(**_sim_defaults())
 
 
 def load_scenario(path):
