@@ -4,6 +4,7 @@ project(adrc VERSION 0.1.0 LANGUAGES C CXX Fortran)
 option(ADRC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ADRC_EMBEDDED_CHECKS "Cross-compile the runtime core with avr-gcc and arm-none-eabi-gcc as tests" OFF)
 option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ADRC_BUILD_BENCH "Build the benchmarks (bench/; needs Google Benchmark)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,9 +40,11 @@ add_subdirectory(src/report)
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
+if(ADRC_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
 endif()
 
 if(ADRC_BUILD_TESTS)
