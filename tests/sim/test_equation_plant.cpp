@@ -273,15 +273,6 @@ TEST(EquationPlant, LinearizationIsEquation20) {
   expect_matrix_near(lin.Bu, paper.Bu, 1e-7, "iwp_model B_u");
 }
 
-std::string what_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "<nothing thrown>";
-}
-
 TEST(EquationPlant, DomainErrorStopsTheSimulationNamingTimeExpressionAndState) {
   // x1' = -1 whatever the controller does, so x1(t) = 0.010025 - t exactly
   // (RK4 integrates a constant exactly; rounding over 100 steps ~ 1e-16);
@@ -299,7 +290,7 @@ TEST(EquationPlant, DomainErrorStopsTheSimulationNamingTimeExpressionAndState) {
   o.mode = sim::ControllerMode::continuous;
   o.x0 = {0.010025, -1};
   EXPECT_THROW(sim::simulate(eq, des, o), sim::EquationError);
-  const std::string msg = what_of([&] { sim::simulate(eq, des, o); });
+  const std::string msg = sim_test::what_of([&] { sim::simulate(eq, des, o); });
   EXPECT_THAT(msg, AllOf(HasSubstr("[plant.equations] dx.x2 = \"sqrt(x1) + b*u + d\" gave nan at t = "),
                          HasSubstr(": x1 = -"), HasSubstr(", x2 = "), HasSubstr(", u = "), HasSubstr(", d = 0")));
   double t = -1, x1 = 1;
@@ -323,7 +314,7 @@ TEST(EquationPlant, SizeMismatchNamesBothSizes) {
   sim::SimOptions o;
   o.T = 0.01;
   EXPECT_THROW(sim::simulate(first_order, sim_test::case_study_design(0, true), o), sim::SimError);
-  EXPECT_EQ(what_of([&] { sim::simulate(first_order, sim_test::case_study_design(0, true), o); }),
+  EXPECT_EQ(sim_test::what_of([&] { sim::simulate(first_order, sim_test::case_study_design(0, true), o); }),
             "simulation: the plant has n = 1 states, m = 1 inputs, r = 1 outputs; the design has n = 2, m = 1, "
             "r = 1 (they must agree)");
 }
@@ -344,7 +335,7 @@ TEST(EquationPlant, DeclarationFollowsTheEquations) {
   EXPECT_EQ(eq.values["I_w"], 2.23e-4);
   // An equation parameter is unbounded: any finite value is admitted.
   EXPECT_TRUE(info.parameter("C_b").admits(-1.0));
-  EXPECT_THAT(what_of([&] { (void)info.parameter("C_w"); }),
+  EXPECT_THAT(sim_test::what_of([&] { (void)info.parameter("C_w"); }),
               AllOf(HasSubstr("no parameter \"C_w\""), HasSubstr("m_b, m_w, l_b, l, C_b, I_b, I_w, g")));
 }
 

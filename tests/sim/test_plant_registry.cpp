@@ -25,6 +25,7 @@
 #include "adrc/sim/linearize_plant.hpp"
 #include "adrc/sim/plant_registry.hpp"
 #include "adrc/sim/simulate.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -727,50 +728,41 @@ TEST(PlantClosedLoop, CartPendulumRejectsAForcePulse) {
 
 // ---------------------------------------------------------------- errors
 
-std::string what_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "<nothing thrown>";
-}
-
 TEST(PlantRegistryErrors, ParameterOutOfRangeNamesParameterValueAndRange) {
   sim::PlantSpec s = sim::builtin_plant("dc_motor");
   EXPECT_THROW(s.values.set("J", -1e-5), std::invalid_argument);
-  EXPECT_EQ(what_of([&] { s.values.set("J", -1e-5); }),
+  EXPECT_EQ(sim_test::what_of([&] { s.values.set("J", -1e-5); }),
             "parameter J = -1e-05 is out of range, expected (0, inf) (kg m^2)");
-  EXPECT_THAT(what_of([&] { s.values.set("J", 0); }), HasSubstr("parameter J = 0 is out of range, expected (0, inf)"));
-  EXPECT_THAT(what_of([&] { s.values.set("b", std::numeric_limits<double>::quiet_NaN()); }),
+  EXPECT_THAT(sim_test::what_of([&] { s.values.set("J", 0); }), HasSubstr("parameter J = 0 is out of range, expected (0, inf)"));
+  EXPECT_THAT(sim_test::what_of([&] { s.values.set("b", std::numeric_limits<double>::quiet_NaN()); }),
               AllOf(HasSubstr("parameter b = nan"), HasSubstr("[0, inf)"), HasSubstr("N m s/rad")));
   EXPECT_EQ(s.values["J"], 5e-5);  // a rejected value leaves the old one
   EXPECT_FALSE(s.values.given("J"));
   sim::PlantSpec iwp = sim::builtin_plant("iwp");
-  EXPECT_THAT(what_of([&] { iwp.values.set("actuator", 2); }),
+  EXPECT_THAT(sim_test::what_of([&] { iwp.values.set("actuator", 2); }),
               AllOf(HasSubstr("parameter actuator = 2"), HasSubstr("one of \"pi2_motor\", \"ideal\"")));
   sim::PlantSpec cs = sim::builtin_plant("case_study");  // unbounded and dimensionless: no unit in the message
-  EXPECT_EQ(what_of([&] { cs.values.set("b", INFINITY); }), "parameter b = inf is out of range, expected (-inf, inf)");
+  EXPECT_EQ(sim_test::what_of([&] { cs.values.set("b", INFINITY); }), "parameter b = inf is out of range, expected (-inf, inf)");
 }
 
 TEST(PlantRegistryErrors, UnknownParameterListsTheParameters) {
   sim::PlantSpec s = sim::builtin_plant("dc_motor");
   EXPECT_THROW(s.values.set("L", 1e-3), std::out_of_range);
-  EXPECT_EQ(what_of([&] { s.values.set("L", 1e-3); }),
+  EXPECT_EQ(sim_test::what_of([&] { s.values.set("L", 1e-3); }),
             "unknown parameter \"L\"; the plant's parameters: J, b, k_t, k_e, R, T_c, omega_c");
-  EXPECT_THAT(what_of([&] { (void)s.values["inductance"]; }), HasSubstr("unknown parameter \"inductance\""));
-  EXPECT_THAT(what_of([&] { (void)s.plant().parameter("L"); }),
+  EXPECT_THAT(sim_test::what_of([&] { (void)s.values["inductance"]; }), HasSubstr("unknown parameter \"inductance\""));
+  EXPECT_THAT(sim_test::what_of([&] { (void)s.plant().parameter("L"); }),
               AllOf(HasSubstr("plant \"dc_motor\" has no parameter \"L\""),
                     HasSubstr("its parameters: J, b, k_t, k_e, R, T_c, omega_c")));
 }
 
 TEST(PlantRegistryErrors, UnknownPlantListsTheNames) {
   EXPECT_THROW(sim::find_plant("pendulum"), std::invalid_argument);
-  const std::string msg = what_of([] { sim::find_plant("pendulum"); });
+  const std::string msg = sim_test::what_of([] { sim::find_plant("pendulum"); });
   EXPECT_THAT(msg, AllOf(HasSubstr("unknown builtin plant \"pendulum\""), HasSubstr("\"cart_pendulum\""),
                          HasSubstr("\"case_study\""), HasSubstr("\"dc_motor\""), HasSubstr("\"iwp\""),
                          HasSubstr(sim::plant_names())));
-  EXPECT_THAT(what_of([] { sim::builtin_plant(""); }), HasSubstr("unknown builtin plant \"\""));
+  EXPECT_THAT(sim_test::what_of([] { sim::builtin_plant(""); }), HasSubstr("unknown builtin plant \"\""));
 }
 
 TEST(PlantRegistryErrors, DesignOfTheWrongSizeNamesBothSizes) {
@@ -779,15 +771,15 @@ TEST(PlantRegistryErrors, DesignOfTheWrongSizeNamesBothSizes) {
   o.T = 0.01;
   const sim::PlantSpec cart = sim::builtin_plant("cart_pendulum");
   EXPECT_THROW(sim::simulate(cart, motor, o), sim::SimError);
-  EXPECT_EQ(what_of([&] { sim::simulate(cart, motor, o); }),
+  EXPECT_EQ(sim_test::what_of([&] { sim::simulate(cart, motor, o); }),
             "simulation: plant \"cart_pendulum\" runs under designs with n = 4, m = 1, r = 2; the design has "
             "n = 2, m = 1, r = 1");
   // The IWP's designs live on its 2 measured states, not its 6 states.
   const design::Design cartd = cart_design(0, false);
-  EXPECT_THAT(what_of([&] { sim::simulate(sim::builtin_plant("iwp"), cartd, o); }),
+  EXPECT_THAT(sim_test::what_of([&] { sim::simulate(sim::builtin_plant("iwp"), cartd, o); }),
               HasSubstr("plant \"iwp\" runs under designs with n = 2, m = 1, r = 1; the design has n = 4, m = 1, "
                         "r = 2"));
-  EXPECT_THAT(what_of([] { sim::simulate(sim::PlantSpec(), design::Design(), sim::SimOptions()); }),
+  EXPECT_THAT(sim_test::what_of([] { sim::simulate(sim::PlantSpec(), design::Design(), sim::SimOptions()); }),
               HasSubstr("no plant given"));
 }
 
@@ -795,7 +787,7 @@ TEST(PlantRegistryErrors, IwpPrepareRejectsBothTorqueConstantAndBandwidth) {
   sim::PlantSpec s = sim::builtin_plant("iwp");
   s.values.set("k_t", 4e-3);
   s.values.set("speed_bandwidth", 25);
-  EXPECT_THAT(what_of([&] { s.plant().prepare(s.values); }),
+  EXPECT_THAT(sim_test::what_of([&] { s.plant().prepare(s.values); }),
               HasSubstr("give either k_t or speed_bandwidth"));
 }
 

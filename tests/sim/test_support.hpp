@@ -4,12 +4,25 @@
 #pragma once
 
 #include <cmath>
+#include <exception>
+#include <functional>
+#include <string>
 
 #include "adrc/design/design.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
 
 namespace adrc::sim_test {
+
+// The message f throws, or "<nothing thrown>".
+inline std::string what_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "<nothing thrown>";
+}
 
 // x' = a x + b u + d, y = x, extended channel B_f = 1 (so q = 1), design Q = q,
 // R = r, observer poles -w (double), Gamma = g. Closed forms of the design:
