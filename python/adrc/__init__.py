@@ -419,6 +419,12 @@ def plants():
     ``name``, ``unit``, ``description``) and ``analytic_model`` (whether it has
     an analytic design model). Use a name with :func:`design`,
     :func:`simulate` and ``PlantSpec.builtin(name, **parameters)``.
+
+    Returns
+    -------
+    list of dict
+        One per builtin, sorted by name (the C++ registry,
+        include/adrc/sim/plant_registry.hpp).
     """
     return _adrc.plants()
 
@@ -808,13 +814,7 @@ def _set_mode(o, mode):
         m = "auto"
     if m not in _MODES:
         raise ValueError(f"mode must be one of {', '.join(repr(k) for k in _MODES)}, got '{m}'")
-    if m == "auto":
-        try:
-            o.mode = "auto"
-        except ValueError:  # the binding's older spelling (src/python/bind_sim.cpp)
-            o.mode = "automatic"
-    else:
-        o.mode = m
+    o.mode = m
 
 
 def _options(o, kw):
@@ -851,7 +851,7 @@ def _sim_defaults():
     """The C++ defaults of the simulate() keywords, for its docstring."""
     o = SimOptions()
     return {"T": o.T, "h": o.h, "integrator": o.integrator, "rtol": o.rtol, "atol": o.atol,
-            "mode": "auto" if o.mode == "automatic" else o.mode, "one_sample_delay": o.one_sample_delay,
+            "mode": o.mode, "one_sample_delay": o.one_sample_delay,
             "record_every": o.record_every, "settle": o.settle_relative,
             "settle_absolute": o.settle_absolute, "divergence_bound": o.divergence_bound}
 

@@ -212,10 +212,6 @@ sim::PlantSpec compile_equations(const Reader& in, const toml::node& at, const s
   }
 }
 
-// The largest accepted estimated error of a linearization, relative to its
-// largest Jacobian entry (or 1): smooth dynamics give ~1e-10 (design/linearize.hpp).
-constexpr double kLinearizationTolerance = 1e-6;
-
 // The design model of a registered plant at its parameter values.
 void builtin_model(Context& c, const toml::table& t) {
   const Reader& in = c.in;
@@ -256,18 +252,8 @@ void builtin_model(Context& c, const toml::table& t) {
   }
   origin.f0 = lin.f0;
   origin.error_estimate = lin.error_estimate;
-  // A smooth f gives an estimate of a few ulp of the entries; a kink (sign,
-  // abs, min at the point) gives one of the order of the entries themselves.
-  double largest = 0;
-  for (const design::Matrix* J : {&lin.A, &lin.Bu, &lin.Bd, &lin.C})
-    if (J->size() > 0) largest = std::max(largest, J->cwiseAbs().maxCoeff());
-  if (!(lin.error_estimate <= kLinearizationTolerance * std::max(1.0, largest)))
-    in.fail(opath, op,
-            fmt::format("the linearization of {} is unreliable here: the Jacobians' estimated error {} is more than "
-                        "{} of their largest entry {} (the dynamics are not differentiable at this point, e.g. "
-                        "sign() or abs() of a zero); move the operating point or smooth the term",
-                        plant_label(info), number_text(lin.error_estimate), number_text(kLinearizationTolerance),
-                        number_text(largest)));
+  if (const std::string why = sim::linearization_refusal(lin, plant_label(info)); !why.empty())
+    in.fail(opath, op, why);
   design::Matrix Bf;
   if (bf) {
     Bf = in.matrix(*bf, "[plant] B_f");

@@ -12,6 +12,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "adrc/design/error.hpp"
 #include "adrc/sim/dynamic_plant.hpp"
 #include "adrc/sim/equation_plant.hpp"
 #include "adrc/sim/error.hpp"
@@ -133,6 +135,12 @@ sim::PlantSpec with_parameters(const std::string& name, const py::kwargs& kw) {
 
 // ------------------------------------------------------------ design models
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v == 0 ? 0.0 : v);  // -0 as 0
+  return buf;
+}
+
 std::string quoted_name(const sim::PlantInfo& info) {
   return info.name == "equations" || info.name == "callable" ? "the " + info.name + " plant" : "'" + info.name + "'";
 }
@@ -177,6 +185,9 @@ design::PlantModel design_model(const sim::PlantSpec& spec, const std::string& m
     return info.design_model(spec.values);
   }
   const design::Linearization lin = linearize(spec, x, u, d);
+  // The rule of [plant.operating_point] (sim/linearize_plant.hpp).
+  if (const std::string why = sim::linearization_refusal(lin, quoted_name(info)); !why.empty())
+    throw design::DesignError(why + " (operating_point)");
   if (Bf && Bf->rows() != lin.A.rows())
     throw py::value_error("Bf: expected n = " + std::to_string(lin.A.rows()) + " rows (n x q), got " +
                           std::to_string(Bf->rows()) + " x " + std::to_string(Bf->cols()));
@@ -184,12 +195,6 @@ design::PlantModel design_model(const sim::PlantSpec& spec, const std::string& m
 }
 
 // ------------------------------------------------------------ callable plants
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v == 0 ? 0.0 : v);  // -0 as 0
-  return buf;
-}
 
 std::string values(const double* v, unsigned k) {
   std::string s = "[";

@@ -155,16 +155,16 @@ sim::Integrator integrator_from(const std::string& s) {
 std::string integrator_name(sim::Integrator i) { return i == sim::Integrator::rk4 ? "rk4" : "dopri5"; }
 
 sim::ControllerMode mode_from(const std::string& s) {
-  if (s == "automatic") return sim::ControllerMode::automatic;
+  if (s == "auto") return sim::ControllerMode::automatic;  // the spelling of TOML and the CLI
   if (s == "continuous") return sim::ControllerMode::continuous;
   if (s == "sampled") return sim::ControllerMode::sampled;
-  bad_choice("mode", s, "'automatic', 'continuous', 'sampled'");
+  bad_choice("mode", s, "'auto', 'continuous', 'sampled'");
 }
 std::string mode_name(sim::ControllerMode m) {
   switch (m) {
     case sim::ControllerMode::continuous: return "continuous";
     case sim::ControllerMode::sampled: return "sampled";
-    default: return "automatic";
+    default: return "auto";
   }
 }
 

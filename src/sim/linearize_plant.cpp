@@ -1,5 +1,8 @@
 #include "adrc/sim/linearize_plant.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <vector>
 
 namespace adrc::sim {
@@ -11,6 +14,17 @@ design::Linearization linearize_plant(const PlantSpec& plant, const design::Vect
   return design::linearize(
       [&](const double* xx, const double* uu, const double* dd, double* dx) { info.f(v, 0.0, xx, uu, dd, dx); },
       [&](const double* xx, double* y) { info.h(v, xx, y); }, x, u, d, info.r());
+}
+
+std::string linearization_refusal(const design::Linearization& lin, const std::string& what) {
+  double largest = 0;
+  for (const design::Matrix* J : {&lin.A, &lin.Bu, &lin.Bd, &lin.C})
+    if (J->size() > 0) largest = std::max(largest, J->cwiseAbs().maxCoeff());
+  if (lin.error_estimate <= kLinearizationTolerance * std::max(1.0, largest)) return "";
+  return fmt::format("the linearization of {} is unreliable here: the Jacobians' estimated error {} is more than {} "
+                     "of their largest entry {} (the dynamics are not differentiable at this point, e.g. sign() or "
+                     "abs() of a zero); move the operating point or smooth the term",
+                     what, lin.error_estimate, kLinearizationTolerance, largest);
 }
 
 design::Matrix input_channels(const design::Matrix& Bu) {

@@ -80,7 +80,8 @@ def test_reproduce_api():
 
 PUBLIC_FUNCTIONS = ["care", "dare", "lqr", "dlqr", "place", "acker", "ctrb", "obsv", "c2d",
                     "bandwidth_poles", "plant_model", "case_study_model", "iwp_model", "design",
-                    "simulate", "load_scenario", "parse_scenario", "run_scenario", "reproduce"]
+                    "simulate", "load_scenario", "parse_scenario", "run_scenario", "reproduce", "plants",
+                    "equations", "callable_plant"]
 
 
 @pytest.mark.parametrize("name", PUBLIC_FUNCTIONS)
