@@ -29,6 +29,19 @@ const std::vector<std::string>& metric_names() {
 double metric_value(const sim::Metrics& m, const std::string& name) { return m[name].at(0); }
 
 namespace detail {
+
+unsigned term_channel(const Reader& in, const toml::table& t, const std::string& path, unsigned channels,
+                      const char* owner, const char* unit) {
+  const toml::node* ch = t.get("channel");
+  if (!ch) return 0;
+  const auto* ci = ch->as_integer();
+  if (!ci || ci->get() < 0 || ci->get() >= static_cast<std::int64_t>(channels))
+    in.fail(path + " channel", ch,
+            std::string("expected an integer ") + unit + " in [0, " + std::to_string(channels) + ") (" + owner +
+                " " + std::to_string(channels) + " " + unit + (channels == 1 ? "" : "s") + "), got " + describe(*ch));
+  return static_cast<unsigned>(ci->get());
+}
+
 namespace {
 
 using sim::Term;
@@ -88,16 +101,7 @@ std::pair<Term, unsigned> parse_term(const Reader& in, const toml::node& node, c
       break;
     }
   }
-  unsigned channel = 0;
-  if (const toml::node* ch = t.get("channel")) {
-    const auto* ci = ch->as_integer();
-    if (!ci || ci->get() < 0 || ci->get() >= static_cast<std::int64_t>(channels))
-      in.fail(path + " channel", ch,
-              "expected an integer channel in [0, " + std::to_string(channels) + ") (the signal has " +
-                  std::to_string(channels) + " channel" + (channels == 1 ? "" : "s") + "), got " + describe(*ch));
-    channel = static_cast<unsigned>(ci->get());
-  }
-  return {k, channel};
+  return {k, term_channel(in, t, path, channels, "the signal has", "channel")};
 }
 
 // An array of terms -> one Signal per channel.
@@ -146,7 +150,7 @@ void parse_simulation(Context& c, const toml::node& node) {
   in.check_keys(t, path,
                 {"T", "h", "integrator", "rtol", "atol", "controller", "one_sample_delay", "x0", "xhat0",
                  "record_every", "settle_relative", "settle_absolute", "divergence_bound", "plant", "disturbance",
-                 "output_noise", "state_noise"});
+                 "output_noise", "state_noise", "reference"});
   SimulationSpec sp;
   sim::SimOptions& o = sp.options;
   o.T = in.positive(in.required(t, "T", path, "the end time in s, > 0"), path + " T");
@@ -235,6 +239,7 @@ void parse_simulation(Context& c, const toml::node& node) {
       in.fail(path + " state_noise", v, "needs [compensator] acts_on = \"measured\" (no state is measured otherwise)");
     o.state_noise = parse_signals(in, *v, path + " state_noise", nm);
   }
+  if (const toml::node* v = t.get("reference")) o.reference = parse_tracking(c, *v);
   c.s.simulation = std::move(sp);
 }
 

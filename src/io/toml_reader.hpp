@@ -243,6 +243,12 @@ struct Context {
 void parse_plant(Context& c, const toml::node& node);
 // [simulation.plant] (plant_section.cpp): the true plant; t may be null.
 sim::PlantSpec parse_true_plant(Context& c, const toml::table* t);
+// A signal term's `channel` key: an integer in [0, channels), 0 if absent;
+// the error reads "expected an integer <unit> in [0, k) (<owner> k <unit>s)".
+unsigned term_channel(const Reader& in, const toml::table& t, const std::string& path, unsigned channels,
+                      const char* owner, const char* unit);
+// [simulation.reference] (reference_section.cpp): one reference per output.
+std::vector<sim::ReferenceSignal> parse_tracking(Context& c, const toml::node& node);
 // The keys of t (but skip) as parameters of info, each checked against its range.
 void read_parameters(const Reader& in, const toml::table& t, const std::string& path, const sim::PlantInfo& info,
                      sim::ParameterValues& v, Keys skip);

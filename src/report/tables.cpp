@@ -173,6 +173,7 @@ namespace {
 std::string metric_cell(const sim::Metrics& m, std::size_t k) {
   const sim::MetricInfo& info = sim::kMetrics[k];
   const double v = m.value[k].at(0);
+  if (std::isnan(v)) return "-";  // a step metric without a step
   switch (info.format) {
     case sim::MetricFormat::seconds:  // '>' when not settled by T
       return (info.method == sim::MetricMethod::settling_time && m["settled"].at(0) == 0 ? ">" : "") + fixed(v, 3);
@@ -183,18 +184,27 @@ std::string metric_cell(const sim::Metrics& m, std::size_t k) {
 }  // namespace
 
 std::string metrics_text(const ScenarioRun& run) {
+  const auto& ds = run.scenario.simulation->disturbances;
+  // The columns: every metric but the flags, and the step metrics only where
+  // some run defines them (a reference that settles, a non-zero change).
+  std::vector<bool> shown(sim::kMetricCount, false);
+  for (std::size_t j = 0; j < sim::kMetricCount; ++j) {
+    if (sim::kMetrics[j].format == sim::MetricFormat::flag) continue;
+    for (std::size_t gi = 0; gi < run.scenario.cases.size(); ++gi)
+      for (std::size_t k = 0; k < ds.size(); ++k)
+        shown[j] = shown[j] || !std::isnan(run.cell(gi, k).result.metrics.value[j].at(0));
+  }
   TextTable g;
   g.header = {"Gamma", "d"};
-  for (const sim::MetricInfo& info : sim::kMetrics)
-    if (info.format != sim::MetricFormat::flag) g.header.emplace_back(info.label);
+  for (std::size_t j = 0; j < sim::kMetricCount; ++j)
+    if (shown[j]) g.header.emplace_back(sim::kMetrics[j].label);
   g.header.push_back("slowest (model) [1/s]");
-  const auto& ds = run.scenario.simulation->disturbances;
   for (std::size_t gi = 0; gi < run.scenario.cases.size(); ++gi)
     for (std::size_t k = 0; k < ds.size(); ++k) {
       const sim::Metrics& m = run.cell(gi, k).result.metrics;
       std::vector<std::string> row{run.scenario.cases[gi].name, ds[k].name};
       for (std::size_t j = 0; j < sim::kMetricCount; ++j)
-        if (sim::kMetrics[j].format != sim::MetricFormat::flag) row.push_back(metric_cell(m, j));
+        if (shown[j]) row.push_back(metric_cell(m, j));
       row.push_back(fixed(loop(run.designs[gi]).slowest_rate, 4));
       g.rows.push_back(std::move(row));
     }

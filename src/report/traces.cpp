@@ -12,7 +12,10 @@ std::string trace_csv(const sim::Trace& tr) {
     return n == 1 ? std::string(base) : fmt::format("{}{}", base, i + 1);
   };
   fmt::format_to(std::back_inserter(b), "t");
+  const bool tracking = !tr.v.empty();  // the reference's columns only when there is one
   for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{}", idx("y", i, tr.ny));
+  if (tracking)
+    for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{}", idx("v", i, tr.ny));
   for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{}", idx("e", i, tr.ny));
   for (std::size_t i = 0; i < tr.ne; ++i) fmt::format_to(std::back_inserter(b), ",ehat{}", i + 1);
   for (std::size_t i = 0; i < tr.nu; ++i) fmt::format_to(std::back_inserter(b), ",{}", idx("u", i, tr.nu));
@@ -21,7 +24,10 @@ std::string trace_csv(const sim::Trace& tr) {
   for (std::size_t k = 0; k < tr.size(); ++k) {
     fmt::format_to(std::back_inserter(b), "{:.9g}", tr.t[k]);
     for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.y_at(k, i));
-    for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.y_at(k, i));
+    if (tracking)
+      for (std::size_t i = 0; i < tr.ny; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.v_at(k, i));
+    for (std::size_t i = 0; i < tr.ny; ++i)
+      fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.y_at(k, i) - tr.v_at(k, i));
     for (std::size_t i = 0; i < tr.ne; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.ehat_at(k, i));
     for (std::size_t i = 0; i < tr.nu; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.u_at(k, i));
     for (std::size_t i = 0; i < tr.nd; ++i) fmt::format_to(std::back_inserter(b), ",{:.9g}", tr.d_at(k, i));

@@ -468,5 +468,52 @@ TEST(ScenarioErrors, ReferenceNamesMustExist) {
   EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[reference] area"), HasSubstr("known keys")));
 }
 
+// ---------------------------------------------------------------- [simulation.reference]
+
+TEST(ScenarioErrors, TrackingReferenceIsChecked) {
+  const auto with_ref = [](const std::string& ref, const std::string& plant = "") {
+    Toml t;
+    if (!plant.empty()) t.plant = plant;
+    t.extra = std::string(kSim) + "[simulation.reference]\n" + ref;
+    return t.str();
+  };
+  // A valid one parses, with its terms on the output.
+  const Scenario s = adrc::io::parse_scenario(
+      with_ref("terms = [{kind = \"step\", amp = 1.0, t0 = 0.2}, {kind = \"move\", amp = 2, t0 = 0.5, duration = "
+               "0.3}]\nprefilter = {order = 3, bandwidth = 8.0}\nsetpoint_weight = 0.2\n"),
+      "ok.toml");
+  ASSERT_EQ(s.simulation->options.reference.size(), 1u);
+  EXPECT_EQ(s.simulation->options.reference[0].terms().size(), 2u);
+  EXPECT_EQ(s.simulation->options.reference[0].prefilter().order, 3u);
+
+  EXPECT_THAT(parse_error(with_ref("terms = []\n")),
+              AllOf(HasSubstr("[simulation.reference] terms"), HasSubstr("non-empty array of terms")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"pulse\", amp = 1}]\n")),
+              AllOf(HasSubstr("[simulation.reference] terms[0] kind"), HasSubstr("\"ramp\""), HasSubstr("\"pulse\"")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1, channel = 1}]\n")),
+              AllOf(HasSubstr("terms[0] channel"), HasSubstr("expected an integer output in [0, 1) (the plant has 1 output)")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"ramp\", slope = 1, t0 = 2, t1 = 1}]\n")),
+              AllOf(HasSubstr("terms[0] t1"), HasSubstr("t1 > t0 = 2, got 1")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"move\", amp = 1, duration = 0}]\n")),
+              AllOf(HasSubstr("terms[0] duration"), HasSubstr("> 0")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"move\", amp = 1, duration = 1, smoothness = 9}]\n")),
+              AllOf(HasSubstr("terms[0] smoothness"), HasSubstr("[1, 8]")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1}]\nsetpoint_weight = 0.5\n")),
+              AllOf(HasSubstr("setpoint_weight"), HasSubstr("needs a prefilter")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1}]\nprefilter = {order = 0, bandwidth = 1}\n")),
+              AllOf(HasSubstr("prefilter order"), HasSubstr("[1, 12]")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1}]\nprefilter = {order = 2, bandwidth = 1}\n"
+                                   "setpoint_weight = 1.5\n")),
+              AllOf(HasSubstr("setpoint_weight"), HasSubstr("[0, 1], got 1.5")));
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1}]\nfilter = 3\n")),
+              AllOf(HasSubstr("unknown key"), HasSubstr("prefilter")));
+  // A design model with a zero: y = x1 + x2 has relative degree 1 < n = 2.
+  const std::string zero =
+      "[plant]\nA = [[0, 1], [0.025, 0.025]]\nB_u = [[0], [10]]\nB_f = [[0], [1]]\nC = [[1, 1]]\n";
+  EXPECT_THAT(parse_error(with_ref("terms = [{kind = \"step\", amp = 1}]\n", zero)),
+              AllOf(HasSubstr("[simulation.reference]"), HasSubstr("relative degrees to sum to n = 2"),
+                    HasSubstr("they are [1], sum 1")));
+}
+
 }  // namespace
 }  // namespace adrc::io

@@ -65,15 +65,21 @@ sim::EquationSpec iwp_equations() {
 }
 
 // Every metric of the table (sim/metrics.hpp) of a to rtol relative of b's
-// (a metric that is 0 in b must be 0 in a), the step count exactly.
+// (a metric that is 0 in b must be 0 in a; one not defined, NaN, in b must
+// be NaN in a), the step count exactly.
 void expect_metrics_near(const sim::Metrics& a, const sim::Metrics& b, double rtol, const std::string& what) {
   for (std::size_t k = 0; k < sim::kMetricCount; ++k) {
     const std::string name(sim::kMetrics[k].name);
     const std::vector<double>&x = a.value[k], &y = b.value[k];
     ASSERT_EQ(x.size(), y.size()) << what << " " << name;
     ASSERT_FALSE(y.empty()) << what << " " << name;
-    for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (std::isnan(y[i])) {
+        EXPECT_TRUE(std::isnan(x[i])) << what << " " << name << "[" << i << "] = " << x[i] << ", expected NaN";
+        continue;
+      }
       EXPECT_NEAR(x[i], y[i], rtol * std::abs(y[i])) << what << " " << name << "[" << i << "]";
+    }
   }
   EXPECT_EQ(a.steps, b.steps) << what;
 }
@@ -313,10 +319,12 @@ TEST(EquationPlant, SizeMismatchNamesBothSizes) {
   EXPECT_EQ(first_order.plant().p(), 0u);
   sim::SimOptions o;
   o.T = 0.01;
-  EXPECT_THROW(sim::simulate(first_order, sim_test::case_study_design(0, true), o), sim::SimError);
-  EXPECT_EQ(sim_test::what_of([&] { sim::simulate(first_order, sim_test::case_study_design(0, true), o); }),
-            "simulation: the plant has n = 1 states, m = 1 inputs, r = 1 outputs; the design has n = 2, m = 1, "
-            "r = 1 (they must agree)");
+  // A truth of another n runs under a design on the estimate only; a design
+  // that feeds back the measured state needs the design's n.
+  EXPECT_NO_THROW(sim::simulate(first_order, sim_test::case_study_design(0, true), o));
+  EXPECT_EQ(sim_test::what_of([&] { sim::simulate(first_order, sim_test::case_study_design(1, false, 10, design::ActsOn::measured), o); }),
+            "simulation: the design feeds back the measured state (Gamma acts on the measured state), so the "
+            "plant must have the design's n = 2 states; it has n = 1");
 }
 
 TEST(EquationPlant, DeclarationFollowsTheEquations) {

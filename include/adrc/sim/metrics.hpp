@@ -5,8 +5,13 @@
 // table. Adding a metric is one entry (and, for a new method, its case in
 // metric_block.hpp).
 //
-// The error is e = y - v = y (v = 0, the paper's regulation), the true,
-// noise-free output. Integrals use the integrator's own stages (RK4's weights,
+// The error is e = y - v, the true, noise-free output against the reference
+// (v = 0: the paper's regulation). The step metrics describe the last
+// setpoint change of each output (ReferenceSignal::last_change, at t_c):
+// from y(t_c) to the final setpoint v(T), in the manner of MATLAB's stepinfo
+// (10-90% rise, overshoot in % of the change, a 2% settling band of the
+// change); they are NaN when v does not settle (a sine, an endless ramp) or
+// the change is zero. Under regulation the change is from y(0) to 0. Integrals use the integrator's own stages (RK4's weights,
 // or extra ODE states under dopri5); maxima and settling are taken at the grid
 // points (every step, not decimated).
 #pragma once
@@ -32,6 +37,10 @@ enum class MetricMethod {
   settling_time,  // earliest grid time after which |e| stays within the band; T if |e(T)| is outside it
   settled,        // 1 if |e(T)| is within the band, else 0
   settle_band,    // the band used: SettleBand::absolute, or relative * peak |e|
+  rise_time,      // 10% to 90% of the last setpoint change, crossings interpolated linearly
+  overshoot,      // max over t >= t_c of (y - v(T)) / change, >= 0
+  setpoint_settling,  // time after t_c when |y - v(T)| last entered the band of the change (T - t_c if outside at T)
+  final_error,    // e(T) = y(T) - v(T)
 };
 
 enum class MetricFormat { sci, seconds, percent, flag };
@@ -68,6 +77,15 @@ inline constexpr MetricInfo kMetrics[] = {
      nullptr, MetricFormat::flag},
     {"settle_band", "band", "[e]", "the settling band used", MetricOf::output, MetricMethod::settle_band, nullptr,
      MetricFormat::flag},
+    {"rise_time", "rise [s]", "s", "10-90% rise time of the last setpoint change", MetricOf::output,
+     MetricMethod::rise_time, nullptr, MetricFormat::seconds},
+    {"overshoot", "overshoot [%]", "", "overshoot past the final setpoint, in % of the change", MetricOf::output,
+     MetricMethod::overshoot, nullptr, MetricFormat::percent},
+    {"setpoint_settling_time", "settle v [s]", "s",
+     "time from the last setpoint change until |y - v(T)| stays within the band of the change", MetricOf::output,
+     MetricMethod::setpoint_settling, nullptr, MetricFormat::seconds},
+    {"steady_state_error", "e(T)", "[e]", "the tracking error y - v at T", MetricOf::output,
+     MetricMethod::final_error, nullptr, MetricFormat::sci},
     {"int_abs_u", "int|u|", "[u] s", "integral of |u| dt", MetricOf::input, MetricMethod::integral, &metric_fn::abs,
      MetricFormat::sci},
     {"int_u2", "int u^2", "[u]^2 s", "integral of u^2 dt", MetricOf::input, MetricMethod::integral,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "adrc/sim/metrics.hpp"
+#include "adrc/sim/reference.hpp"
 #include "adrc/sim/signal.hpp"
 #include "adrc/sim/trace.hpp"
 
@@ -49,6 +50,9 @@ struct SimOptions {
   std::vector<Signal> disturbance;
   std::vector<Signal> output_noise;  // added to y before the controller sees it
   std::vector<Signal> state_noise;   // added to the measured state (G term)
+  // The reference v(t), one per output (NY); empty: regulation, v = 0 (the
+  // paper's eq. 16). The controller then sees y - v and x - r (tracking.hpp).
+  std::vector<ReferenceSignal> reference;
 
   std::size_t record_every = 0;  // 0: no trace; k: every k-th grid point, plus t = 0 and T
   SettleBand settle;

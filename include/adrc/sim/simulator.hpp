@@ -50,6 +50,7 @@
 #include "adrc/sim/sim_inputs.hpp"
 #include "adrc/sim/stage_cache.hpp"
 #include "adrc/sim/trace.hpp"
+#include "adrc/sim/tracking.hpp"
 
 namespace adrc::sim {
 
@@ -101,6 +102,8 @@ class Simulator {
           ", the plant measures " + std::to_string(NM) + " states");
 
     in_ = Inputs(o, sampled_);
+    track_ = Track(o, d, in_.breakpoints);
+    in_.smooth_signals = in_.smooth_signals && track_.smooth;
   }
 
   bool sampled() const { return sampled_; }
@@ -147,22 +150,26 @@ class Simulator {
  private:
   // ---- right-hand sides ------------------------------------------------------
   // u from the ESO state e and the plant state x; xn: the state noise (measured designs).
+  // xr: the state reference r(t) (tracking), subtracted from the measured state (eq. 2).
   ADRC_SIM_HOT core::Status control(const double (&x)[N], const double (&e)[NE], const double (&xn)[NM],
-                       double (&u)[NU]) const {
+                                    const double (&xr)[NX], double (&u)[NU]) const {
     for (unsigned j = 0; j < NU; ++j) u[j] = 0.0;
     if (measured_) {
       double xm[NM];
       plant_.measured_state(x, xm);
       if (in_.has_xnoise)
         for (unsigned i = 0; i < NM; ++i) xm[i] += xn[i];
+      if constexpr (NM == NX)
+        if (track_.active)
+          for (unsigned i = 0; i < NM; ++i) xm[i] -= xr[i];
       return core::continuous_output(cg_, e, xm, u);
     }
     return core::continuous_output(cg_, e, static_cast<const double*>(nullptr), u);
   }
 
-  using Stage = StageCache<ND, NY, NM, NMET>;
+  using Stage = StageCache<ND, NY, NM, NMET, NX>;
 
-  ADRC_SIM_HOT void eval_signals(double t, double tm, Stage& st) const { st.eval(in_, measured_, t, tm); }
+  ADRC_SIM_HOT void eval_signals(double t, double tm, Stage& st) const { st.eval(in_, track_, measured_, t, tm); }
 
   template <class State>
   struct ContSys {
@@ -182,12 +189,14 @@ class Simulator {
     double y[NY];
     plant_.output(x, y);
     double u[NU];
-    const core::Status st = control(x, e, sg.xn, u);
+    const core::Status st = control(x, e, sg.xn, sg.r, u);
     if (st & core::kStateFault) sg.fault = true;
     // ESO and integrands before the plant: a plant calling libm (sin) then
     // has little live across those calls.
     double ym[NY];
-    for (unsigned i = 0; i < NY; ++i) ym[i] = in_.has_ynoise ? y[i] + sg.yn[i] : y[i];
+    double ey[NY];  // the output error y - v of eq. (2)
+    for (unsigned i = 0; i < NY; ++i) ey[i] = y[i] - sg.v[i];
+    for (unsigned i = 0; i < NY; ++i) ym[i] = in_.has_ynoise ? ey[i] + sg.yn[i] : ey[i];
     double de[NE];
     core::eso_derivative(cg_, e, ym, u, de);
     for (unsigned i = 0; i < NE; ++i) dz[N + i] = de[i];
@@ -198,7 +207,7 @@ class Simulator {
       dm = sg.m[sg.k & 3u];
       ++sg.k;
     }
-    Block::integrands(t, y, u, (st & core::kSaturated) != 0, dm);
+    Block::integrands(t, ey, u, (st & core::kSaturated) != 0, dm);
     double dx[N];
     plant_(t, x, u, sg.d, dx);
     for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
@@ -218,6 +227,11 @@ class Simulator {
     for (unsigned i = 0; i < N; ++i) x[i] = z[i];
     double y[NY];
     plant_.output(x, y);
+    if (track_.active) {
+      double v[NY], xr[NX];
+      track_.eval(t, tm, v, xr);
+      for (unsigned i = 0; i < NY; ++i) y[i] -= v[i];
+    }
     double d[ND];
     for (unsigned i = 0; i < ND; ++i) d[i] = in_.dist[i].value_in_step(t, tm);
     double dx[N];
@@ -242,21 +256,24 @@ class Simulator {
                    "] = " + detail::num(v) + " (bound " + detail::num(opt_.divergence_bound) + ")");
   }
 
+  // v: the reference at t (zero under regulation).
   ADRC_SIM_HOT void observe(Accum& a, double t, const double (&x)[N], const double (&e)[NE], const double (&u)[NU],
-               bool sat, Trace* tr, bool last) const {
-    double y[NY];
+                            const double (&v)[NY], bool sat, Trace* tr, bool last) const {
+    double y[NY], ey[NY];
     plant_.output(x, y);
-    Block::observe(a.metrics, t, y, u, opt_.settle);
+    for (unsigned i = 0; i < NY; ++i) ey[i] = y[i] - v[i];
+    Block::observe(a.metrics, t, ey, y, u, opt_.settle, track_.window.data());
     if (tr && (a.points % opt_.record_every == 0 || last)) {
       double d[ND];
       for (unsigned i = 0; i < ND; ++i) d[i] = in_.dist[i](t);
       record(*tr, t, x, y, e, u, d, sat);
+      if (track_.active) tr->v.insert(tr->v.end(), v, v + NY);
     }
     ++a.points;
   }
 
   void finish(const Accum& a, const double* m, std::size_t steps, Result& r) const {
-    Block::finish(a.metrics, m, opt_.T, opt_.settle, r.metrics);
+    Block::finish(a.metrics, m, opt_.T, opt_.settle, track_.window.data(), r.metrics);
     r.metrics.steps = steps;
   }
 
@@ -278,13 +295,14 @@ class Simulator {
     std::size_t steps = 0;
     bool changed = true;
     const auto look = [&](double t, bool last) {
-      double x[N], e[NE], u[NU], xn[NM] = {};
+      double x[N], e[NE], u[NU], xn[NM] = {}, v[NY] = {}, xr[NX] = {};
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
       for (unsigned i = 0; i < NE; ++i) e[i] = z[N + i];
       if (in_.has_xnoise && measured_)
         for (unsigned i = 0; i < NM; ++i) xn[i] = in_.xnoise[i](t);
-      const core::Status st = control(x, e, xn, u);
-      observe(acc, t, x, e, u, (st & core::kSaturated) != 0, tr, last);
+      if (track_.active) track_.eval(t, t, v, xr);
+      const core::Status st = control(x, e, xn, xr, u);
+      observe(acc, t, x, e, u, v, (st & core::kSaturated) != 0, tr, last);
     };
     look(0.0, false);
     while (!grid.done()) {
@@ -331,11 +349,12 @@ class Simulator {
     const auto sample = [&](double t) {
       double x[N];
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
-      double y[NY];
+      double y[NY], v[NY] = {}, xr[NX] = {};
       plant_.output(x, y);
-      CtlScalar yc[NY];
+      if (track_.active) track_.eval(t, t, v, xr);
+      CtlScalar yc[NY];  // the measured output error y - C r of eq. (4)
       for (unsigned i = 0; i < NY; ++i)
-        yc[i] = static_cast<CtlScalar>(in_.has_ynoise ? y[i] + in_.ynoise[i](t) : y[i]);
+        yc[i] = static_cast<CtlScalar>((in_.has_ynoise ? y[i] + in_.ynoise[i](t) : y[i]) - v[i]);
       CtlScalar uc[NU];
       core::Status st;
       if constexpr (NM == NX) {
@@ -344,7 +363,7 @@ class Simulator {
           plant_.measured_state(x, xm);
           CtlScalar xc[NM];
           for (unsigned i = 0; i < NM; ++i)
-            xc[i] = static_cast<CtlScalar>(in_.has_xnoise ? xm[i] + in_.xnoise[i](t) : xm[i]);
+            xc[i] = static_cast<CtlScalar>((in_.has_xnoise ? xm[i] + in_.xnoise[i](t) : xm[i]) - xr[i]);
           st = ctl.step(yc, xc, uc);
         } else {
           st = ctl.step(yc, uc);
@@ -371,10 +390,11 @@ class Simulator {
       }
     };
     const auto look = [&](double t, bool last) {
-      double x[N], e[NE];
+      double x[N], e[NE], v[NY] = {}, xr[NX];
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
       for (unsigned i = 0; i < NE; ++i) e[i] = static_cast<double>(ctl.state()[i]);
-      observe(acc, t, x, e, u_applied, sat_applied, tr, last);
+      if (track_.active) track_.eval(t, t, v, xr);
+      observe(acc, t, x, e, u_applied, v, sat_applied, tr, last);
     };
     Grid grid = make_grid();
     std::size_t steps = 0;
@@ -398,6 +418,7 @@ class Simulator {
   }
 
   using Inputs = SimInputs<N, NE, ND, NY, NM>;
+  using Track = Tracking<NX, NY>;
   Plant plant_;
   SimOptions opt_;
   bool sampled_ = false, measured_ = false;
@@ -406,6 +427,7 @@ class Simulator {
   ContGains cg_{};
   SampGains sg_{};
   Inputs in_;
+  Track track_;
 };
 
 }  // namespace adrc::sim

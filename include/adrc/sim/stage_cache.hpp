@@ -19,10 +19,11 @@
 
 namespace adrc::sim {
 
-template <unsigned ND, unsigned NY, unsigned NM, unsigned NMET>
+template <unsigned ND, unsigned NY, unsigned NM, unsigned NMET, unsigned NX>
 struct StageCache {
   double t = std::numeric_limits<double>::quiet_NaN();
   double d[ND] = {}, yn[NY] = {}, xn[NM] = {};
+  double v[NY] = {}, r[NX] = {};  // the reference and the state reference (tracking.hpp)
   double m[4][NMET > 0 ? NMET : 1] = {};
   unsigned k = 0;
   bool fault = false;
@@ -34,10 +35,11 @@ struct StageCache {
 
   // The signals at stage time t of the step whose midpoint is tm; measured:
   // the design reads the state noise.
-  template <class Inputs>
-  ADRC_STAGE_HOT void eval(const Inputs& in, bool measured, double at, double tm) {
+  template <class Inputs, class Track>
+  ADRC_STAGE_HOT void eval(const Inputs& in, const Track& track, bool measured, double at, double tm) {
     if (at == t) return;
     t = at;
+    if (track.active) track.eval(at, tm, v, r);
     for (unsigned i = 0; i < ND; ++i) d[i] = in.dist[i].value_in_step(at, tm);
     if (in.has_ynoise)
       for (unsigned i = 0; i < NY; ++i) yn[i] = in.ynoise[i].value_in_step(at, tm);

@@ -13,7 +13,8 @@ struct Trace {
   std::size_t nx = 0, ny = 0, ne = 0, nu = 0, nd = 0;
   std::vector<double> t;
   std::vector<double> x;     // plant state (the state error e of eq. 2 for the paper's plants)
-  std::vector<double> y;     // true output = output error (v = 0)
+  std::vector<double> y;     // true output
+  std::vector<double> v;     // the reference, ny columns; empty under regulation (v = 0)
   std::vector<double> ehat;  // ESO estimate, all n + q states
   std::vector<double> u;     // applied (saturated) input
   std::vector<double> d;     // disturbance
@@ -22,6 +23,7 @@ struct Trace {
   std::size_t size() const { return t.size(); }
   double x_at(std::size_t k, std::size_t i) const { return x[k * nx + i]; }
   double y_at(std::size_t k, std::size_t i) const { return y[k * ny + i]; }
+  double v_at(std::size_t k, std::size_t i) const { return v.empty() ? 0.0 : v[k * ny + i]; }
   double ehat_at(std::size_t k, std::size_t i) const { return ehat[k * ne + i]; }
   double u_at(std::size_t k, std::size_t i) const { return u[k * nu + i]; }
   double d_at(std::size_t k, std::size_t i) const { return d[k * nd + i]; }

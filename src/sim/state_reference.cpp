@@ -1,0 +1,65 @@
+#include "adrc/sim/state_reference.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <string>
+
+#include "adrc/sim/error.hpp"
+
+namespace adrc::sim {
+
+unsigned StateReference::max_order() const {
+  unsigned k = 0;
+  for (unsigned r : rho) k = std::max(k, r - 1);
+  return k;
+}
+
+StateReference state_reference(const design::Design& d) {
+  const Eigen::Index n = d.lq.K.cols();
+  return state_reference(d.aug.A.topLeftCorner(n, n), d.aug.Bu.topRows(n), d.aug.C.leftCols(n));
+}
+
+StateReference state_reference(const design::Matrix& A, const design::Matrix& B, const design::Matrix& C) {
+  using design::Matrix;
+  const Eigen::Index n = A.rows(), r = C.rows();
+  // Zero test of C_i A^k B_u relative to ||C_i|| ||A||^k ||B_u|| (rounding in a linearized model).
+  const double na = std::max(A.norm(), 1e-300), nb = B.norm();
+  StateReference s;
+  Matrix T(n, n);
+  Eigen::Index row = 0;
+  std::string degrees;
+  for (Eigen::Index i = 0; i < r; ++i) {
+    Matrix ci = C.row(i);
+    const double nc = ci.norm();
+    unsigned rho = 0;
+    double scale = nc * nb;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (row < n) T.row(row) = ci;
+      ++row;
+      if ((ci * B).norm() > 1e-10 * scale) {
+        rho = static_cast<unsigned>(k + 1);
+        break;
+      }
+      ci = ci * A;
+      scale *= na;
+    }
+    if (rho == 0)
+      throw SimError("simulation: reference tracking needs every output to have a relative degree; output " +
+                     std::to_string(i) + " has C_i A^k B_u = 0 for all k < n = " + std::to_string(n) +
+                     " (the inputs do not reach it in the design model)");
+    s.rho.push_back(rho);
+    degrees += (degrees.empty() ? "" : ", ") + std::to_string(rho);
+  }
+  if (row != n)
+    throw SimError("simulation: reference tracking needs the outputs' relative degrees to sum to n = " +
+                   std::to_string(n) + " (a design model without zero dynamics); they are [" + degrees +
+                   "], sum " + std::to_string(row));
+  const Eigen::FullPivLU<Matrix> lu(T);
+  if (!lu.isInvertible() || lu.rcond() < 1e-12)
+    throw SimError("simulation: reference tracking needs the rows C_i A^k (k < rho_i, rho = [" + degrees +
+                   "]) to be linearly independent; they are not (rcond " + std::to_string(lu.rcond()) + ")");
+  s.M = lu.inverse();
+  return s;
+}
+
+}  // namespace adrc::sim
