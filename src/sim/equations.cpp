@@ -99,6 +99,12 @@ struct EquationSystem::Impl {
   // without the interpreter: y_state[j] is the state's index, or -1.
   std::vector<int> y_state;
   bool y_direct = false;  // every output is a bare state
+  // Likewise derivatives that are a bare symbol (dx1 = x2, a chain of
+  // integrators): dx_slot[i] is its index in vars, or -1; f evaluates the
+  // others, f_rows[k] being the state of f's k-th value.
+  std::vector<int> dx_slot;
+  std::vector<unsigned> f_rows;
+  mutable std::vector<double> dx_buf;  // n: dx is written only when every value is finite
 
   // validated: s is the spec of a constructed system (a copy): compile the
   // combined expressions only, skipping the checks and the cross-check.
@@ -115,6 +121,9 @@ struct EquationSystem::Impl {
   static std::string y_label(unsigned j) { return "outputs[" + std::to_string(j) + "]"; }
   [[noreturn]] void fail(const std::string& what) const { throw EquationError(prefix() + what); }
 
+  // The slot in vars of a text that is one bare symbol (t, a state, an input,
+  // a disturbance, a parameter; only states unless with_time_and_inputs), else -1.
+  int bare_slot(const std::string& text, bool with_time_and_inputs) const;
   void check_symbols() const;
   std::string known_symbols(bool with_time_and_inputs) const;
   void define(mu::Parser& parser, bool with_time_and_inputs) const;
@@ -138,18 +147,23 @@ EquationSystem::Impl::Impl(const EquationSpec& s, bool validated)
   for (unsigned k = 0; k < q; ++k) par()[k] = spec.parameters[k].second;
   y_direct = true;
   for (const std::string& text : spec.outputs) {
-    const std::size_t b = text.find_first_not_of(" \t"), e = text.find_last_not_of(" \t");
-    const std::string bare = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
-    int idx = -1;
-    for (unsigned i = 0; i < n; ++i)
-      if (spec.states[i] == bare) idx = static_cast<int>(i);
-    y_state.push_back(idx);
+    const int idx = bare_slot(text, false);
+    y_state.push_back(idx < 0 ? -1 : idx - 1);  // a state: slot 1 + i
     y_direct = y_direct && idx >= 0;
+  }
+  std::vector<std::string> f_texts;
+  dx_buf.assign(spec.derivatives.size(), 0.0);
+  for (unsigned i = 0; i < spec.derivatives.size(); ++i) {
+    dx_slot.push_back(bare_slot(spec.derivatives[i], true));
+    if (dx_slot.back() < 0) {
+      f_rows.push_back(i);
+      f_texts.push_back(spec.derivatives[i]);
+    }
   }
   if (validated) {
     define(f, true);
     define(h, false);
-    compile_all(f, spec.derivatives, nullptr, "derivatives");
+    if (!f_texts.empty()) compile_all(f, f_texts, nullptr, "derivatives");
     compile_all(h, spec.outputs, nullptr, "outputs");
     return;
   }
@@ -175,8 +189,28 @@ EquationSystem::Impl::Impl(const EquationSpec& s, bool validated)
   }
   define(f, true);
   define(h, false);
-  compile_all(f, spec.derivatives, &fx, "derivatives");
+  std::vector<double> f_expected;
+  for (unsigned i : f_rows) f_expected.push_back(fx[i]);
+  if (!f_texts.empty()) compile_all(f, f_texts, &f_expected, "derivatives");
   compile_all(h, spec.outputs, &hx, "outputs");
+}
+
+int EquationSystem::Impl::bare_slot(const std::string& text, bool with_time_and_inputs) const {
+  const std::size_t b = text.find_first_not_of(" \t"), e = text.find_last_not_of(" \t");
+  const std::string bare = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+  const auto find = [&](const std::vector<std::string>& names, const double* base) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == bare) return static_cast<int>(base + k - vars.get());
+    return -1;
+  };
+  int slot = find(spec.states, x());
+  if (slot >= 0 || !with_time_and_inputs) return slot;
+  if (bare == "t") return 0;
+  if ((slot = find(spec.inputs, u())) >= 0) return slot;
+  if ((slot = find(spec.disturbances, d())) >= 0) return slot;
+  std::vector<std::string> names;
+  for (const auto& pr : spec.parameters) names.push_back(pr.first);
+  return find(names, par());
 }
 
 void EquationSystem::Impl::check_symbols() const {
@@ -365,11 +399,17 @@ void EquationSystem::derivative(double t, const double* x, const double* u, cons
   std::copy_n(x, s.n, s.x());
   if (s.m) std::copy_n(u, s.m, s.u());
   if (s.p) std::copy_n(d, s.p, s.d());
-  int count = 0;
-  const double* v = s.f.Eval(count);
-  for (unsigned i = 0; i < s.n; ++i)
-    if (!std::isfinite(v[i])) s.fail_nonfinite(s.dx_label(i), s.spec.derivatives[i], v[i], true);
-  std::copy_n(v, s.n, dx);
+  double* out = s.dx_buf.data();
+  if (!s.f_rows.empty()) {
+    int count = 0;
+    const double* v = s.f.Eval(count);
+    for (std::size_t k = 0; k < s.f_rows.size(); ++k) out[s.f_rows[k]] = v[k];
+  }
+  for (unsigned i = 0; i < s.n; ++i) {
+    if (s.dx_slot[i] >= 0) out[i] = s.vars[static_cast<std::size_t>(s.dx_slot[i])];  // muparser's value, exactly
+    if (!std::isfinite(out[i])) s.fail_nonfinite(s.dx_label(i), s.spec.derivatives[i], out[i], true);
+  }
+  std::copy_n(out, s.n, dx);
 }
 
 void EquationSystem::output(const double* x, double* y) const {

@@ -247,6 +247,31 @@ TEST(EquationSystem, EvaluationAllocatesNothing) {
   EXPECT_EQ(adrc_test::allocations().load(), before);
 }
 
+// Derivatives that are one bare symbol skip the interpreter: each is the
+// symbol's value exactly (what muparser returns for it), in its own row.
+TEST(EquationSystem, BareDerivativesAreTheSymbolsValues) {
+  EquationSpec s;
+  s.states = {"p", "v", "w", "z", "q"};
+  s.inputs = {"u"};
+  s.disturbances = {"d"};
+  s.parameters = {{"k", 2.5}};
+  s.derivatives = {" v ", "u", "t", "k", "d + z"};
+  s.outputs = {"p"};
+  const EquationSystem sys(s);
+  const double x[5] = {0.1, -0.7, 3.0, 4.0, 5.0}, u = 0.3, d = -1.25;
+  double dx[5] = {};
+  sys.derivative(0.75, x, &u, &d, dx);
+  EXPECT_EQ(dx[0], -0.7);
+  EXPECT_EQ(dx[1], 0.3);
+  EXPECT_EQ(dx[2], 0.75);
+  EXPECT_EQ(dx[3], 2.5);
+  EXPECT_EQ(dx[4], 4.0 - 1.25);
+  const double bad[5] = {0.1, std::numeric_limits<double>::infinity(), 3.0, 4.0, 5.0};
+  double keep[5] = {9, 9, 9, 9, 9};
+  EXPECT_THAT(error_of([&] { sys.derivative(0.5, bad, &u, &d, keep); }), HasSubstr("dx.p = \" v \" gave inf"));
+  EXPECT_EQ(keep[4], 9.0);  // nothing written
+}
+
 // ---- run-time errors: never clamped, the message names everything --------
 
 TEST(EquationSystem, NonFiniteDerivativeNamesEquationAndValues) {
