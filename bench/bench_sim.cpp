@@ -26,7 +26,9 @@
 #include "adrc/design/design.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
+#include "adrc/sim/dynamic_plant.hpp"
 #include "adrc/sim/equation_plant.hpp"
+#include "adrc/sim/plants/lti.hpp"
 #include "adrc/sim/plants/case_study.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/sim/simulator.hpp"
@@ -121,6 +123,23 @@ void BM_AdrcEquations(benchmark::State& state) {
   state.counters["s_per_step"] = per_step();
 }
 
+// A run-time plant (sim::DynamicModel: the case study's linear model as an
+// LTI truth, same design and options) on the fixed-size path of
+// simulate_dynamic (Simulator<DynamicPlant<2, 1, 1, 4>, 2, 1>) and on the
+// run-time-size path (everything zero-padded to n = 12, q = 4, m = r = 4, p = 8).
+void dynamic_run(benchmark::State& state, bool padded) {
+  const design::Design d = the_design();
+  const sim::plants::LtiModel model(design::case_study_model(), design::Matrix());
+  const sim::SimOptions o = options();
+  for (auto _ : state) {
+    sim::Result r = padded ? sim::simulate_dynamic_padded(model, d, o) : sim::simulate_dynamic(model, d, o);
+    benchmark::DoNotOptimize(r.metrics["iae"][0]);
+  }
+  state.counters["s_per_step"] = per_step();
+}
+void BM_DynamicFixed(benchmark::State& state) { dynamic_run(state, false); }
+void BM_DynamicPadded(benchmark::State& state) { dynamic_run(state, true); }
+
 // Console output plus the median real time of each benchmark.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
@@ -141,6 +160,8 @@ BENCHMARK(BM_CLoop)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggre
 BENCHMARK(BM_Adrc)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_AdrcRegistry)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_AdrcEquations)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DynamicFixed)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DynamicPadded)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 
 int main(int argc, char** argv) {
   std::vector<char*> args(argv, argv + argc);
@@ -180,5 +201,14 @@ int main(int argc, char** argv) {
   };
   vs(rep.median_real, "real");
   vs(rep.median_cpu, "cpu ");
+  // The run-time-size (padded) path against the fixed-size one, same run-time plant.
+  const auto padded = [](const std::map<std::string, double>& m, const char* what) {
+    const auto f = m.find("BM_DynamicFixed"), z = m.find("BM_DynamicPadded");
+    if (f == m.end() || z == m.end()) return;
+    std::printf("median %s ns/step  run-time plant, fixed path %.1f   padded path %.1f (x%.2f)\n", what,
+                f->second * 1e6 / kSteps, z->second * 1e6 / kSteps, z->second / f->second);
+  };
+  padded(rep.median_real, "real");
+  padded(rep.median_cpu, "cpu ");
   return 0;
 }

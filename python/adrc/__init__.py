@@ -47,6 +47,7 @@ PlantModel = _adrc.PlantModel
 Design = _adrc.Design
 Controller = _adrc.Controller
 Signal = _adrc.Signal
+Reference = _adrc.Reference
 PlantSpec = _adrc.PlantSpec
 SimOptions = _adrc.SimOptions
 Scenario = _adrc.Scenario
@@ -59,7 +60,7 @@ __all__ = [
     "care", "dare", "lqr", "dlqr", "place", "acker", "ctrb", "obsv", "c2d",
     "bandwidth_poles", "plant_model", "case_study_model", "iwp_model", "plants",
     "design", "Design", "PlantModel", "Controller",
-    "Signal", "PlantSpec", "SimOptions", "simulate", "Result", "equations", "callable_plant",
+    "Signal", "Reference", "PlantSpec", "SimOptions", "simulate", "Result", "equations", "callable_plant",
     "Scenario", "load_scenario", "parse_scenario", "run_scenario", "ScenarioRun",
     "reproduce",
 ]
@@ -558,15 +559,15 @@ def callable_plant(f, n, m, p=0, output=None, r=1):
         ``d`` (p,) fresh float64 arrays (f may keep them); returns ``dx`` of
         shape (n,): an array, list or tuple of finite reals.
     n, m : int
-        Number of states and inputs (a simulation needs n <= 4, m <= 2).
+        Number of states and inputs (a simulation needs n <= 12, m <= 4).
     p : int, optional
-        Number of disturbance inputs (<= 4), the channels of
+        Number of disturbance inputs (<= 8), the channels of
         ``simulate(disturbance=...)``.
     output : callable, optional
         ``y = output(x)`` of shape (r,); default ``y = x[:r]`` (computed in
         C++, no Python call).
     r : int, optional
-        Number of outputs (<= 2 to simulate).
+        Number of outputs (<= 4 to simulate).
 
     Returns
     -------
@@ -755,9 +756,10 @@ sets :attr:`fault`.
 Parameters
 ----------
 design : Design
-    A sampled design (``design(..., Ts=...)``) with m = r = 1 and
-    n = 1..4, q = 1..n (the sizes compiled into the module); other sizes
-    raise DesignError.
+    A sampled design (``design(..., Ts=...)``) with n <= 12 plant states,
+    q <= 4 extended states, m <= 4 inputs and r <= 4 outputs (SISO designs
+    with n <= 4, q <= n run at their own sizes, the others zero-padded, with
+    the same u); larger ones raise DesignError naming the sizes.
 
 Notes
 -----
@@ -770,7 +772,15 @@ measured state error ``x - x_ref``. After each step, :attr:`status` holds
 the core's status bits (``STATUS_SATURATED``, ``STATUS_INPUT_FAULT``,
 ``STATUS_STATE_FAULT``), :attr:`saturated` and :attr:`fault` the flags.
 ``reset(xhat0=None, u0=0.0)`` sets the estimate and the held output.
-:attr:`state` is the ESO estimate (n + q,).
+:attr:`state` is the ESO estimate (n + q,); :attr:`n`, :attr:`q`,
+:attr:`m`, :attr:`r` are the design's sizes.
+
+For MIMO designs ``y`` and ``r`` are sequences or arrays of r numbers (a
+number as ``r`` is every output's reference), ``x`` and ``x_ref`` of n,
+``xhat0`` of n + q and ``u0`` of m (or one number for all); ``step`` and
+:attr:`held_output` return an array (m,), a float when m = 1. A wrong size
+raises ValueError naming the argument and both shapes, a non-number
+TypeError.
 
 Examples
 --------
@@ -784,15 +794,18 @@ Examples
 
 # ---------------------------------------------------------------- simulation
 
-def _signals(x, name):
+def _signals(x, name, kind=Signal):
     if x is None:
         return []
-    if isinstance(x, Signal):
+    if isinstance(x, kind):
         return [x]
-    out = list(x)
+    try:
+        out = list(x)
+    except TypeError:
+        out = [x]
     for s in out:
-        if not isinstance(s, Signal):
-            raise TypeError(f"{name} must be a Signal or a list of Signals (one per channel), "
+        if not isinstance(s, kind):
+            raise TypeError(f"{name} must be a {kind.__name__} or a list of {kind.__name__}s (one per channel), "
                             f"got {type(s).__name__}")
     return out
 
@@ -801,7 +814,7 @@ def _signals(x, name):
 # C++ default (a default-constructed adrc::sim::SimOptions, read below), or
 # the scenario's value for simulate(scenario, ...).
 _SIM_KEYWORDS = ("T", "h", "integrator", "rtol", "atol", "mode", "one_sample_delay", "x0", "xhat0",
-                 "disturbance", "output_noise", "state_noise", "record_every", "settle",
+                 "disturbance", "output_noise", "state_noise", "reference", "record_every", "settle",
                  "settle_absolute", "divergence_bound")
 _MODES = ("auto", "continuous", "sampled")
 
@@ -836,6 +849,8 @@ def _options(o, kw):
             setattr(o, k, list(_arrays.vector(v, k)))
         elif k in ("disturbance", "output_noise", "state_noise"):
             setattr(o, k, _signals(v, k))
+        elif k == "reference":
+            o.reference = _signals(v, k, Reference)
         elif k == "record_every":
             try:
                 every = _operator.index(v)
@@ -866,7 +881,7 @@ def _scenario(s):
 
 def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, atol=None, mode=None,
              one_sample_delay=None, x0=None, xhat0=None, disturbance=None, output_noise=None,
-             state_noise=None, record_every=None, settle=None, settle_absolute=None,
+             state_noise=None, reference=None, record_every=None, settle=None, settle_absolute=None,
              divergence_bound=None, gamma=None, case=None):
     """Simulate a closed loop: a true plant under an ADRC design.
 
@@ -917,6 +932,11 @@ def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, 
         ESO initial state (n + q); default zero.
     disturbance, output_noise, state_noise : Signal or list of Signal
         One per channel; default none (zero).
+    reference : Reference or list of Reference
+        The reference v(t) of each output (one per output); default none:
+        regulation, v = 0. The controller sees y - v and the state error
+        x - r, r the design model's state with outputs v and their
+        derivatives (docs/scenarios.md, [simulation.reference]).
     record_every : int
         Trace every k-th grid point, plus t = 0 and T; 0: no trace (only
         the metrics). Default {record_every}, as in C++ and scenario files:
@@ -931,10 +951,12 @@ def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, 
     Returns
     -------
     Result
-        Traces ``t`` (N,), ``x`` (N, nx), ``y`` (N, ny), ``ehat`` (N, n+q),
+        Traces ``t`` (N,), ``x`` (N, nx), ``y`` (N, ny), ``v`` (N, ny), ``ehat`` (N, n+q),
         ``u`` (N, nu), ``d`` (N, nd), ``saturated`` (N,) as ndarrays (N = 0
         without a trace); metrics ``iae``, ``ise``, ``itae``, ``peak_abs_e``,
-        ``settling_time``, ``int_abs_u``, ``int_u2``, ``max_abs_u`` (per
+        ``settling_time``, the step metrics ``rise_time``, ``overshoot``,
+        ``setpoint_settling_time`` (NaN without a step) and
+        ``steady_state_error``, ``int_abs_u``, ``int_u2``, ``max_abs_u`` (per
         channel, ndarrays) and ``saturated_fraction``.
 
     Raises
@@ -948,7 +970,8 @@ def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, 
     """
     kw = {"T": T, "h": h, "integrator": integrator, "rtol": rtol, "atol": atol, "mode": mode,
           "one_sample_delay": one_sample_delay, "x0": x0, "xhat0": xhat0, "disturbance": disturbance,
-          "output_noise": output_noise, "state_noise": state_noise, "record_every": record_every,
+          "output_noise": output_noise, "state_noise": state_noise, "reference": reference,
+          "record_every": record_every,
           "settle": settle, "settle_absolute": settle_absolute, "divergence_bound": divergence_bound}
     if isinstance(plant, (Scenario, str, _os.PathLike)) and plant not in _builtin_names():
         if design is not None:

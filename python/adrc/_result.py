@@ -9,7 +9,7 @@ from . import _adrc
 METRIC_TABLE = tuple(_adrc.metric_table())
 #: Per-channel metrics (arrays; "run" metrics are floats).
 METRICS = tuple(m["name"] for m in METRIC_TABLE if m["of"] != "run")
-TRACES = ("t", "x", "y", "ehat", "u", "d", "saturated")
+TRACES = ("t", "x", "y", "v", "ehat", "u", "d", "saturated")
 
 
 class Result:
@@ -22,7 +22,9 @@ class Result:
     x : ndarray, (N, nx)
         Plant state (the state error e of eq. 2 for the paper's plants).
     y : ndarray, (N, ny)
-        True output = output error (the reference is zero).
+        True output.
+    v : ndarray, (N, ny)
+        The reference (zero under regulation); the output error is y - v.
     ehat : ndarray, (N, n+q)
         ESO estimate; ``ehat[:, n:]`` estimates the total disturbance.
     u : ndarray, (N, nu)
@@ -33,6 +35,12 @@ class Result:
     iae, ise, itae, peak_abs_e, settling_time, settle_band : ndarray, (ny,)
         Integrated and peak output-error metrics (IAE is eq. 19).
     settled : ndarray of bool, (ny,)
+    rise_time, overshoot, setpoint_settling_time : ndarray, (ny,)
+        The last setpoint change's 10-90% rise time [s], overshoot (a
+        fraction of the change) and settling time into 2% of the change;
+        NaN when the reference does not settle or does not change.
+    steady_state_error : ndarray, (ny,)
+        The tracking error y - v at T.
     int_abs_u, int_u2, max_abs_u : ndarray, (nu,)
     saturated_fraction : float
         Fraction of the run with an input at its limit.

@@ -1,4 +1,4 @@
-// Bindings of the runtime controller (core::Controller), the simulator
+// Bindings of the simulator
 // (sim::simulate), scenario files (io::load_scenario), scenario runs
 // (report::run_scenario) and `adrc reproduce` (report::reproduce). The GIL is
 // released while C++ simulates.
@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -25,126 +26,6 @@
 namespace adrc::python {
 
 namespace {
-
-// ---------------------------------------------------------------- Controller
-// core::Controller has its sizes as template parameters; the common SISO sizes
-// are instantiated here (n = 1..4 plant states, q = 1..n extended states,
-// m = r = 1) behind one virtual interface.
-struct AnyController {
-  virtual ~AnyController() = default;
-  virtual core::Status step(double y, double& u) = 0;
-  virtual core::Status step_x(double y, const double* x, double& u) = 0;
-  virtual void reset() = 0;
-  virtual void reset_to(const double* xhat0, double u0) = 0;
-  virtual std::vector<double> state() const = 0;
-  virtual double held() const = 0;
-  unsigned n = 0, q = 0;
-  bool measured = false;
-  double Ts = 0;
-};
-
-template <unsigned NX, unsigned NQ>
-struct ControllerImpl final : AnyController {
-  using Gains = core::Gains<double, NX, NQ, 1, 1>;
-  static constexpr unsigned NE = NX + NQ;
-  Gains g;
-  core::Controller<double, NX, NQ, 1, 1> c;
-
-  explicit ControllerImpl(const design::Design& d) : g(design::to_gains<double, NX, NQ, 1, 1>(d)), c(g) {
-    n = NX;
-    q = NQ;
-    measured = g.use_measured_state;
-    Ts = g.Ts;
-  }
-  core::Status step(double y, double& u) override {
-    const double yy[1] = {y};
-    double uu[1];
-    const core::Status s = c.step(yy, uu);
-    u = uu[0];
-    return s;
-  }
-  core::Status step_x(double y, const double* x, double& u) override {
-    const double yy[1] = {y};
-    double xx[NX];
-    for (unsigned i = 0; i < NX; ++i) xx[i] = x[i];
-    double uu[1];
-    const core::Status s = c.step(yy, xx, uu);
-    u = uu[0];
-    return s;
-  }
-  void reset() override { c.reset(); }
-  void reset_to(const double* xhat0, double u0) override {
-    double e[NE];
-    for (unsigned i = 0; i < NE; ++i) e[i] = xhat0[i];
-    const double uu[1] = {u0};
-    c.reset(e, uu);
-  }
-  std::vector<double> state() const override {
-    return std::vector<double>(c.state(), c.state() + NE);
-  }
-  double held() const override { return c.held_output()[0]; }
-};
-
-template <unsigned NX, unsigned NQ>
-std::unique_ptr<AnyController> make_for(const design::Design& d) {
-  return std::make_unique<ControllerImpl<NX, NQ>>(d);
-}
-
-std::unique_ptr<AnyController> make_controller(const design::Design& d) {
-  const auto n = d.lq.K.cols(), m = d.lq.K.rows(), r = d.aug.C.rows(), q = d.aug.A.rows() - n;
-  if (!d.eso)
-    throw design::DesignError(
-        "Controller: the design is continuous; the runtime controller is sampled, design with Ts=...");
-  if (m != 1 || r != 1 || n < 1 || n > 4 || q < 1 || q > n)
-    throw design::DesignError("Controller: sizes n=" + std::to_string(n) + ", q=" + std::to_string(q) +
-                              ", m=" + std::to_string(m) + ", r=" + std::to_string(r) +
-                              " are not compiled into the Python module; it has n = 1..4, q = 1..n, "
-                              "m = r = 1 (src/python/bind_sim.cpp)");
-  switch (n * 10 + q) {
-    case 11: return make_for<1, 1>(d);
-    case 21: return make_for<2, 1>(d);
-    case 22: return make_for<2, 2>(d);
-    case 31: return make_for<3, 1>(d);
-    case 32: return make_for<3, 2>(d);
-    case 33: return make_for<3, 3>(d);
-    case 41: return make_for<4, 1>(d);
-    case 42: return make_for<4, 2>(d);
-    case 43: return make_for<4, 3>(d);
-    default: return make_for<4, 4>(d);
-  }
-}
-
-struct PyController {
-  std::unique_ptr<AnyController> impl;
-  core::Status status = core::kOk;
-
-  [[noreturn]] void need_x() const {
-    throw py::value_error(
-        "Controller.step: this design applies Gamma to the measured state (acts_on='measured'); "
-        "call step(y, r, x) with the measured state");
-  }
-  double step(double y, double r) {
-    if (impl->measured) need_x();
-    double u = 0;
-    status = impl->step(y - r, u);
-    return u;
-  }
-  double step_x(double y, double r, const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
-                const py::object& x_ref) {
-    if (x.ndim() != 1 || x.shape(0) != static_cast<py::ssize_t>(impl->n))
-      throw py::value_error("Controller.step: x must have shape (" + std::to_string(impl->n) + ",)");
-    std::vector<double> e(x.data(), x.data() + impl->n);
-    if (!x_ref.is_none()) {
-      const auto xr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x_ref);
-      if (!xr || xr.ndim() != 1 || xr.shape(0) != static_cast<py::ssize_t>(impl->n))
-        throw py::value_error("Controller.step: x_ref must have shape (" + std::to_string(impl->n) + ",)");
-      for (unsigned i = 0; i < impl->n; ++i) e[i] -= xr.at(i);
-    }
-    double u = 0;
-    status = impl->step_x(y - r, e.data(), u);
-    return u;
-  }
-};
 
 // ------------------------------------------------------------ simulation
 sim::Integrator integrator_from(const std::string& s) {
@@ -230,51 +111,6 @@ io::Scenario select_cases(const io::Scenario& s, const std::vector<std::string>&
 }  // namespace
 
 void bind_sim(py::module_& m) {
-  py::class_<PyController>(m, "Controller")
-      .def(py::init([](const design::Design& d) {
-             PyController c;
-             c.impl = make_controller(d);
-             return c;
-           }),
-           py::arg("design"))
-      .def("step", &PyController::step, py::arg("y"), py::arg("r") = 0.0)
-      .def("step", &PyController::step_x, py::arg("y"), py::arg("r"), py::arg("x"), py::arg("x_ref") = py::none())
-      .def("reset",
-           [](PyController& c, const py::object& xhat0, double u0) {
-             c.status = core::kOk;
-             if (xhat0.is_none()) {
-               if (u0 != 0) {
-                 const std::vector<double> z(c.impl->n + c.impl->q, 0.0);
-                 c.impl->reset_to(z.data(), u0);
-               } else {
-                 c.impl->reset();
-               }
-               return;
-             }
-             const auto e = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(xhat0);
-             const auto ne = static_cast<py::ssize_t>(c.impl->n + c.impl->q);
-             if (!e || e.ndim() != 1 || e.shape(0) != ne)
-               throw py::value_error("Controller.reset: xhat0 must have shape (" + std::to_string(ne) + ",)");
-             c.impl->reset_to(e.data(), u0);
-           },
-           py::arg("xhat0") = py::none(), py::arg("u0") = 0.0)
-      .def_property_readonly("state", [](const PyController& c) {
-        std::vector<double> s = c.impl->state();
-        const auto n = static_cast<py::ssize_t>(s.size());
-        return take_vector(std::move(s), {n});
-      })
-      .def_property_readonly("held_output", [](const PyController& c) { return c.impl->held(); })
-      .def_property_readonly("status", [](const PyController& c) { return static_cast<int>(c.status); })
-      .def_property_readonly("saturated", [](const PyController& c) { return (c.status & core::kSaturated) != 0; })
-      .def_property_readonly("fault", [](const PyController& c) { return core::is_fault(c.status); })
-      .def_property_readonly("Ts", [](const PyController& c) { return c.impl->Ts; })
-      .def_property_readonly("n", [](const PyController& c) { return c.impl->n; })
-      .def_property_readonly("q", [](const PyController& c) { return c.impl->q; })
-      .def_property_readonly("uses_measured_state", [](const PyController& c) { return c.impl->measured; });
-  m.attr("STATUS_SATURATED") = static_cast<int>(core::kSaturated);
-  m.attr("STATUS_INPUT_FAULT") = static_cast<int>(core::kInputFault);
-  m.attr("STATUS_STATE_FAULT") = static_cast<int>(core::kStateFault);
-
   py::class_<sim::Signal>(m, "Signal")
       .def(py::init<>())
       .def_static("constant", &sim::Signal::constant, py::arg("a"))
@@ -290,6 +126,45 @@ void bind_sim(py::module_& m) {
         std::string out = "Signal(";
         for (std::size_t i = 0; i < s.terms().size(); ++i)
           out += (i ? " + " : "") + std::string(kinds[static_cast<int>(s.terms()[i].kind)]);
+        return out + ")";
+      });
+
+  using sim::ReferenceSignal;
+  py::class_<ReferenceSignal>(m, "Reference")
+      .def(py::init<>())
+      .def_static("constant", &ReferenceSignal::constant, py::arg("a"))
+      .def_static("step", &ReferenceSignal::step, py::arg("t0"), py::arg("a"))
+      .def_static("ramp", &ReferenceSignal::ramp, py::arg("t0"), py::arg("slope"),
+                  py::arg("t1") = std::numeric_limits<double>::infinity())
+      .def_static("sine", &ReferenceSignal::sine, py::arg("a"), py::arg("omega"), py::arg("phase") = 0.0)
+      .def_static("move", &ReferenceSignal::move, py::arg("t0"), py::arg("duration"), py::arg("a"),
+                  py::arg("smoothness") = 0u)
+      .def("__add__", [](const ReferenceSignal& a, const ReferenceSignal& b) { return a + b; })
+      .def(
+          "filtered",
+          [](const ReferenceSignal& r, unsigned order, double bandwidth, double weight) {
+            ReferenceSignal out = r;
+            out.filtered({order, bandwidth, weight});
+            out.validate("Reference.filtered");
+            return out;
+          },
+          py::arg("order"), py::arg("bandwidth"), py::arg("weight") = 0.0)
+      .def("__call__", [](const ReferenceSignal& r, double t) { return r(t); }, py::arg("t"))
+      .def(
+          "derivatives",
+          [](const ReferenceSignal& r, double t, unsigned K) {
+            std::vector<double> out(K + 1);
+            r.eval(t, K, out.data());
+            return out;
+          },
+          py::arg("t"), py::arg("K"))
+      .def_property_readonly("empty", &ReferenceSignal::empty)
+      .def("__repr__", [](const ReferenceSignal& r) {
+        static const char* kinds[] = {"constant", "step", "ramp", "sine", "move"};
+        std::string out = "Reference(";
+        for (std::size_t i = 0; i < r.terms().size(); ++i)
+          out += (i ? " + " : "") + std::string(kinds[static_cast<int>(r.terms()[i].kind)]);
+        if (r.prefilter().order > 0) out += ", prefilter order " + std::to_string(r.prefilter().order);
         return out + ")";
       });
 
@@ -309,6 +184,7 @@ void bind_sim(py::module_& m) {
       .def_readwrite("disturbance", &sim::SimOptions::disturbance)
       .def_readwrite("output_noise", &sim::SimOptions::output_noise)
       .def_readwrite("state_noise", &sim::SimOptions::state_noise)
+      .def_readwrite("reference", &sim::SimOptions::reference)
       .def_readwrite("record_every", &sim::SimOptions::record_every)
       .def_property("settle_relative", [](const sim::SimOptions& o) { return o.settle.relative; },
                     [](sim::SimOptions& o, double v) { o.settle.relative = v; })

@@ -18,6 +18,7 @@ namespace py = pybind11;
 
 void bind_design(py::module_& m);
 void bind_sim(py::module_& m);
+void bind_controller(py::module_& m);  // adrc.Controller (bind_controller.cpp)
 void bind_plants(py::module_& m);  // before bind_sim: Scenario.true_plant returns a PlantSpec
 
 // A numpy array that owns `v` (moved, no copy), with the given shape.

@@ -46,6 +46,8 @@ py::dict result_to_dict(sim::Result&& r) {
   out["t"] = take_vector(std::move(t.t), {rows});
   out["x"] = mat(t.x, t.nx);
   out["y"] = mat(t.y, t.ny);
+  if (t.v.empty()) t.v.assign(t.size() * t.ny, 0.0);  // regulation: v = 0
+  out["v"] = mat(t.v, t.ny);
   out["ehat"] = mat(t.ehat, t.ne);
   out["u"] = mat(t.u, t.nu);
   out["d"] = mat(t.d, t.nd);
@@ -98,4 +100,5 @@ PYBIND11_MODULE(_adrc, m) {
   adrc::python::bind_design(m);
   adrc::python::bind_plants(m);
   adrc::python::bind_sim(m);
+  adrc::python::bind_controller(m);
 }

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "adrc/report/traces.hpp"
 
@@ -37,40 +39,69 @@ std::string plain_text(const std::string& s) {
 
 namespace {
 
-const char* kSettings =
-    "set terminal pngcairo size 900,720 enhanced font 'Sans,10'\n"
+// The terminal at a height in pixels (720: two panels).
+std::string terminal(std::size_t height) {
+  return fmt::format("set terminal pngcairo size 900,{} enhanced font 'Sans,10'\n", height);
+}
+
+const std::string kSettings = terminal(720) +
     "set datafile separator ','\n"
     "set grid\n"
     "set key top right\n";
 
-// The commands that render one figure.
+// The label of channel i of a plot: its name and unit from the plant's
+// Channel list ("theta [rad]", "y2"), or "y_3" if the list has no entry i.
+std::string channel_label(const std::vector<sim::Channel>& channels, std::size_t i, const char* what) {
+  if (i >= channels.size()) return fmt::format("{}_{}", what, i + 1);
+  return plain_text(channels[i].name + (channels[i].unit.empty() ? "" : " [" + channels[i].unit + "]"));
+}
+
+// The commands that render one figure: the output above the input with the
+// labels of f when the loop has one of each (the paper's figures), else one
+// panel per output, then one per input, each labelled with its channel.
 std::string figure_block(const FigureSpec& f) {
   const ScenarioRun& run = *f.run;
   const auto& ds = run.scenario.simulation->disturbances;
   std::size_t k = 0;
   while (k < ds.size() && ds[k].name != f.disturbance) ++k;
   const double tmax = f.t_max > 0 ? f.t_max : run.scenario.simulation->options.T;
-  // Columns of the CSV (traces.cpp): t, y, e, ehat1..ne, u, d, saturated.
-  const std::size_t ne = run.designs.empty() ? 0 : static_cast<std::size_t>(run.designs[0].aug.A.rows());
-  const std::size_t col_u = 3 + ne + 1;
-  std::string y_plot, u_plot;
-  for (std::size_t g = 0; g < run.scenario.cases.size(); ++g) {
-    const std::string data = quote(trace_path(run, run.cell(g, k)));
-    const std::string title = quote(g == 0 ? plain_text(run.scenario.cases[g].name) + " ADRC"
-                                           : "{/Symbol G} = " + plain_text(run.scenario.cases[g].name));
-    y_plot += fmt::format("{}{} using 1:2 with lines lw 1.5 title {}", g ? ", " : "", data, title);
-    u_plot += fmt::format("{}{} using 1:{} with lines lw 1.5 title {}", g ? ", " : "", data, col_u, title);
+  std::size_t ny = 1, nu = 1;
+  if (!run.designs.empty()) {
+    ny = static_cast<std::size_t>(run.designs[0].aug.C.rows());
+    nu = static_cast<std::size_t>(run.designs[0].lq.K.rows());
   }
-  return fmt::format(
-      "set output {}\n"
-      "set multiplot layout 2,1 title {}\n"
-      "set xrange [0:{}]\n"
-      "set xlabel 't [s]'\nset ylabel {}\n"
-      "plot {}\n"
-      "set ylabel {}\n"
-      "plot {}\n"
-      "unset multiplot\nset output\n",
-      quote(f.file), quote(f.title), tmax, quote(f.y_label), y_plot, quote(f.u_label), u_plot);
+  // The CSV's columns by their header (traces.cpp: "y", "u" for one channel,
+  // else "y1".., "u1"..), so that optional columns do not shift them.
+  const auto column = [](const char* base, std::size_t i, std::size_t n) {
+    return n == 1 ? std::string(base) : fmt::format("{}{}", base, i + 1);
+  };
+  const auto curves = [&](const std::string& col) {
+    std::string plot;
+    for (std::size_t g = 0; g < run.scenario.cases.size(); ++g) {
+      const std::string data = quote(trace_path(run, run.cell(g, k)));
+      const std::string title = quote(g == 0 ? plain_text(run.scenario.cases[g].name) + " ADRC"
+                                             : "{/Symbol G} = " + plain_text(run.scenario.cases[g].name));
+      plot += fmt::format("{}{} using 1:{} with lines lw 1.5 title {}", g ? ", " : "", data, quote(col), title);
+    }
+    return plot;
+  };
+  std::vector<std::pair<std::string, std::string>> panels;  // label, column
+  if (ny == 1 && nu == 1) {
+    panels = {{f.y_label, "y"}, {f.u_label, "u"}};
+  } else {
+    const sim::PlantInfo& truth = run.scenario.simulation->plant.plant();
+    for (std::size_t i = 0; i < ny; ++i) panels.emplace_back(channel_label(truth.outputs, i, "y"), column("y", i, ny));
+    for (std::size_t j = 0; j < nu; ++j) panels.emplace_back(channel_label(truth.inputs, j, "u"), column("u", j, nu));
+  }
+  std::string out = fmt::format("set output {}\n", quote(f.file));
+  if (panels.size() > 2)  // 240 px a panel
+    out = terminal(240 * panels.size()) + out;
+  out += fmt::format("set multiplot layout {},1 title {}\nset xrange [0:{}]\nset xlabel 't [s]'\n", panels.size(),
+                     quote(f.title), tmax);
+  for (const auto& [label, col] : panels) out += fmt::format("set ylabel {}\nplot {}\n", quote(label), curves(col));
+  out += "unset multiplot\nset output\n";
+  if (panels.size() > 2) out += terminal(720);
+  return out;
 }
 
 // The script kept in the report: all figures, run in the folder.

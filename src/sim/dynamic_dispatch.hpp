@@ -1,18 +1,31 @@
 // Run-time sizes of a DynamicModel to the simulator's fixed template sizes.
-// One translation unit per n (dynamic_n1.cpp ... dynamic_n4.cpp) so they build
-// in parallel. The disturbance input is zero-padded to kDynamicMaxP channels.
+//
+// Two paths (simulate_dynamic in dynamic_plant.cpp picks one):
+//  - fixed: Simulator<DynamicPlant<n, m, r, 4>, n, q> for n <= 4, q <= n,
+//    m, r <= 2 when the plant's n is the design's; one translation unit per n
+//    (dynamic_n1.cpp ... dynamic_n4.cpp) so they build in parallel. The
+//    disturbance input is zero-padded to kFixedMaxP channels.
+//  - padded (dynamic_padded.cpp): everything else up to the limits of
+//    dynamic_plant.hpp, in one instantiation at the largest sizes, with the
+//    plant's state, inputs, outputs and disturbances and the design's gains
+//    zero-padded (design::pad_design); the padding is removed from the trace
+//    and the metrics afterwards.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "adrc/sim/dynamic_plant.hpp"
 #include "adrc/sim/simulator.hpp"
 
 namespace adrc::sim::detail {
 
+inline constexpr unsigned kFixedMaxN = 4, kFixedMaxM = 2, kFixedMaxR = 2, kFixedMaxP = 4;
+
 // The plant concept of sim/plant.hpp around a DynamicModel; copies clone it,
-// so every Simulator evaluates a model of its own.
+// so every Simulator evaluates a model of its own. The model may have fewer
+// states and outputs than N and NY: the rest of dx and y is zero (padding).
 template <unsigned N_, unsigned NU_, unsigned NY_, unsigned ND_>
 struct DynamicPlant {
   static constexpr unsigned N = N_, NU = NU_, NY = NY_, ND = ND_, NM = N_;
@@ -27,12 +40,26 @@ struct DynamicPlant {
   void operator()(double t, const double (&x)[N], const double (&u)[NU], const double (&d)[ND],
                   double (&dx)[N]) const {
     model->f(t, x, u, d, dx);
+    for (unsigned i = model->n; i < N; ++i) dx[i] = 0.0;
   }
-  void output(const double (&x)[N], double (&y)[NY]) const { model->h(x, y); }
+  void output(const double (&x)[N], double (&y)[NY]) const {
+    model->h(x, y);
+    for (unsigned i = model->r; i < NY; ++i) y[i] = 0.0;
+  }
   void measured_state(const double (&x)[N], double (&xm)[NM]) const {
     for (unsigned i = 0; i < N; ++i) xm[i] = x[i];
   }
 };
+
+// Keeps the columns `cols` (in that order) of the row-major matrix v with
+// `ncols` columns; ncols becomes cols.size().
+void keep_columns(std::vector<double>& v, std::size_t& ncols, const std::vector<std::size_t>& cols);
+
+// 0, 1, ..., k - 1.
+std::vector<std::size_t> first_columns(std::size_t k);
+
+// o.disturbance must be empty or have one signal per disturbance input of the plant.
+void check_disturbance_count(const SimOptions& o, std::size_t p);
 
 struct DynamicCall {
   const DynamicModel& model;
@@ -43,25 +70,14 @@ struct DynamicCall {
 
 template <unsigned N, unsigned Q, unsigned M, unsigned R>
 Result run_dynamic(const DynamicCall& c) {
-  constexpr unsigned P = kDynamicMaxP;
+  constexpr unsigned P = kFixedMaxP;
   const std::size_t p = c.model.p;
   SimOptions o = c.o;
-  if (!o.disturbance.empty()) {
-    if (o.disturbance.size() != p)
-      throw SimError("simulation: disturbance has " + std::to_string(o.disturbance.size()) +
-                     " channels, the plant has " + std::to_string(p) + " disturbance inputs");
-    o.disturbance.resize(P);
-  }
+  check_disturbance_count(o, p);
+  if (!o.disturbance.empty()) o.disturbance.resize(P);
   Result res = Simulator<DynamicPlant<N, M, R, P>, N, Q>(DynamicPlant<N, M, R, P>(c.model), c.d, o).run();
   Trace& tr = res.trace;
-  if (tr.nd == P && p < P) {  // drop the padding columns
-    std::vector<double> dd;
-    dd.reserve(tr.size() * p);
-    for (std::size_t k = 0; k < tr.size(); ++k)
-      for (std::size_t i = 0; i < p; ++i) dd.push_back(tr.d[k * P + i]);
-    tr.d.swap(dd);
-    tr.nd = p;
-  }
+  if (tr.nd == P && p < P) keep_columns(tr.d, tr.nd, first_columns(p));  // drop the padding columns
   return res;
 }
 
@@ -72,7 +88,7 @@ Result dynamic_r(const DynamicCall& c) {
     case 2: return run_dynamic<N, Q, M, 2>(c);
     default: break;
   }
-  throw SimError("simulation: r = " + std::to_string(c.r) + " outputs not supported (1 to 2)");
+  throw SimError("simulation: r = " + std::to_string(c.r) + " outputs not on the fixed path (1 to 2)");
 }
 
 template <unsigned N, unsigned Q>
@@ -82,7 +98,7 @@ Result dynamic_m(const DynamicCall& c) {
     case 2: return dynamic_r<N, Q, 2>(c);
     default: break;
   }
-  throw SimError("simulation: m = " + std::to_string(c.m) + " inputs not supported (1 to 2)");
+  throw SimError("simulation: m = " + std::to_string(c.m) + " inputs not on the fixed path (1 to 2)");
 }
 
 template <unsigned N, unsigned Q = 1>
@@ -91,7 +107,7 @@ Result dynamic_q(const DynamicCall& c) {
   if constexpr (Q < N) {
     return dynamic_q<N, Q + 1>(c);
   } else {
-    throw SimError("simulation: q = " + std::to_string(c.q) + " extended states not supported (1 to n = " +
+    throw SimError("simulation: q = " + std::to_string(c.q) + " extended states not on the fixed path (1 to n = " +
                    std::to_string(N) + ")");
   }
 }
@@ -100,5 +116,8 @@ Result dynamic_n1(const DynamicCall& c);
 Result dynamic_n2(const DynamicCall& c);
 Result dynamic_n3(const DynamicCall& c);
 Result dynamic_n4(const DynamicCall& c);
+
+// The padded path (dynamic_padded.cpp); the sizes are checked by the caller.
+Result simulate_padded(const DynamicModel& model, const design::Design& d, const SimOptions& o);
 
 }  // namespace adrc::sim::detail

@@ -137,7 +137,8 @@ std::string checker_source(const std::string& ns, bool measured) {
     std::vector<int> sts;
     std::vector<double> u, y;
     chk::run_loop(p, [&](double yv) {
-      fx::q32 yr[1] = {fx::from_real(yv, g::kQy[0])}, ur[1];
+      fx::q32 yr[g::NY] = {}, ur[g::NU];  // the loop is SISO; sized by the header so MIMO headers compile
+      yr[0] = fx::from_real(yv, g::kQy[0]);
       sts.push_back(ctl.step(yr, ur));
       return fx::to_real<double>(ur[0], g::kQu[0]);
     }, u, y);
@@ -382,6 +383,19 @@ TEST(EmitFixedHeader, CaseStudyOneStepWithinTheStatedBound) {
   // quantizes to 1 (a shifted add).
   EXPECT_THAT(h, HasSubstr("10 16x32 products"));
   check_one_step<2, 1, 1, 1>("cs", h, d, {-2}, {2}, {}, {});
+}
+
+// MIMO beyond the simulator's fixed sizes: the three-carts example (n = 6,
+// q = 3, m = r = 3) at 1 ms; the emitter and its bounds are size-generic.
+TEST(EmitFixedHeader, MimoThreeCartsOneStepWithinTheStatedBound) {
+  std::ifstream f(shipped("examples/three_carts_mimo.toml"));
+  std::stringstream text;
+  text << f.rdbuf() << "\n[sampling]\nTs = 0.001\n";
+  const Scenario s = parse_scenario(text.str(), "three_carts_mimo.toml");
+  const GammaCase& c = find_case(s, "diag(0,5,0,5,0,5)");
+  const design::Design d = design_case(s, c);
+  const std::vector<double> lo(3, -0.5), hi(3, 0.5);
+  check_one_step<6, 3, 3, 3>("carts", emit_fixed_header(s, c, d, ranges(lo, hi)), d, lo, hi, {}, {});
 }
 
 TEST(EmitFixedHeader, CaseStudy10kHzOneStepWithinTheStatedBound) {

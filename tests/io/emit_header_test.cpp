@@ -196,6 +196,34 @@ TEST(EmitHeader, CaseStudyDoubleRoundTripsBitExactly) {
   EXPECT_EQ(compiled_dump("cs_double", h), (dump<core::Controller<double, 2, 1, 1, 1>>(ref)));
 }
 
+// MIMO beyond the simulator's fixed sizes: the three-carts example (n = 6,
+// q = 3, m = r = 3) sampled at 1 ms. The emitter is size-generic; the header
+// compiles and steps bit for bit like core::Controller<double, 6, 3, 3, 3>.
+TEST(EmitHeader, MimoSixStatesThreeInputsRoundTripsBitExactly) {
+  const Scenario s =
+      parse_scenario(read_file(shipped("examples/three_carts_mimo.toml")) + "\n[sampling]\nTs = 0.001\n",
+                     "three_carts_mimo.toml");
+  const GammaCase& c = find_case(s, "diag(0,5,0,5,0,5)");
+  const design::Design d = design_case(s, c);
+  HeaderOptions o;
+  o.scalar = HeaderScalar::float64;
+  o.name = "carts";
+  const std::string h = emit_header(s, c, d, o);
+  EXPECT_THAT(h, HasSubstr("constexpr unsigned NX = 6, NQ = 3, NU = 3, NY = 3;"));
+  auto ref = design::to_gains<double, 6, 3, 3, 3>(d);
+  for (unsigned i = 0; i < 3; ++i) {
+    ref.y_min[i] = -DBL_MAX;  // the default range: only NaN and Inf fault
+    ref.y_max[i] = DBL_MAX;
+  }
+  for (unsigned i = 0; i < 6; ++i) {
+    ref.x_min[i] = -DBL_MAX;
+    ref.x_max[i] = DBL_MAX;
+  }
+  const std::string want = dump<core::Controller<double, 6, 3, 3, 3>>(ref);
+  ASSERT_THAT(want, HasSubstr("step 1 "));  // saturation is exercised
+  EXPECT_EQ(compiled_dump("carts_double", h), want);
+}
+
 TEST(EmitHeader, CaseStudyFloatDefaultRangesAreTheLargestFloat) {
   const Scenario s = load_scenario(shipped("embedded_case_study.toml"));
   const design::Design d = design_case(s, s.cases[0]);

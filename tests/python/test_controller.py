@@ -84,17 +84,13 @@ def test_saturation_and_faults():
 def test_sizes_and_designs_it_refuses():
     with pytest.raises(adrc.DesignError, match="continuous"):
         adrc.Controller(adrc.design("case_study", Q, R, observer=400.0))
-    # n = 5 is not instantiated.
-    A5 = np.diag(np.ones(4), 1)
-    B5 = np.zeros(5)
-    B5[-1] = 1
-    C5 = np.zeros(5)
-    C5[0] = 1
-    d5 = adrc.design((A5, B5, B5, C5), np.eye(5), 1.0, observer=50.0, Ts=1e-3)
-    with pytest.raises(adrc.DesignError, match="n=5"):
+    # m = 5 is beyond the limits (m <= 4).
+    d5 = adrc.design((-np.diag(np.arange(1.0, 6)), np.eye(5), np.ones(5), np.ones(5)), np.eye(5), np.eye(5),
+                     observer=-0.5 - np.arange(1.0, 7), Ts=1e-3)
+    with pytest.raises(adrc.DesignError, match="m=5"):
         adrc.Controller(d5)
-    # n = 1..4 with q = 1 all work: integrator chains.
-    for n in range(1, 5):
+    # n = 1..6 with q = 1 all work: integrator chains (n = 5, 6 zero-padded).
+    for n in range(1, 7):
         A = np.diag(np.ones(n - 1), 1) if n > 1 else np.zeros((1, 1))
         B = np.zeros(n)
         B[-1] = 1

@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 import adrc
+from mimo_support import check_design_model, check_iae
 
 scipy_integrate = pytest.importorskip("scipy.integrate")
 
@@ -70,20 +71,8 @@ def reference_iae(F, L, umax=5.0, T=6.0):
 
 
 def test_design_model_is_the_closed_form_linearization():
-    s = adrc.load_scenario(SCENARIO)
-    A, Bu, Bf, C = design_model()
-    # Central differences with a Richardson step: exact to ~1e-9 on these entries of size <= 10.
-    np.testing.assert_allclose(s.plant.A, A, rtol=0, atol=1e-8)
-    np.testing.assert_allclose(s.plant.Bu, Bu, rtol=0, atol=1e-8)
-    np.testing.assert_array_equal(s.plant.Bf, Bf)
-    np.testing.assert_array_equal(s.plant.C, C)
+    check_design_model(SCENARIO, design_model)
 
 
 def test_mimo_example_matches_solve_ivp():
-    s = adrc.load_scenario(SCENARIO)
-    run = adrc.run_scenario(s, record=False)
-    assert len(run.results) == 2
-    for d, r in zip(run.designs, run.results):
-        assert r.iae.shape == (2,) and r.int_u2.shape == (2,)
-        ref = reference_iae(np.asarray(d.F), np.asarray(d.L))
-        np.testing.assert_allclose(r.iae, ref, rtol=1e-6)
+    check_iae(SCENARIO, reference_iae, ny=2, nu=2)

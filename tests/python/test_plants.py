@@ -342,10 +342,10 @@ def test_callable_output_errors():
         adrc.callable_plant(case_study_f, 1, 1, r=2)
     with pytest.raises(ValueError, match="n must be >= 1"):
         adrc.callable_plant(case_study_f, 0, 1)
-    with pytest.raises(adrc.SimError, match="n = 5 plant states not supported|states"):
-        adrc.simulate(adrc.callable_plant(lambda t, x, u, d: x, 5, 1), adrc.design(
-            adrc.plant_model(-np.diag([1.0, 2, 3, 4, 5]), np.ones(5), np.ones(5), np.ones(5)), np.eye(5), 1.0,
-            observer=[-1.5, -2.5, -3.5, -4.5, -5.5, -6.5]), T=0.1)
+    with pytest.raises(adrc.SimError, match=r"m \(inputs\) = 5 exceeds the limit 4"):
+        adrc.simulate(adrc.callable_plant(lambda t, x, u, d: -x, 5, 5), adrc.design(
+            adrc.plant_model(-np.diag(np.arange(1.0, 6)), np.eye(5), np.ones(5), np.ones(5)), np.eye(5), np.eye(5),
+            observer=-0.5 - np.arange(1.0, 7)), T=0.1)
 
 
 def test_callable_is_released_and_thread_safe():

@@ -213,10 +213,11 @@ TEST(StateReference, RefusesModelsWithZeroDynamics) {
               std::string::npos)
         << e.what();
   }
-  design::Matrix C0(1, 2);
-  C0 << 0, 0;
+  design::Matrix B1(2, 1), C2(1, 2);
+  B1 << 1, 0;
+  C2 << 0, 1;  // y = x2, x2' = 0: no input reaches it
   try {
-    state_reference(A, B, C0);
+    state_reference(A, B1, C2);
     FAIL() << "expected a SimError";
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("output 0 has C_i A^k B_u = 0 for all k < n = 2"), std::string::npos)

@@ -65,14 +65,16 @@ struct FirstOrder {
 
 // The paper's case study, section 2.2: eq. (17) model, Q = diag(20, 1), R = 100,
 // observer poles -400 x3, Gamma = diag(1, g22) (Gamma = 0 if conventional),
-// |u| <= ulim (ulim <= 0: unbounded).
-inline design::Design case_study_design(double g22, bool conventional, double ulim = 10) {
+// |u| <= ulim (ulim <= 0: unbounded), Gamma acting on `acts_on`.
+inline design::Design case_study_design(double g22, bool conventional, double ulim = 10,
+                                        design::ActsOn acts_on = design::ActsOn::estimate) {
   design::DesignSpec s;
   s.plant = design::case_study_model();
   s.Q = (design::Matrix(2, 2) << 20, 0, 0, 1).finished();
   s.R = design::Matrix::Constant(1, 1, 100);
   s.observer.poles = design::bandwidth_poles(400, 3);
   s.Gamma = conventional ? design::Matrix::Zero(2, 2) : (design::Matrix(2, 2) << 1, 0, 0, g22).finished();
+  s.gamma_acts_on = acts_on;
   if (ulim > 0) {
     s.u_min = design::Vector::Constant(1, -ulim);
     s.u_max = design::Vector::Constant(1, ulim);

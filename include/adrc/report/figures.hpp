@@ -1,6 +1,8 @@
 // Figures as PNG, rendered by gnuplot's pngcairo terminal (Debian
 // gnuplot-nox) from the trace CSVs of the report folder: one curve per Gamma
-// case, the output on top and the control input below, as in the paper.
+// case, the output on top and the control input below, as in the paper; a
+// MIMO loop gets one panel per output and then one per input, labelled
+// "y_i = name [unit]" from the true plant's Channel list.
 #pragma once
 
 #include <string>
@@ -17,7 +19,7 @@ struct FigureSpec {
   const ScenarioRun* run = nullptr;
   std::string disturbance;  // the disturbance case plotted
   double t_max = 0;         // x range [0, t_max]; 0: the whole run
-  std::string y_label;      // e.g. "y = e_1"
+  std::string y_label;      // e.g. "y = e_1" (one output and one input only)
   std::string u_label;
 };
 

@@ -17,9 +17,8 @@
 namespace adrc::sim {
 
 struct StateReference {
-  std::vector<unsigned> rho;  // relative degree of each output
-  design::Matrix M;           // n x n, T^{-1}: r = M w, w the stacked derivatives
-  unsigned max_order() const;  // max rho_i - 1: the highest derivative r needs
+  std::vector<unsigned> rho;  // relative degree of each output (0: a zero-padded output)
+  design::Matrix M;           // n x n, T^{-1}: r = M w, w the stacked derivatives (padded states: 0)
 };
 
 // Throws SimError if an output has no relative degree (C_i A^k B_u = 0 for

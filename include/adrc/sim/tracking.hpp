@@ -23,6 +23,7 @@ struct Tracking {
   bool active = false;
   bool smooth = true;  // no piecewise choice (only constants and sines)
   std::array<ReferenceSignal, NY> v{};
+  bool has[NY] = {};         // the output is the design's (not zero padding)
   unsigned order[NY] = {};   // rho_i - 1: the derivatives of v_i that r needs
   unsigned offset[NY] = {};  // where v_i's derivatives start in w
   double M[NX][NX] = {};     // r = M w
@@ -43,8 +44,15 @@ struct Tracking {
     const StateReference sr = state_reference(d);
     if (sr.M.rows() != NX) throw SimError("simulation: reference map has the wrong size");
     active = true;
+    for (bool& h : has) h = true;
     unsigned off = 0;
     for (unsigned i = 0; i < NY; ++i) {
+      if (sr.rho[i] == 0) {  // a zero-padded output (state_reference.hpp)
+        if (!o.reference[i].empty())
+          throw SimError("simulation: reference[" + std::to_string(i) + "] is given for an output the design lacks");
+        has[i] = false;
+        continue;
+      }
       order[i] = sr.rho[i] - 1;
       offset[i] = off;
       off += sr.rho[i];
@@ -62,8 +70,12 @@ struct Tracking {
 
   // v(t) and r(t) = M w(t); the piecewise choices at tm.
   void eval(double t, double tm, double (&vo)[NY], double (&r)[NX]) const {
-    double w[NX];
+    double w[NX] = {};
     for (unsigned i = 0; i < NY; ++i) {
+      if (!has[i]) {
+        vo[i] = 0;
+        continue;
+      }
       v[i].eval(t, tm, order[i], w + offset[i]);
       vo[i] = w[offset[i]];
     }
