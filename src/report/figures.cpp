@@ -85,20 +85,33 @@ std::string figure_block(const FigureSpec& f) {
     }
     return plot;
   };
-  std::vector<std::pair<std::string, std::string>> panels;  // label, column
+  // A tracking run draws each output's reference v (the same in every case's trace) dashed.
+  bool tracking = false;
+  for (const sim::ReferenceSignal& v : run.scenario.simulation->options.reference) tracking = tracking || !v.empty();
+  const auto reference = [&](std::size_t i) {
+    if (!tracking || run.cells.empty()) return std::string();
+    return fmt::format(", {} using 1:{} with lines dt 2 lw 1.5 lc rgb 'black' title 'reference v'",
+                       quote(trace_path(run, run.cell(0, k))), quote(column("v", i, ny)));
+  };
+  struct Panel {
+    std::string label, column, extra;
+  };
+  std::vector<Panel> panels;
   if (ny == 1 && nu == 1) {
-    panels = {{f.y_label, "y"}, {f.u_label, "u"}};
+    panels = {{f.y_label, "y", reference(0)}, {f.u_label, "u", ""}};
   } else {
     const sim::PlantInfo& truth = run.scenario.simulation->plant.plant();
-    for (std::size_t i = 0; i < ny; ++i) panels.emplace_back(channel_label(truth.outputs, i, "y"), column("y", i, ny));
-    for (std::size_t j = 0; j < nu; ++j) panels.emplace_back(channel_label(truth.inputs, j, "u"), column("u", j, nu));
+    for (std::size_t i = 0; i < ny; ++i)
+      panels.push_back({channel_label(truth.outputs, i, "y"), column("y", i, ny), reference(i)});
+    for (std::size_t j = 0; j < nu; ++j) panels.push_back({channel_label(truth.inputs, j, "u"), column("u", j, nu), ""});
   }
   std::string out = fmt::format("set output {}\n", quote(f.file));
   if (panels.size() > 2)  // 240 px a panel
     out = terminal(240 * panels.size()) + out;
   out += fmt::format("set multiplot layout {},1 title {}\nset xrange [0:{}]\nset xlabel 't [s]'\n", panels.size(),
                      quote(f.title), tmax);
-  for (const auto& [label, col] : panels) out += fmt::format("set ylabel {}\nplot {}\n", quote(label), curves(col));
+  for (const Panel& p : panels)
+    out += fmt::format("set ylabel {}\nplot {}{}\n", quote(p.label), curves(p.column), p.extra);
   out += "unset multiplot\nset output\n";
   if (panels.size() > 2) out += terminal(720);
   return out;
