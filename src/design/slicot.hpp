@@ -10,6 +10,7 @@
 // SB01BD with n <= 30 and SB03MD with n <= 40: nothing is written beyond.
 #pragma once
 
+#include <complex>
 #include <cstddef>
 
 namespace adrc::design::fortran {
@@ -85,5 +86,37 @@ void sb03md_(const char* dico, const char* job, const char* fact, const char* tr
              double* scale, double* sep, double* ferr, double* wr, double* wi, adrc::design::fortran::Int* iwork,
              double* dwork, const adrc::design::fortran::Int* ldwork, adrc::design::fortran::Int* info,
              std::size_t dico_len, std::size_t job_len, std::size_t fact_len, std::size_t trana_len);
+
+// SLICOT AB13DD: the L-infinity norm of C (lambda E - A)^{-1} B + D by the
+// Bruinsma-Steinbuch iteration (DICO = 'C' or 'D', JOBE = 'I': E = I,
+// EQUIL = 'S' scales first, JOBD = 'D': D present). FPEAK and GPEAK hold a
+// value as (v, 1) or infinity as (1, 0); FPEAK is an estimate on entry and the
+// peak frequency (rad/s for 'C', rad/sample for 'D') on exit. A, B, C, D are
+// input only. LDWORK >= max(1, 15N^2 + P^2 + M^2 + (6N+3)(P+M) + 4PM + NM +
+// 22N + 7 min(P,M)) (the routine's documented upper bound; its discrete branch
+// also needs N(N+P+M) + 6N + (2N+P+M)^2 + max(2(N+P+M), 8N^2 + 16N)),
+// LCWORK >= max(1, (N+M)(N+P) + 2 min(P,M) + max(P,M)), IWORK: N.
+void ab13dd_(const char* dico, const char* jobe, const char* equil, const char* jobd,
+             const adrc::design::fortran::Int* n, const adrc::design::fortran::Int* m,
+             const adrc::design::fortran::Int* p, double* fpeak, const double* a,
+             const adrc::design::fortran::Int* lda, const double* e, const adrc::design::fortran::Int* lde,
+             const double* b, const adrc::design::fortran::Int* ldb, const double* c,
+             const adrc::design::fortran::Int* ldc, const double* d, const adrc::design::fortran::Int* ldd,
+             double* gpeak, const double* tol, adrc::design::fortran::Int* iwork, double* dwork,
+             const adrc::design::fortran::Int* ldwork, std::complex<double>* cwork,
+             const adrc::design::fortran::Int* lcwork, adrc::design::fortran::Int* info, std::size_t dico_len,
+             std::size_t jobe_len, std::size_t equil_len, std::size_t jobd_len);
+
+// SLICOT AB13BD: the H2 (JOBN = 'H') norm of C (lambda I - A)^{-1} B + D,
+// via a coprime factorization and a Lyapunov equation. A, B, C, D are
+// overwritten. INFO = 5: continuous with D != 0 (infinite norm); INFO = 6:
+// unstable. LDWORK >= max(1, M(N+M) + max(N(N+5), M(M+2), 4P), N(max(N,P)+4) + min(N,P)).
+double ab13bd_(const char* dico, const char* jobn, const adrc::design::fortran::Int* n,
+               const adrc::design::fortran::Int* m, const adrc::design::fortran::Int* p, double* a,
+               const adrc::design::fortran::Int* lda, double* b, const adrc::design::fortran::Int* ldb, double* c,
+               const adrc::design::fortran::Int* ldc, double* d, const adrc::design::fortran::Int* ldd,
+               adrc::design::fortran::Int* nq, const double* tol, double* dwork,
+               const adrc::design::fortran::Int* ldwork, adrc::design::fortran::Int* iwarn,
+               adrc::design::fortran::Int* info, std::size_t dico_len, std::size_t jobn_len);
 
 }  // extern "C"

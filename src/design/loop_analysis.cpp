@@ -1,0 +1,245 @@
+#include "adrc/design/loop_analysis.hpp"
+
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+#include "adrc/design/c2d.hpp"
+#include "adrc/design/error.hpp"
+
+namespace adrc::design {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<Eigen::Index> range(Eigen::Index first, Eigen::Index count) {
+  std::vector<Eigen::Index> v(static_cast<std::size_t>(count));
+  std::iota(v.begin(), v.end(), first);
+  return v;
+}
+
+// K with u = -K z, z = [y - v; x - r] (measured) or y - v.
+StateSpace controller(const Design& d, const LoopOptions& opt) {
+  const auto& a = d.aug;
+  const auto m = a.Bu.cols(), r = a.C.rows(), ne = a.A.rows();
+  const auto n = ne - d.aug.Bh.cols();
+  const bool measured = d.G.size() > 0;
+  const auto nz = measured ? r + n : r;
+  StateSpace K;
+  K.B.resize(ne, nz);
+  K.D = Matrix::Zero(m, nz);
+  if (!opt.sampled) {
+    K.A = a.A - a.Bu * d.F - d.L * a.C;
+    K.B.leftCols(r) = d.L;
+    K.C = d.F;
+    if (measured) K.B.rightCols(n) = -a.Bu * d.G, K.D.rightCols(n) = d.G;
+  } else {
+    if (!d.eso) throw DesignError("loop analysis: the sampled loop needs a design with Ts ([sampling] Ts)");
+    // core/gains.hpp: e_c = (I - M C~) e + M z_y, u = -F e_c - G z_x,
+    // e+ = Phi e_c + Gam u + Lp (z_y - C~ e).
+    const DiscreteEso& e = *d.eso;
+    const Matrix Ec = Matrix::Identity(ne, ne) - e.M * e.Ct;
+    const Matrix PhiF = e.Phi - e.Gam * d.F;
+    K.Ts = e.Ts;
+    K.A = PhiF * Ec - e.Lp * e.Ct;
+    K.B.leftCols(r) = PhiF * e.M + e.Lp;
+    K.C = d.F * Ec;
+    K.D.leftCols(r) = d.F * e.M;
+    if (measured) K.B.rightCols(n) = -e.Gam * d.G, K.D.rightCols(n) = d.G;
+    if (opt.one_sample_delay) {  // the output held one sample: w+ = C xi + D z, u = -w
+      StateSpace Kd;
+      Kd.Ts = K.Ts;
+      Kd.A = Matrix::Zero(ne + m, ne + m);
+      Kd.A.topLeftCorner(ne, ne) = K.A;
+      Kd.A.bottomLeftCorner(m, ne) = K.C;
+      Kd.B.resize(ne + m, nz);
+      Kd.B << K.B, K.D;
+      Kd.C = Matrix::Zero(m, ne + m);
+      Kd.C.rightCols(m).setIdentity();
+      Kd.D = Matrix::Zero(m, nz);
+      return Kd;
+    }
+  }
+  return K;
+}
+
+// u -> z with the B_f channel as a second input block: [B_u, B_f].
+StateSpace plant_system(const PlantModel& p, bool measured, double Ts) {
+  const auto n = p.A.rows(), r = p.C.rows(), m = p.Bu.cols(), q = p.Bf.cols();
+  StateSpace P;
+  Matrix B(n, m + q);
+  B << p.Bu, p.Bf;
+  if (Ts > 0) {
+    const Discretized dz = c2d(p.A, B, Ts, C2dMethod::zoh);
+    P.A = dz.Ad;
+    P.B = dz.Bd;
+  } else {
+    P.A = p.A;
+    P.B = B;
+  }
+  P.Ts = Ts;
+  P.C.resize(measured ? r + n : r, n);
+  if (measured)
+    P.C << p.C, Matrix::Identity(n, n);
+  else
+    P.C = p.C;
+  P.D = Matrix::Zero(P.C.rows(), m + q);
+  return P;
+}
+
+}  // namespace
+
+LoopSystems loop_systems(const PlantModel& p, const Design& d, const LoopOptions& opt) {
+  validate(p);
+  LoopSystems s;
+  const bool measured = d.G.size() > 0;
+  s.m = p.Bu.cols();
+  s.q = p.Bf.cols();
+  s.r = p.C.rows();
+  s.controller = controller(d, opt);
+  s.nz = s.controller.inputs();
+  s.plant = plant_system(p, measured, s.controller.Ts);
+  s.reference_M = opt.reference_M;
+  s.rho = opt.rho;
+  const StateSpace& K = s.controller;
+  const StateSpace& P = s.plant;
+  const auto n = P.order(), nk = K.order(), m = s.m, q = s.q, r = s.r, nz = s.nz;
+  const Matrix Bu = P.B.leftCols(m), Bd = P.B.rightCols(q), Cz = P.C;
+
+  // L_i = K P_u: x' = A x + B_u w, xi' = Ak xi + Bk Cz x, out = Dk Cz x + Ck xi.
+  StateSpace& Li = s.loop_input;
+  Li.Ts = P.Ts;
+  Li.A = Matrix::Zero(n + nk, n + nk);
+  Li.A.topLeftCorner(n, n) = P.A;
+  Li.A.bottomLeftCorner(nk, n) = K.B * Cz;
+  Li.A.bottomRightCorner(nk, nk) = K.A;
+  Li.B = Matrix::Zero(n + nk, m);
+  Li.B.topRows(n) = Bu;
+  Li.C.resize(m, n + nk);
+  Li.C << K.D * Cz, K.C;
+  Li.D = Matrix::Zero(m, m);
+
+  // The interconnection: u = -Dk (Cz x + n) - Ck xi + w_u.
+  StateSpace& c = s.closed;
+  c.Ts = P.Ts;
+  c.A.resize(n + nk, n + nk);
+  c.A << P.A - Bu * K.D * Cz, -Bu * K.C, K.B * Cz, K.A;
+  c.B = Matrix::Zero(n + nk, m + q + nz);
+  c.B.topRows(n) << Bu, Bd, -Bu * K.D;
+  c.B.bottomRightCorner(nk, nz) = K.B;
+  c.C = Matrix::Zero(m + r + nz, n + nk);
+  c.C.topRows(m) << -K.D * Cz, -K.C;
+  c.C.block(m, 0, r, n) = p.C;
+  c.C.bottomLeftCorner(nz, n) = Cz;
+  c.D = Matrix::Zero(m + r + nz, m + q + nz);
+  c.D.topLeftCorner(m, m).setIdentity();
+  c.D.topRightCorner(m, nz) = -K.D;
+  c.D.bottomRightCorner(nz, nz).setIdentity();
+  return s;
+}
+
+StateSpace LoopSystems::input_sensitivity() const { return subsystem(closed, range(0, m), range(0, m)); }
+StateSpace LoopSystems::output_sensitivity() const {
+  return subsystem(closed, range(m + r, nz), range(m + q, nz));
+}
+StateSpace LoopSystems::noise_to_u() const { return subsystem(closed, range(0, m), range(m + q, r)); }
+StateSpace LoopSystems::disturbance_to_y() const { return subsystem(closed, range(m, r), range(m, q)); }
+StateSpace LoopSystems::reference_to_y_error() const { return subsystem(closed, range(m, r), range(m + q, nz)); }
+
+ReferenceToY::ReferenceToY(const LoopSystems& s)
+    : n_to_y_(s.reference_to_y_error()), M_(s.reference_M), rho_(s.rho), r_(s.r), nz_(s.nz) {}
+
+ComplexMatrix ReferenceToY::operator()(double w) const {
+  // y = (n -> y) (-z_ref), z_ref = Xi v.
+  ComplexMatrix Xi = ComplexMatrix::Zero(nz_, r_);
+  Xi.topRows(r_).setIdentity();
+  if (nz_ > r_ && M_.size()) {
+    const auto n = nz_ - r_;
+    ComplexMatrix W = ComplexMatrix::Zero(n, r_);
+    Eigen::Index row = 0;
+    for (Eigen::Index i = 0; i < r_ && i < static_cast<Eigen::Index>(rho_.size()); ++i)
+      for (unsigned k = 0; k < rho_[static_cast<std::size_t>(i)] && row < n; ++k, ++row)
+        W(row, i) = std::pow(std::complex<double>(0, w), static_cast<double>(k));
+    Xi.bottomRows(n) = M_.cast<std::complex<double>>() * W;
+  }
+  return -n_to_y_(w) * Xi;
+}
+
+LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOptions& opt) {
+  LoopAnalysis a;
+  a.systems = loop_systems(p, d, opt);
+  const LoopSystems& s = a.systems;
+  a.sampled = s.closed.discrete();
+  a.Ts = s.closed.Ts;
+  a.one_sample_delay = a.sampled && opt.one_sample_delay;
+  a.poles = poles(s.closed);
+  a.stable = is_stable(s.closed);
+  if (a.sampled) {
+    a.spectral_radius = a.poles.size() ? a.poles.cwiseAbs().maxCoeff() : 0;
+    a.slowest_rate = std::log(a.spectral_radius) / a.Ts;
+  } else {
+    a.slowest_rate = a.poles.size() ? a.poles.real().maxCoeff() : -kInf;
+  }
+
+  // The grid: shaped by the open-loop and the closed-loop poles.
+  std::vector<std::complex<double>> features;
+  for (const ComplexVector& v : {poles(s.loop_input), a.poles})
+    for (Eigen::Index i = 0; i < v.size(); ++i) features.push_back(s_equivalent(v[i], a.Ts));
+  a.grid = frequency_grid(features, a.Ts);
+
+  // Loop-at-a-time margins: l_i = 1/[S]_ii - 1; one channel: l = L directly.
+  const FrequencyResponse Li(s.loop_input), Si(s.input_sensitivity()), So(s.output_sensitivity());
+  for (Eigen::Index i = 0; i < s.m; ++i) {
+    const LoopGain l = s.m == 1 ? LoopGain([&](double w) { return Li(w)(0, 0); })
+                                : LoopGain([&, i](double w) { return 1.0 / Si(w)(i, i) - 1.0; });
+    a.input.push_back(margins(l, a.grid, a.Ts));
+  }
+  for (Eigen::Index i = 0; i < s.r; ++i) {
+    const LoopGain l = [&, i](double w) { return 1.0 / So(w)(i, i) - 1.0; };
+    a.output.push_back(margins(l, a.grid, a.Ts));
+  }
+
+  // Norms: H-infinity by AB13DD, H2 by AB13BD (infinite when unstable).
+  const StateSpace S = s.input_sensitivity(), Sout = s.output_sensitivity();
+  a.Ms = hinfnorm(S);
+  a.Mt = hinfnorm(complement(S));
+  a.Ms_output = hinfnorm(Sout);
+  a.Mt_output = hinfnorm(complement(Sout));
+  a.disk_margin = disk_margin_from_peak(hinfnorm(shifted(S, -0.5)).value);
+  const StateSpace nu = s.noise_to_u();
+  a.noise_to_u = hinfnorm(nu);
+  a.noise_to_u_h2 = h2norm(nu);
+  const StateSpace dy = s.disturbance_to_y();
+  a.disturbance_peak = hinfnorm(dy);
+  a.disturbance_dc = a.stable ? Eigen::JacobiSVD<ComplexMatrix>(FrequencyResponse(dy)(0.0))
+                                    .singularValues()(0)
+                              : kInf;
+
+  // Bandwidth: the first -3 dB point of v -> y below the DC gain.
+  a.bandwidth = kNaN;
+  if (a.stable) {
+    const ReferenceToY T(s);
+    const auto gain = [&](double w) { return Eigen::JacobiSVD<ComplexMatrix>(T(w)).singularValues()(0); };
+    const double target = gain(0.0) / std::sqrt(2.0);
+    const auto f = [&](double w) { return gain(w) - target; };
+    double prev_w = 0, prev_f = f(0.0);
+    for (double w : a.grid) {
+      const double fw = f(w);
+      if (prev_f > 0 && fw <= 0) {
+        std::uintmax_t iters = 200;
+        const auto r = boost::math::tools::toms748_solve(f, prev_w, w, prev_f, fw,
+                                                         boost::math::tools::eps_tolerance<double>(52), iters);
+        a.bandwidth = 0.5 * (r.first + r.second);
+        break;
+      }
+      prev_w = w, prev_f = fw;
+    }
+    if (std::isnan(a.bandwidth) && target > 0) a.bandwidth = kInf;
+  }
+  return a;
+}
+
+}  // namespace adrc::design

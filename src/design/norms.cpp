@@ -1,0 +1,84 @@
+#include "adrc/design/norms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adrc/design/error.hpp"
+#include "slicot.hpp"
+
+namespace adrc::design {
+namespace {
+
+using fortran::Int;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A frequency from AB13DD: rad/s for a continuous system, rad/sample for a
+// discrete one (converted to rad/s).
+double decode(const double v[2], double Ts) {
+  if (v[1] == 0) return kInf;
+  const double w = v[0] / v[1];
+  return Ts > 0 ? w / Ts : w;
+}
+
+}  // namespace
+
+PeakGain hinfnorm(const StateSpace& sys) {
+  validate(sys);
+  if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
+  const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
+            p = static_cast<Int>(sys.outputs());
+  if (m == 0 || p == 0) return {0, 0};
+  const Int mn = std::min(p, m), lda = std::max<Int>(1, n), ldc = std::max<Int>(1, p), lde = 1;
+  const Int upper = 15 * n * n + p * p + m * m + (6 * n + 3) * (p + m) + 4 * p * m + n * m + 22 * n + 7 * mn;
+  const Int discrete_branch = n * (n + p + m) + 6 * n + (2 * n + p + m) * (2 * n + p + m) +
+                              std::max(2 * (n + p + m), 8 * n * n + 16 * n) + 6 * mn + p * m;
+  const Int ldwork = std::max<Int>(1, std::max(upper, discrete_branch)) + 64;
+  const Int lcwork = std::max<Int>(1, (n + m) * (n + p) + 2 * mn + std::max(p, m)) + 64;
+  Matrix A = sys.A, B = sys.B, C = sys.C, D = sys.D;
+  if (n == 0) {  // a static gain
+    return {Eigen::JacobiSVD<Matrix>(D).singularValues()(0), 0};
+  }
+  std::vector<Int> iwork(static_cast<std::size_t>(n) + 1);
+  std::vector<double> dwork(static_cast<std::size_t>(ldwork));
+  std::vector<std::complex<double>> cwork(static_cast<std::size_t>(lcwork));
+  double fpeak[2] = {0, 1}, gpeak[2] = {0, 1}, e = 0;
+  const double tol = 1e-10;
+  Int info = 0;
+  const char dico = sys.discrete() ? 'D' : 'C';
+  ab13dd_(&dico, "I", "S", "D", &n, &m, &p, fpeak, A.data(), &lda, &e, &lde, B.data(), &lda, C.data(), &ldc,
+          D.data(), &ldc, gpeak, &tol, iwork.data(), dwork.data(), &ldwork, cwork.data(), &lcwork, &info, 1, 1,
+          1, 1);
+  if (info != 0)
+    throw DesignError("hinfnorm: SLICOT AB13DD failed, INFO = " + std::to_string(info) +
+                      (info == 4 ? " (the iteration did not converge)" : ""));
+  return {gpeak[1] == 0 ? kInf : gpeak[0] / gpeak[1], decode(fpeak, sys.Ts)};
+}
+
+double h2norm(const StateSpace& sys) {
+  validate(sys);
+  if (!is_stable(sys)) return kInf;
+  if (!sys.discrete() && sys.D.cwiseAbs().maxCoeff() > 0) return kInf;
+  const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
+            p = static_cast<Int>(sys.outputs());
+  if (m == 0 || p == 0) return 0;
+  if (n == 0) return sys.D.norm();
+  const Int lda = std::max<Int>(1, n), ldc = std::max<Int>(1, p);
+  const Int ldwork = std::max<Int>({1, m * (n + m) + std::max({n * (n + 5), m * (m + 2), 4 * p, 4 * m}),
+                                    n * (std::max(n, p) + 4) + std::min(n, p)}) + 64;
+  Matrix A = sys.A, B = sys.B, C = sys.C, D = sys.D;
+  std::vector<double> dwork(static_cast<std::size_t>(ldwork));
+  Int nq = 0, iwarn = 0, info = 0;
+  const double tol = 0;
+  const char dico = sys.discrete() ? 'D' : 'C';
+  const double v = ab13bd_(&dico, "H", &n, &m, &p, A.data(), &lda, B.data(), &lda, C.data(), &ldc, D.data(),
+                           &ldc, &nq, &tol, dwork.data(), &ldwork, &iwarn, &info, 1, 1);
+  if (info == 5 || info == 6) return kInf;
+  if (info != 0) throw DesignError("h2norm: SLICOT AB13BD failed, INFO = " + std::to_string(info));
+  return v;
+}
+
+}  // namespace adrc::design
