@@ -15,6 +15,7 @@
 #include "adrc/io/design_report.hpp"
 #include "adrc/io/emit_fixed_header.hpp"
 #include "adrc/io/emit_header.hpp"
+#include "adrc/io/loop_report.hpp"
 #include "adrc/io/plant_table.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
@@ -123,6 +124,17 @@ int run_reproduce(const adrc::report::ReproduceOptions& o, bool json) {
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
+// `analyze FILE [--case NAME] [--json]`: margins, sensitivity peaks, noise
+// and disturbance gains of each Gamma case's linear loop.
+int run_analyze(const std::string& file, const std::string& case_name, bool json) {
+  const adrc::io::Scenario s = adrc::io::load_scenario(file);
+  const auto cases = adrc::io::analyze_scenario(s, case_name);
+  const std::string out =
+      json ? adrc::io::analysis_json(s, cases).dump(2) + "\n" : adrc::io::analysis_text(s, cases);
+  std::cout << out << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
+}
+
 // `plants [--json]`: the builtin plants of the registry (docs/scenarios.md holds the same text).
 int run_plants(bool json) {
   const std::string out = json ? adrc::io::plants_json().dump(2) + "\n" : adrc::io::plants_markdown();
@@ -196,6 +208,16 @@ int main(int argc, char** argv) {
   reproduce->add_option("--scenarios", repro.scenario_dir,
                         "read paper_case_study.toml and paper_iwp.toml from DIR instead of the built-in copies");
 
+  std::string analyze_case;
+  bool analyze_json = false;
+  CLI::App* analyze = app.add_subcommand(
+      "analyze",
+      "Analyse each Gamma case's linear loop in the frequency domain, continuous and sampled: gain, phase, delay "
+      "and disk margins, Ms, Mt, the noise -> u and d -> y gains, the bandwidth");
+  analyze->add_option("FILE", file, "scenario file (TOML, see docs/scenarios.md)")->required();
+  analyze->add_option("--case", analyze_case, "only this Gamma case");
+  analyze->add_flag("--json", analyze_json, "print one JSON object instead of text");
+
   bool plants_json = false;
   CLI::App* plants = app.add_subcommand(
       "plants", "List the builtin plants ([plant] builtin = ...): channels, parameters with units, defaults and "
@@ -214,6 +236,7 @@ int main(int argc, char** argv) {
     if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
     if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
+    if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;
       if (no_write) repro.out.clear();

@@ -161,8 +161,11 @@ ComplexMatrix ReferenceToY::operator()(double w) const {
     ComplexMatrix W = ComplexMatrix::Zero(n, r_);
     Eigen::Index row = 0;
     for (Eigen::Index i = 0; i < r_ && i < static_cast<Eigen::Index>(rho_.size()); ++i)
-      for (unsigned k = 0; k < rho_[static_cast<std::size_t>(i)] && row < n; ++k, ++row)
-        W(row, i) = std::pow(std::complex<double>(0, w), static_cast<double>(k));
+    {
+      std::complex<double> jwk = 1;  // (jw)^k by products: std::pow(0, 0) is NaN
+      for (unsigned k = 0; k < rho_[static_cast<std::size_t>(i)] && row < n; ++k, ++row, jwk *= std::complex<double>(0, w))
+        W(row, i) = jwk;
+    }
     Xi.bottomRows(n) = M_.cast<std::complex<double>>() * W;
   }
   return -n_to_y_(w) * Xi;

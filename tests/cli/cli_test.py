@@ -7,6 +7,7 @@ The binary runs in SOURCE_DIR, on the paths the README uses
 (scenarios/paper_case_study.toml). Exit status 0 = check passed.
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -390,7 +391,42 @@ def check_examples():
             expect(fh.read(8) == b"\x89PNG\r\n\x1a\n", f"{n} is not a PNG")
 
 
+def check_analyze():
+    # `adrc analyze`: every shipped scenario analyses; the paper's loops are
+    # stable with positive margins; a sampled section exactly when [sampling]
+    # gives Ts; --case picks one; an unknown case names the ones that exist.
+    folders = [os.path.join(SOURCE, "scenarios"), os.path.join(SOURCE, "scenarios", "examples")]
+    for folder in folders:
+        for f in sorted(n for n in os.listdir(folder) if n.endswith(".toml")):
+            path = os.path.relpath(os.path.join(folder, f), SOURCE)
+            p = run("analyze", path, "--json")
+            expect_ok(p)
+            for c in load_json(p)["cases"]:
+                loop = c["continuous"]
+                expect(len(loop["input_margins"]) >= 1 and len(loop["output_margins"]) >= 1, f"{f}: margins")
+                if loop["stable"]:
+                    expect(loop["Ms"]["value"] >= 1 - 1e-9, f"{f}: Ms {loop['Ms']} below 1")
+    for path, sampled in ((CASE_STUDY, False), (IWP, True)):
+        p = run("analyze", path, "--json")
+        expect_ok(p)
+        for c in load_json(p)["cases"]:
+            expect(("sampled" in c) == sampled, f"{path} {c['name']}: sampled section")
+            for loop in [c["continuous"]] + ([c["sampled"]] if sampled else []):
+                m = loop["input_margins"][0]
+                # Both plants are open-loop unstable: a gain margin may be a lower one (< 1).
+                expect(loop["stable"] and m["phase_margin_deg"] > 0 and abs(math.log(m["gain_margin"])) > 0.1,
+                       f"{path} {c['name']}: {m['phase_margin_deg']} deg, GM {m['gain_margin']}")
+                expect(0 < m["disk_margin"] < 2, f"{path} {c['name']}: disk margin {m['disk_margin']}")
+    p = run("analyze", CASE_STUDY, "--case", "diag(1,10)")
+    expect_ok(p)
+    contains(p, 'Gamma case "diag(1,10)"', "input 0: GM", "PM", "disk margin", "noise -> u", "bandwidth")
+    expect('"conventional"' not in p.stdout, "--case printed other cases")
+    expect_bad_input(run("analyze", CASE_STUDY, "--case", "nope"), '"nope"', '"conventional"')
+    expect_bad_input(run("analyze", "no/such/file.toml"), "no/such/file.toml")
+
+
 CHECKS = {
+    "Analyze": check_analyze,
     "CaseStudyText": check_case_study_text,
     "IwpText": check_iwp_text,
     "CaseStudyJson": check_case_study_json,

@@ -1,0 +1,169 @@
+#include "adrc/io/loop_report.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "adrc/io/design_report.hpp"
+#include "adrc/io/emit_header.hpp"
+#include "adrc/sim/error.hpp"
+#include "adrc/sim/state_reference.hpp"
+
+namespace adrc::io {
+namespace {
+
+using json = nlohmann::ordered_json;
+using design::LoopAnalysis;
+using design::StabilityMargins;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+std::string text(double v) {
+  if (std::isnan(v)) return "-";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return format_number(v);
+}
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
+
+json margins_json(const StabilityMargins& m) {
+  return json{{"gain_margin", number(m.gain_margin)},
+              {"gain_margin_dB", number(20 * std::log10(m.gain_margin))},
+              {"gm_frequency", number(m.gm_frequency)},
+              {"phase_margin_deg", number(m.phase_margin)},
+              {"pm_frequency", number(m.pm_frequency)},
+              {"delay_margin", number(m.delay_margin)},
+              {"dm_frequency", number(m.dm_frequency)},
+              {"disk_margin", number(m.disk_margin)},
+              {"disk_gain_margin", number(m.disk_gain_margin)},
+              {"disk_phase_margin_deg", number(m.disk_phase_margin)},
+              {"disk_frequency", number(m.disk_frequency)},
+              {"all", json{{"gain_margins", numbers(m.gain_margins)},
+                           {"gm_frequencies", numbers(m.gm_frequencies)},
+                           {"phase_margins_deg", numbers(m.phase_margins)},
+                           {"pm_frequencies", numbers(m.pm_frequencies)},
+                           {"delay_margins", numbers(m.delay_margins)}}}};
+}
+
+json peak_json(const design::PeakGain& p) {
+  return json{{"value", number(p.value)}, {"frequency", number(p.frequency)}};
+}
+
+json loop_json(const LoopAnalysis& a) {
+  json j;
+  j["sampled"] = a.sampled;
+  if (a.sampled) {
+    j["Ts"] = a.Ts;
+    j["one_sample_delay"] = a.one_sample_delay;
+  }
+  j["stable"] = a.stable;
+  j["slowest_rate"] = number(a.slowest_rate);
+  if (a.sampled) j["spectral_radius"] = a.spectral_radius;
+  json in = json::array(), out = json::array();
+  for (const auto& m : a.input) in.push_back(margins_json(m));
+  for (const auto& m : a.output) out.push_back(margins_json(m));
+  j["input_margins"] = in;
+  j["output_margins"] = out;
+  j["disk_margin_multiloop"] = number(a.disk_margin);
+  j["Ms"] = peak_json(a.Ms);
+  j["Mt"] = peak_json(a.Mt);
+  j["Ms_output"] = peak_json(a.Ms_output);
+  j["Mt_output"] = peak_json(a.Mt_output);
+  j["noise_to_u_hinf"] = peak_json(a.noise_to_u);
+  j["noise_to_u_h2"] = number(a.noise_to_u_h2);
+  j["disturbance_to_y_dc"] = number(a.disturbance_dc);
+  j["disturbance_to_y_peak"] = peak_json(a.disturbance_peak);
+  j["bandwidth"] = number(a.bandwidth);
+  json poles = json::array();
+  const design::ComplexVector p = a.sampled ? sorted_sampled_poles(a.poles) : sorted_continuous_poles(a.poles);
+  for (Eigen::Index i = 0; i < p.size(); ++i) poles.push_back(json::array({p[i].real(), p[i].imag()}));
+  j["poles"] = poles;
+  return j;
+}
+
+void margins_text(std::ostringstream& o, const char* where, std::size_t i, const StabilityMargins& m) {
+  o << "    " << where << " " << i << ": GM " << text(20 * std::log10(m.gain_margin)) << " dB at "
+    << text(m.gm_frequency) << " rad/s, PM " << text(m.phase_margin) << " deg at " << text(m.pm_frequency)
+    << " rad/s, DM " << text(m.delay_margin) << " s; disk margin " << text(m.disk_margin) << " (gain x"
+    << text(m.disk_gain_margin) << ", phase +-" << text(m.disk_phase_margin) << " deg)\n";
+}
+
+void loop_text(std::ostringstream& o, const LoopAnalysis& a) {
+  o << "  " << (a.sampled ? "sampled, Ts = " + text(a.Ts) + " s" + (a.one_sample_delay ? ", one sample of delay" : "")
+                          : std::string("continuous"))
+    << ": " << (a.stable ? "stable" : "UNSTABLE") << ", slowest mode " << text(a.slowest_rate) << " 1/s";
+  if (a.sampled) o << ", spectral radius " << text(a.spectral_radius);
+  o << "\n";
+  for (std::size_t i = 0; i < a.input.size(); ++i) margins_text(o, "input", i, a.input[i]);
+  for (std::size_t i = 0; i < a.output.size(); ++i) margins_text(o, "output", i, a.output[i]);
+  o << "    Ms " << text(a.Ms.value) << " at " << text(a.Ms.frequency) << " rad/s, Mt " << text(a.Mt.value)
+    << " at " << text(a.Mt.frequency) << " rad/s (plant input); multiloop disk margin " << text(a.disk_margin)
+    << "\n";
+  o << "    noise -> u: " << text(a.noise_to_u.value) << " peak at " << text(a.noise_to_u.frequency)
+    << " rad/s, H2 " << text(a.noise_to_u_h2) << "; d -> y: DC " << text(a.disturbance_dc) << ", peak "
+    << text(a.disturbance_peak.value) << " at " << text(a.disturbance_peak.frequency) << " rad/s; bandwidth "
+    << text(a.bandwidth) << " rad/s\n";
+}
+
+}  // namespace
+
+design::LoopOptions loop_options(const Scenario& s, const design::Design& d, bool sampled) {
+  design::LoopOptions o;
+  o.sampled = sampled;
+  o.one_sample_delay = sampled && s.simulation && s.simulation->options.one_sample_delay;
+  if (d.G.size()) {
+    try {
+      const sim::StateReference r = sim::state_reference(d);
+      o.reference_M = r.M;
+      o.rho = r.rho;
+    } catch (const sim::SimError&) {
+      // zero dynamics: the measured term then sees no reference (documented)
+    }
+  }
+  return o;
+}
+
+std::vector<CaseAnalysis> analyze_scenario(const Scenario& s, const std::string& case_name) {
+  std::vector<const GammaCase*> cases;
+  if (case_name.empty())
+    for (const GammaCase& c : s.cases) cases.push_back(&c);
+  else
+    cases.push_back(&find_case(s, case_name));
+  std::vector<CaseAnalysis> out;
+  for (const GammaCase* c : cases) {
+    const design::Design d = design_case(s, *c);
+    CaseAnalysis a{c->name, design::analyze_loop(s.spec.plant, d, loop_options(s, d, false)), std::nullopt};
+    if (d.eso) a.sampled = design::analyze_loop(s.spec.plant, d, loop_options(s, d, true));
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::string analysis_text(const Scenario& s, const std::vector<CaseAnalysis>& cases) {
+  std::ostringstream o;
+  o << s.name << ": loop analysis of the design model (linear, no saturation); margins loop-at-a-time\n";
+  for (const CaseAnalysis& c : cases) {
+    o << "Gamma case \"" << c.name << "\"\n";
+    loop_text(o, c.continuous);
+    if (c.sampled) loop_text(o, *c.sampled);
+  }
+  return o.str();
+}
+
+json analysis_json(const Scenario& s, const std::vector<CaseAnalysis>& cases) {
+  json j;
+  j["scenario"] = s.name;
+  json arr = json::array();
+  for (const CaseAnalysis& c : cases) {
+    json e;
+    e["name"] = c.name;
+    e["continuous"] = loop_json(c.continuous);
+    if (c.sampled) e["sampled"] = loop_json(*c.sampled);
+    arr.push_back(e);
+  }
+  j["cases"] = arr;
+  return j;
+}
+
+}  // namespace adrc::io
