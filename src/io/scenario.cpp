@@ -227,20 +227,14 @@ constexpr Section kSections[] = {
     {"sampling", false, parse_sampling},
     {"simulation", false, detail::parse_simulation},
     {"reference", false, detail::parse_reference},
+    {"sweep", false, detail::parse_sweep},
 };
 
 }  // namespace
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   Reader in(source);
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    const auto& at = e.source().begin;
-    throw ScenarioError(source + ": invalid TOML at line " + std::to_string(at.line) + ", column " +
-                        std::to_string(at.column) + ": " + std::string(e.description()));
-  }
+  const toml::table root = detail::parse_document(toml_text, source);
   for (auto&& [key, value] : root) {
     const std::string_view k = key.str();
     if (std::none_of(std::begin(kSections), std::end(kSections), [&](const Section& s) { return s.key == k; })) {
@@ -252,7 +246,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   }
   Scenario s;
   s.source = source;
-  Context c{in, s, {}};
+  Context c{in, s, {}, &root};
   for (const Section& sec : kSections) {
     const toml::node* n = root.get(sec.key);
     if (n)

@@ -237,7 +237,19 @@ struct Context {
   const Reader& in;
   Scenario& s;
   Dims dims;
+  const toml::table* root = nullptr;  // the whole document ([sweep] checks its keys against it)
 };
+
+// toml::parse, its error as "<source>: invalid TOML at line L, column C: ...".
+inline toml::table parse_document(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    throw ScenarioError(source + ": invalid TOML at line " + std::to_string(at.line) + ", column " +
+                        std::to_string(at.column) + ": " + std::string(e.description()));
+  }
+}
 
 // [plant] (plant_section.cpp): the design model, through the plant registry.
 void parse_plant(Context& c, const toml::node& node);
@@ -260,5 +272,7 @@ void prepare_parameters(const Reader& in, const toml::node* at, const std::strin
 void parse_simulation(Context& c, const toml::node& node);
 // [reference] (simulation_section.cpp): published values to compare against.
 void parse_reference(Context& c, const toml::node& node);
+// [sweep] (sweep_spec.cpp): validated (its ranges, and its keys against c.root), not stored.
+void parse_sweep(Context& c, const toml::node& node);
 
 }  // namespace adrc::io::detail

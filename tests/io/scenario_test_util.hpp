@@ -33,6 +33,18 @@ struct Toml {
   std::string str() const { return head + plant + lq + observer + compensator + extra; }
 };
 
+// The message of the ScenarioError f() throws; a test failure if none.
+template <typename F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a ScenarioError";
+  return "";
+}
+
 // The message of the ScenarioError parse_scenario throws; a test failure if none.
 inline std::string parse_error(const std::string& text) {
   try {
