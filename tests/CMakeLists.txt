@@ -27,6 +27,7 @@ if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)
 endif()
 add_subdirectory(cli)
+add_subdirectory(crosscheck)
 if(TARGET _adrc)
   add_subdirectory(python)  # pytest suite of the Python package
 endif()

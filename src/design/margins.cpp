@@ -117,7 +117,8 @@ StabilityMargins margins(const LoopGain& l, const std::vector<double>& grid, dou
   else if (best_below > 0)
     m.gain_margin = best_below, m.gm_frequency = w_below;
   for (std::size_t i = 0; i < m.phase_margins.size(); ++i) {
-    if (m.phase_margins[i] < m.phase_margin) m.phase_margin = m.phase_margins[i], m.pm_frequency = m.pm_frequencies[i];
+    if (std::abs(m.phase_margins[i]) < std::abs(m.phase_margin))
+      m.phase_margin = m.phase_margins[i], m.pm_frequency = m.pm_frequencies[i];
     if (m.delay_margins[i] < m.delay_margin) m.delay_margin = m.delay_margins[i], m.dm_frequency = m.pm_frequencies[i];
   }
 

@@ -1,6 +1,8 @@
 #include "adrc/design/norms.hpp"
 
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
+#include <cstdint>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "adrc/design/error.hpp"
+#include "adrc/design/margins.hpp"
 #include "slicot.hpp"
 
 namespace adrc::design {
@@ -24,38 +27,77 @@ double decode(const double v[2], double Ts) {
   return Ts > 0 ? w / Ts : w;
 }
 
+// The largest singular value of G at w (the D term at w = infinity).
+double gain_at(const FrequencyResponse& fr, double w) {
+  if (std::isinf(w)) return Eigen::JacobiSVD<Matrix>(fr.system().D).singularValues()(0);
+  const ComplexMatrix G = fr(w);
+  return G.allFinite() ? Eigen::JacobiSVD<ComplexMatrix>(G).singularValues()(0) : kInf;
+}
+
+// A lower bound of the norm from the pole-shaped grid of margins.hpp,
+// refined by Brent's method around the best point.
+PeakGain grid_peak(const StateSpace& sys, const FrequencyResponse& fr) {
+  std::vector<std::complex<double>> features;
+  const ComplexVector p = poles(sys);
+  for (Eigen::Index i = 0; i < p.size(); ++i) features.push_back(s_equivalent(p[i], sys.Ts));
+  const std::vector<double> grid = frequency_grid(features, sys.Ts);
+  PeakGain best{gain_at(fr, 0.0), 0.0};
+  std::size_t kbest = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const double g = gain_at(fr, grid[k]);
+    if (g > best.value) best = {g, grid[k]}, kbest = k;
+  }
+  if (!sys.discrete()) {
+    const double g = gain_at(fr, kInf);
+    if (g > best.value) return {g, kInf};
+  }
+  if (best.frequency > 0 && kbest + 1 < grid.size()) {
+    std::uintmax_t iters = 100;
+    const double lo = kbest > 0 ? grid[kbest - 1] : 0.0;
+    const auto r = boost::math::tools::brent_find_minima([&](double w) { return -gain_at(fr, w); }, lo,
+                                                         grid[kbest + 1], 52, iters);
+    if (-r.second > best.value) best = {-r.second, r.first};
+  }
+  return best;
+}
+
 }  // namespace
 
+// AB13DD alone can stall at a local peak or at the lower bound ||D|| (as
+// other BBBS implementations have been seen to). So the grid's peak seeds
+// AB13DD's FPEAK and bounds its answer from below: the larger value is kept.
 PeakGain hinfnorm(const StateSpace& sys) {
   validate(sys);
   if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
   const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
             p = static_cast<Int>(sys.outputs());
   if (m == 0 || p == 0) return {0, 0};
+  if (n == 0) return {Eigen::JacobiSVD<Matrix>(sys.D).singularValues()(0), 0};
+  const FrequencyResponse fr(sys);
+  const PeakGain seed = grid_peak(sys, fr);
   const Int mn = std::min(p, m), lda = std::max<Int>(1, n), ldc = std::max<Int>(1, p), lde = 1;
   const Int upper = 15 * n * n + p * p + m * m + (6 * n + 3) * (p + m) + 4 * p * m + n * m + 22 * n + 7 * mn;
   const Int discrete_branch = n * (n + p + m) + 6 * n + (2 * n + p + m) * (2 * n + p + m) +
                               std::max(2 * (n + p + m), 8 * n * n + 16 * n) + 6 * mn + p * m;
   const Int ldwork = std::max<Int>(1, std::max(upper, discrete_branch)) + 64;
   const Int lcwork = std::max<Int>(1, (n + m) * (n + p) + 2 * mn + std::max(p, m)) + 64;
-  Matrix A = sys.A, B = sys.B, C = sys.C, D = sys.D;
-  if (n == 0) {  // a static gain
-    return {Eigen::JacobiSVD<Matrix>(D).singularValues()(0), 0};
-  }
+  const Matrix A = sys.A, B = sys.B, C = sys.C, D = sys.D;
   std::vector<Int> iwork(static_cast<std::size_t>(n) + 1);
   std::vector<double> dwork(static_cast<std::size_t>(ldwork));
   std::vector<std::complex<double>> cwork(static_cast<std::size_t>(lcwork));
-  double fpeak[2] = {0, 1}, gpeak[2] = {0, 1}, e = 0;
+  double fpeak[2] = {std::isinf(seed.frequency) ? 1.0 : seed.frequency * (sys.discrete() ? sys.Ts : 1.0),
+                     std::isinf(seed.frequency) ? 0.0 : 1.0};
+  double gpeak[2] = {0, 1}, e = 0;
   const double tol = 1e-10;
   Int info = 0;
   const char dico = sys.discrete() ? 'D' : 'C';
   ab13dd_(&dico, "I", "S", "D", &n, &m, &p, fpeak, A.data(), &lda, &e, &lde, B.data(), &lda, C.data(), &ldc,
           D.data(), &ldc, gpeak, &tol, iwork.data(), dwork.data(), &ldwork, cwork.data(), &lcwork, &info, 1, 1,
           1, 1);
-  if (info != 0)
-    throw DesignError("hinfnorm: SLICOT AB13DD failed, INFO = " + std::to_string(info) +
-                      (info == 4 ? " (the iteration did not converge)" : ""));
-  return {gpeak[1] == 0 ? kInf : gpeak[0] / gpeak[1], decode(fpeak, sys.Ts)};
+  if (info == 4) return seed;  // AB13DD's iteration did not converge: the grid's refined peak
+  if (info != 0) throw DesignError("hinfnorm: SLICOT AB13DD failed, INFO = " + std::to_string(info));
+  const PeakGain slicot{gpeak[1] == 0 ? kInf : gpeak[0] / gpeak[1], decode(fpeak, sys.Ts)};
+  return slicot.value >= seed.value ? slicot : seed;
 }
 
 double h2norm(const StateSpace& sys) {

@@ -22,9 +22,11 @@ struct StabilityMargins {
   std::vector<double> gain_margins, gm_frequencies;   // 1/|l| where l is real negative
   std::vector<double> phase_margins, pm_frequencies;  // 180 + angle(l) [deg], in (-180, 180], where |l| = 1
   std::vector<double> delay_margins;                  // [s], one per phase margin: (PM mod 360) / w
-  // The summary, by Octave's rule (margin.m): the smallest gain margin >= 1
-  // if l crosses (-1, 0), else the largest one below 1; the smallest phase
-  // and delay margins. Infinite (frequency NaN) when there is no crossing.
+  // The summary: by Octave's rule (margin.m), the smallest gain margin >= 1
+  // if l crosses (-1, 0), else the largest one below 1; the phase margin
+  // smallest in magnitude (MATLAB's margin; Octave takes the smallest of
+  // 180 + angle in (0, 360], which hides a negative one); the smallest delay
+  // margin. Infinite (frequency NaN) when there is no crossing.
   double gain_margin = std::numeric_limits<double>::infinity();
   double gm_frequency = std::numeric_limits<double>::quiet_NaN();
   double phase_margin = std::numeric_limits<double>::infinity();
