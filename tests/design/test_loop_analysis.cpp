@@ -129,3 +129,37 @@ TEST(LoopAnalysis, SingleLoopMarginsAgreeAtInputAndOutputAndTheDiskMarginTwice) 
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LoopAnalysis, SensitivityPeakOfAFirstOrderPlantIsNotTheFeedthrough) {
+  // A first-order plant with an ESO at 54.9 rad/s (a seeded random case of
+  // tests/crosscheck): SLICOT AB13DD alone returned ||S||_inf = ||D|| = 1,
+  // while |S(jw)| = |1/(1 + K P)| peaks at 1.156. The peak by a 1e5-point
+  // scan of S written out from K(s) and P(s): ours is >= it (1e-12) and
+  // within the scan's resolution (1e-6) above.
+  DesignSpec spec;
+  spec.plant.A = Matrix::Constant(1, 1, -1.0878205617512275);
+  spec.plant.Bu = Matrix::Constant(1, 1, 0.3607144003165212);
+  spec.plant.Bf = spec.plant.Bu;
+  spec.plant.C = Matrix::Constant(1, 1, 1.426631582654892);
+  spec.Q = Matrix::Constant(1, 1, 4.065452864857949);
+  spec.R = Matrix::Constant(1, 1, 1.2188713639492161);
+  spec.observer.bandwidth = 54.89741463598788;
+  spec.Gamma = Matrix::Zero(1, 1);
+  const Design d = design(spec);
+  const LoopAnalysis a = analyze_loop(spec.plant, d, {});
+  const Matrix Ak = d.aug.A - d.aug.Bu * d.F - d.L * d.aug.C;
+  double peak = 0;
+  for (int k = 0; k <= 100000; ++k) {
+    const cd jw(0, 1e-2 * std::pow(1e6, k / 1e5));
+    const cd K = (d.F.cast<cd>() * solve(jw, Ak, d.L))(0, 0);
+    const cd P = (spec.plant.C.cast<cd>() * solve(jw, spec.plant.A, spec.plant.Bu))(0, 0);
+    peak = std::max(peak, std::abs(1.0 / (1.0 + K * P)));
+  }
+  EXPECT_GT(peak, 1.15);
+  EXPECT_GE(a.Ms.value, peak * (1 - 1e-12));
+  EXPECT_LE(a.Ms.value, peak * (1 + 1e-6));
+}
+
+}  // namespace
