@@ -3,7 +3,10 @@
 //   place (SB01BD) on the case study's observer (3 poles at -400);
 //   c2d via the matrix exponential (ZOH) of the case study's augmented model;
 //   core::Controller::step() for the case study (3-state ESO) and the IWP
-//   (measured-state Gamma), double and float.
+//   (measured-state Gamma), double and float;
+//   analyze_loop (margins, Ms, Mt, noise and disturbance gains, bandwidth) of
+//   one design, continuous and sampled, the case study and the IWP; and its
+//   parts: the margins alone, one hinfnorm.
 // Each benchmark also checks its result once (Riccati residual, poles), so
 // nothing fast is wrong. Not a test: run build/release/bench/bench_design.
 #include <benchmark/benchmark.h>
@@ -16,6 +19,7 @@
 #include "adrc/design/c2d.hpp"
 #include "adrc/design/care.hpp"
 #include "adrc/design/design.hpp"
+#include "adrc/design/loop_analysis.hpp"
 #include "adrc/design/lqr.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
@@ -170,5 +174,35 @@ BENCHMARK_TEMPLATE(BM_step, double, false)->Name("BM_step/case_study/double");
 BENCHMARK_TEMPLATE(BM_step, float, false)->Name("BM_step/case_study/float");
 BENCHMARK_TEMPLATE(BM_step, double, true)->Name("BM_step/iwp/double");
 BENCHMARK_TEMPLATE(BM_step, float, true)->Name("BM_step/iwp/float");
+
+// The whole loop analysis of one design: the goal is <= 1 ms.
+void BM_analyze(benchmark::State& st) {
+  const bool iwp = st.range(0) != 0, sampled = st.range(1) != 0;
+  const design::Design d = iwp ? iwp_sampled() : case_study_sampled();
+  const design::PlantModel p = iwp ? design::iwp_model() : design::case_study_model();
+  design::LoopOptions o;
+  o.sampled = sampled;
+  const design::LoopAnalysis check = design::analyze_loop(p, d, o);
+  if (!check.stable || !(check.input.at(0).phase_margin > 0)) throw std::runtime_error("analyze: not a stable loop");
+  for (auto _ : st) benchmark::DoNotOptimize(design::analyze_loop(p, d, o));
+}
+
+// The parts: margins of the one loop, and one H-infinity norm (S).
+void BM_analyze_parts(benchmark::State& st) {
+  const design::Design d = case_study_sampled();
+  const design::PlantModel p = design::case_study_model();
+  const design::LoopAnalysis a = design::analyze_loop(p, d, {});
+  const design::FrequencyResponse L(a.systems.loop_input);
+  const design::StateSpace S = a.systems.input_sensitivity();
+  for (auto _ : st) {
+    if (st.range(0) == 0)
+      benchmark::DoNotOptimize(design::margins([&](double w) { return L(w)(0, 0); }, a.grid, 0));
+    else
+      benchmark::DoNotOptimize(design::hinfnorm(S));
+  }
+}
+
+BENCHMARK(BM_analyze)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"iwp", "sampled"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_analyze_parts)->Arg(0)->Arg(1)->ArgName("hinfnorm")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

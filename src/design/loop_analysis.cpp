@@ -3,6 +3,7 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -152,7 +153,9 @@ StateSpace LoopSystems::reference_to_y_error() const { return subsystem(closed, 
 ReferenceToY::ReferenceToY(const LoopSystems& s)
     : n_to_y_(s.reference_to_y_error()), M_(s.reference_M), rho_(s.rho), r_(s.r), nz_(s.nz) {}
 
-ComplexMatrix ReferenceToY::operator()(double w) const {
+ComplexMatrix ReferenceToY::operator()(double w) const { return from(n_to_y_(w), w); }
+
+ComplexMatrix ReferenceToY::from(const ComplexMatrix& n_to_y, double w) const {
   // y = (n -> y) (-z_ref), z_ref = Xi v.
   ComplexMatrix Xi = ComplexMatrix::Zero(nz_, r_);
   Xi.topRows(r_).setIdentity();
@@ -168,7 +171,7 @@ ComplexMatrix ReferenceToY::operator()(double w) const {
     }
     Xi.bottomRows(n) = M_.cast<std::complex<double>>() * W;
   }
-  return -n_to_y_(w) * Xi;
+  return -n_to_y * Xi;
 }
 
 LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOptions& opt) {
@@ -188,44 +191,68 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
   }
 
   // The grid: shaped by the open-loop and the closed-loop poles.
-  std::vector<std::complex<double>> features;
-  for (const ComplexVector& v : {poles(s.loop_input), a.poles})
-    for (Eigen::Index i = 0; i < v.size(); ++i) features.push_back(s_equivalent(v[i], a.Ts));
+  std::vector<std::complex<double>> features = frequency_features(s.loop_input);
+  for (const auto& f : frequency_features(s.closed)) features.push_back(f);
   a.grid = frequency_grid(features, a.Ts);
 
   // Loop-at-a-time margins: l_i = 1/[S]_ii - 1; one channel: l = L directly.
   const FrequencyResponse Li(s.loop_input), Si(s.input_sensitivity()), So(s.output_sensitivity());
   for (Eigen::Index i = 0; i < s.m; ++i) {
-    const LoopGain l = s.m == 1 ? LoopGain([&](double w) { return Li(w)(0, 0); })
+    const LoopGain l = s.m == 1 ? LoopGain([&](double w) { return Li.scalar(w); })
                                 : LoopGain([&, i](double w) { return 1.0 / Si(w)(i, i) - 1.0; });
     a.input.push_back(margins(l, a.grid, a.Ts));
   }
   for (Eigen::Index i = 0; i < s.r; ++i) {
+    if (s.m == 1 && s.nz == 1) {  // one loop: broken at the output it is L again
+      a.output.push_back(a.input[0]);
+      continue;
+    }
     const LoopGain l = [&, i](double w) { return 1.0 / So(w)(i, i) - 1.0; };
     a.output.push_back(margins(l, a.grid, a.Ts));
   }
 
-  // Norms: H-infinity by AB13DD, H2 by AB13BD (infinite when unstable).
+  // Peaks: one pass of the whole closed loop over the grid gives every block
+  // (inputs [w_u | d | n], outputs [u | y | z + n]); each block's grid peak,
+  // refined, seeds AB13DD (norms.hpp). H2 by AB13BD. Infinite when unstable.
+  const FrequencyResponse CL(s.closed);
+  const ReferenceToY Tvy(s);
+  const Eigen::Index m = s.m, q = s.q, r = s.r, nz = s.nz;
+  const ComplexMatrix Im = ComplexMatrix::Identity(m, m), Iz = ComplexMatrix::Identity(nz, nz);
+  // The blocks as functions of the closed loop's response G.
+  const std::vector<std::function<double(const ComplexMatrix&)>> block = {
+      [&](const ComplexMatrix& G) { return max_singular_value(G.topLeftCorner(m, m)); },           // S_i
+      [&](const ComplexMatrix& G) { return max_singular_value(Im - G.topLeftCorner(m, m)); },      // T_i
+      [&](const ComplexMatrix& G) { return max_singular_value(G.block(m + r, m + q, nz, nz)); },   // S_o
+      [&](const ComplexMatrix& G) { return max_singular_value(Iz - G.block(m + r, m + q, nz, nz)); },  // T_o
+      [&](const ComplexMatrix& G) { return max_singular_value(G.block(0, m + q, m, r)); },         // n_y -> u
+      [&](const ComplexMatrix& G) { return max_singular_value(G.block(m, m, r, q)); },             // d -> y
+      [&](const ComplexMatrix& G) { return max_singular_value(G.topLeftCorner(m, m) - 0.5 * Im); },  // S_i - I/2
+  };
+  std::vector<std::vector<double>> values(block.size(), std::vector<double>(a.grid.size()));
+  for (std::size_t k = 0; k < a.grid.size(); ++k) {
+    const ComplexMatrix G = CL(a.grid[k]);
+    for (std::size_t b = 0; b < block.size(); ++b) values[b][k] = block[b](G);
+  }
+  std::vector<PeakGain> peaks(block.size());
+  for (std::size_t b = 0; b < block.size(); ++b)
+    peaks[b] = grid_peak([&](double w) { return block[b](CL(w)); }, a.grid, values[b]);
   const StateSpace S = s.input_sensitivity(), Sout = s.output_sensitivity();
-  a.Ms = hinfnorm(S);
-  a.Mt = hinfnorm(complement(S));
-  a.Ms_output = hinfnorm(Sout);
-  a.Mt_output = hinfnorm(complement(Sout));
-  a.disk_margin = disk_margin_from_peak(hinfnorm(shifted(S, -0.5)).value);
+  a.Ms = hinfnorm(S, peaks[0]);
+  a.Mt = hinfnorm(complement(S), peaks[1]);
+  a.Ms_output = hinfnorm(Sout, peaks[2]);
+  a.Mt_output = hinfnorm(complement(Sout), peaks[3]);
   const StateSpace nu = s.noise_to_u();
-  a.noise_to_u = hinfnorm(nu);
+  a.noise_to_u = hinfnorm(nu, peaks[4]);
   a.noise_to_u_h2 = h2norm(nu);
   const StateSpace dy = s.disturbance_to_y();
-  a.disturbance_peak = hinfnorm(dy);
-  a.disturbance_dc = a.stable ? Eigen::JacobiSVD<ComplexMatrix>(FrequencyResponse(dy)(0.0))
-                                    .singularValues()(0)
-                              : kInf;
+  a.disturbance_peak = hinfnorm(dy, peaks[5]);
+  a.disk_margin = disk_margin_from_peak(hinfnorm(shifted(S, -0.5), peaks[6]).value);
+  a.disturbance_dc = a.stable ? max_singular_value(CL(0.0).block(m, m, r, q)) : kInf;
 
   // Bandwidth: the first -3 dB point of v -> y below the DC gain.
   a.bandwidth = kNaN;
   if (a.stable) {
-    const ReferenceToY T(s);
-    const auto gain = [&](double w) { return Eigen::JacobiSVD<ComplexMatrix>(T(w)).singularValues()(0); };
+    const auto gain = [&](double w) { return max_singular_value(Tvy.from(CL(w).block(m, m + q, r, nz), w)); };
     const double target = gain(0.0) / std::sqrt(2.0);
     const auto f = [&](double w) { return gain(w) - target; };
     double prev_w = 0, prev_f = f(0.0);
@@ -233,9 +260,9 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
       const double fw = f(w);
       if (prev_f > 0 && fw <= 0) {
         std::uintmax_t iters = 200;
-        const auto r = boost::math::tools::toms748_solve(f, prev_w, w, prev_f, fw,
-                                                         boost::math::tools::eps_tolerance<double>(52), iters);
-        a.bandwidth = 0.5 * (r.first + r.second);
+        const auto root = boost::math::tools::toms748_solve(f, prev_w, w, prev_f, fw,
+                                                            boost::math::tools::eps_tolerance<double>(52), iters);
+        a.bandwidth = 0.5 * (root.first + root.second);
         break;
       }
       prev_w = w, prev_f = fw;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <cstdint>
+#include <functional>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -30,51 +31,63 @@ double decode(const double v[2], double Ts) {
 // The largest singular value of G at w (the D term at w = infinity).
 double gain_at(const FrequencyResponse& fr, double w) {
   if (std::isinf(w)) return Eigen::JacobiSVD<Matrix>(fr.system().D).singularValues()(0);
-  const ComplexMatrix G = fr(w);
-  return G.allFinite() ? Eigen::JacobiSVD<ComplexMatrix>(G).singularValues()(0) : kInf;
+  if (fr.system().inputs() == 1 && fr.system().outputs() == 1) {
+    const std::complex<double> g = fr.scalar(w);
+    return std::isfinite(g.real()) && std::isfinite(g.imag()) ? std::abs(g) : kInf;
+  }
+  return max_singular_value(fr(w));
 }
 
-// A lower bound of the norm from the pole-shaped grid of margins.hpp,
-// refined by Brent's method around the best point.
-PeakGain grid_peak(const StateSpace& sys, const FrequencyResponse& fr) {
-  std::vector<std::complex<double>> features;
-  const ComplexVector p = poles(sys);
-  for (Eigen::Index i = 0; i < p.size(); ++i) features.push_back(s_equivalent(p[i], sys.Ts));
-  const std::vector<double> grid = frequency_grid(features, sys.Ts);
-  PeakGain best{gain_at(fr, 0.0), 0.0};
+}  // namespace
+
+double max_singular_value(const ComplexMatrix& G) {
+  if (G.size() == 0) return 0;
+  if (!G.allFinite()) return kInf;
+  if (G.size() == 1) return std::abs(G(0, 0));
+  return Eigen::JacobiSVD<ComplexMatrix>(G).singularValues()(0);
+}
+
+PeakGain grid_peak(const std::function<double(double)>& gain, const std::vector<double>& grid,
+                   const std::vector<double>& values) {
+  PeakGain best{gain(0.0), 0.0};
   std::size_t kbest = 0;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const double g = gain_at(fr, grid[k]);
-    if (g > best.value) best = {g, grid[k]}, kbest = k;
-  }
-  if (!sys.discrete()) {
-    const double g = gain_at(fr, kInf);
-    if (g > best.value) return {g, kInf};
-  }
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (values[k] > best.value) best = {values[k], grid[k]}, kbest = k;
   if (best.frequency > 0 && kbest + 1 < grid.size()) {
     std::uintmax_t iters = 100;
     const double lo = kbest > 0 ? grid[kbest - 1] : 0.0;
-    const auto r = boost::math::tools::brent_find_minima([&](double w) { return -gain_at(fr, w); }, lo,
-                                                         grid[kbest + 1], 52, iters);
+    const auto r =
+        boost::math::tools::brent_find_minima([&](double w) { return -gain(w); }, lo, grid[kbest + 1], 52, iters);
     if (-r.second > best.value) best = {-r.second, r.first};
   }
   return best;
 }
 
-}  // namespace
+PeakGain hinfnorm(const StateSpace& sys) {
+  validate(sys);
+  if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
+  if (sys.inputs() == 0 || sys.outputs() == 0) return {0, 0};
+  if (sys.order() == 0) return {Eigen::JacobiSVD<Matrix>(sys.D).singularValues()(0), 0};
+  // The pole-shaped grid of margins.hpp, and w -> infinity for a continuous system.
+  const FrequencyResponse fr(sys);
+  const std::vector<double> grid = frequency_grid(frequency_features(sys), sys.Ts);
+  std::vector<double> values(grid.size());
+  for (std::size_t k = 0; k < grid.size(); ++k) values[k] = gain_at(fr, grid[k]);
+  PeakGain seed = grid_peak([&](double w) { return gain_at(fr, w); }, grid, values);
+  if (!sys.discrete() && gain_at(fr, kInf) > seed.value) seed = {gain_at(fr, kInf), kInf};
+  return hinfnorm(sys, seed);
+}
 
 // AB13DD alone can stall at a local peak or at the lower bound ||D|| (as
-// other BBBS implementations have been seen to). So the grid's peak seeds
-// AB13DD's FPEAK and bounds its answer from below: the larger value is kept.
-PeakGain hinfnorm(const StateSpace& sys) {
+// other BBBS implementations have been seen to). So a known point of the
+// response seeds AB13DD's FPEAK and bounds its answer from below.
+PeakGain hinfnorm(const StateSpace& sys, const PeakGain& seed) {
   validate(sys);
   if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
   const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
             p = static_cast<Int>(sys.outputs());
   if (m == 0 || p == 0) return {0, 0};
   if (n == 0) return {Eigen::JacobiSVD<Matrix>(sys.D).singularValues()(0), 0};
-  const FrequencyResponse fr(sys);
-  const PeakGain seed = grid_peak(sys, fr);
   const Int mn = std::min(p, m), lda = std::max<Int>(1, n), ldc = std::max<Int>(1, p), lde = 1;
   const Int upper = 15 * n * n + p * p + m * m + (6 * n + 3) * (p + m) + 4 * p * m + n * m + 22 * n + 7 * mn;
   const Int discrete_branch = n * (n + p + m) + 6 * n + (2 * n + p + m) * (2 * n + p + m) +

@@ -70,51 +70,63 @@ std::complex<double> s_equivalent(std::complex<double> pole, double Ts) {
   return Ts > 0 ? std::log(pole) / Ts : pole;
 }
 
+std::vector<std::complex<double>> frequency_features(const StateSpace& s) {
+  std::vector<std::complex<double>> out;
+  const ComplexVector p = poles(s);
+  const double scale = s.A.size() ? s.A.cwiseAbs().colwise().sum().maxCoeff() : 0;  // ||A||_1
+  const double tiny = 1e3 * std::numeric_limits<double>::epsilon() * scale;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    // discrete: |z - 1| is the s-plane distance times Ts, to first order
+    if (std::abs(s.discrete() ? p[i] - 1.0 : p[i]) <= tiny) continue;
+    out.push_back(s_equivalent(p[i], s.Ts));
+  }
+  return out;
+}
+
 FrequencyResponse::FrequencyResponse(const StateSpace& sys) : sys_(sys) {
   validate(sys_);
-  if (sys_.order() == 0) return;
-  const Eigen::HessenbergDecomposition<Matrix> hd(sys_.A);
-  const Matrix Q = hd.matrixQ();
-  H_ = hd.matrixH();
-  QtB_ = Q.transpose() * sys_.B;
-  CQ_ = sys_.C * Q;
+  Dc_ = sys_.D.cast<std::complex<double>>();
+  Ac_ = sys_.A.cast<std::complex<double>>();
+  Bc_ = sys_.B.cast<std::complex<double>>();
+  Cc_ = sys_.C.cast<std::complex<double>>();
+  M_.resize(Ac_.rows(), Ac_.cols());
+  X_.resize(Bc_.rows(), Bc_.cols());
+  lu_ = Eigen::PartialPivLU<ComplexMatrix>(Ac_.rows());
 }
 
 std::complex<double> FrequencyResponse::variable(double w) const {
   return sys_.discrete() ? std::polar(1.0, w * sys_.Ts) : std::complex<double>(0.0, w);
 }
 
-// (sI - H) X = Q'B by Gaussian elimination with partial pivoting: H is upper
-// Hessenberg, so column k has one entry below the diagonal and each pivot
-// choice is between rows k and k+1.
-ComplexMatrix FrequencyResponse::operator()(double w) const {
+template <class Out>
+void FrequencyResponse::eval(double w, Out& G) const {
   const auto n = sys_.order();
-  ComplexMatrix G = sys_.D.cast<std::complex<double>>();
-  if (n == 0) return G;
-  const std::complex<double> s = variable(w);
-  ComplexMatrix M = (-H_).cast<std::complex<double>>();
-  M.diagonal().array() += s;
-  ComplexMatrix X = QtB_.cast<std::complex<double>>();
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
-      M.row(k).tail(n - k).swap(M.row(k + 1).tail(n - k));
-      X.row(k).swap(X.row(k + 1));
-    }
-    if (M(k, k) == 0.0) continue;  // the whole column is zero: singular, caught below
-    const std::complex<double> f = M(k + 1, k) / M(k, k);
-    M.row(k + 1).tail(n - k - 1) -= f * M.row(k).tail(n - k - 1);
-    X.row(k + 1) -= f * X.row(k);
+  if (n == 0) return;
+  M_ = -Ac_;
+  M_.diagonal().array() += variable(w);
+  lu_.compute(M_);
+  // A singular sI - A (s is a pole): LU's pivots hold an exact zero.
+  if ((lu_.matrixLU().diagonal().array() == std::complex<double>(0)).any()) {
+    G.setConstant(std::numeric_limits<double>::infinity());
+    return;
   }
-  for (Eigen::Index k = n - 1; k >= 0; --k) {
-    if (M(k, k) == 0.0) {
-      G.setConstant(std::numeric_limits<double>::infinity());
-      return G;
-    }
-    for (Eigen::Index j = k + 1; j < n; ++j) X.row(k) -= M(k, j) * X.row(j);
-    X.row(k) /= M(k, k);
-  }
-  G.noalias() += CQ_.cast<std::complex<double>>() * X;
+  X_.noalias() = lu_.solve(Bc_);
+  G.noalias() += Cc_ * X_;
+}
+
+ComplexMatrix FrequencyResponse::operator()(double w) const {
+  ComplexMatrix G = Dc_;
+  eval(w, G);
   return G;
+}
+
+std::complex<double> FrequencyResponse::scalar(double w) const {
+  if (sys_.outputs() != 1 || sys_.inputs() != 1)
+    throw DesignError("FrequencyResponse::scalar: the system is " + std::to_string(sys_.outputs()) + " x " +
+                      std::to_string(sys_.inputs()) + ", expected 1 x 1");
+  Eigen::Matrix<std::complex<double>, 1, 1> G = Dc_.topLeftCorner(1, 1);
+  eval(w, G);
+  return G(0, 0);
 }
 
 }  // namespace adrc::design

@@ -90,6 +90,8 @@ class ReferenceToY {
  public:
   explicit ReferenceToY(const LoopSystems& s);
   ComplexMatrix operator()(double w) const;
+  // The same from a response n -> y (r x nz) already evaluated at w.
+  ComplexMatrix from(const ComplexMatrix& n_to_y, double w) const;
 
  private:
   FrequencyResponse n_to_y_;

@@ -3,6 +3,9 @@
 // symplectic pencil) and AB13BD (a Lyapunov equation).
 #pragma once
 
+#include <functional>
+#include <vector>
+
 #include "adrc/design/state_space.hpp"
 
 namespace adrc::design {
@@ -13,9 +16,22 @@ struct PeakGain {
 };
 
 // The H-infinity norm of a stable system; {inf, NaN} if sys is unstable
-// (the H-infinity norm of an unstable system is infinite). Throws
-// DesignError if SLICOT fails (the message names the routine and INFO).
+// (the H-infinity norm of an unstable system is infinite). AB13DD can stall
+// at a local peak or at ||D||, so its answer is seeded with, and bounded below
+// by, the peak on the pole-shaped grid of margins.hpp refined by Brent's
+// method. Throws DesignError if SLICOT fails (naming the routine and INFO).
 PeakGain hinfnorm(const StateSpace& sys);
+// The same with a known point of the response (its gain and frequency, from
+// a grid the caller scanned already) as the seed and lower bound.
+PeakGain hinfnorm(const StateSpace& sys, const PeakGain& lower_bound);
+
+// The largest singular value of a frequency response (|g| for 1 x 1; inf if
+// an entry is not finite).
+double max_singular_value(const ComplexMatrix& G);
+// The peak of gain(w) over a grid (values[k] = gain(grid[k]), and w = 0),
+// refined by Brent's method between the best point's neighbours.
+PeakGain grid_peak(const std::function<double(double)>& gain, const std::vector<double>& grid,
+                   const std::vector<double>& values);
 
 // The H2 norm of a stable system: sqrt(trace(integral of G G*)/(2 pi)),
 // continuous, or the root sum of squares of the impulse response, discrete.

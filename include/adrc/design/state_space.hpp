@@ -5,6 +5,7 @@
 // as one of these and takes sub-blocks of it.
 #pragma once
 
+#include <Eigen/LU>
 #include <complex>
 #include <vector>
 
@@ -41,24 +42,40 @@ ComplexVector poles(const StateSpace& sys);
 bool is_stable(const StateSpace& sys);
 // The s-plane equivalent of a pole: itself (continuous) or ln(z)/Ts.
 std::complex<double> s_equivalent(std::complex<double> pole, double Ts);
+// The s-plane equivalents of the poles that shape the frequency response, for
+// a frequency grid: a numerically zero one (|s| <= 1e3 eps ||A||, e.g. an
+// integrator computed as 2e-10) is left out, or the grid would reach down
+// to 1e-12 rad/s for nothing.
+std::vector<std::complex<double>> frequency_features(const StateSpace& sys);
 
 // The frequency response G(jw) (continuous) or G(e^{jwTs}) (discrete) at
-// w [rad/s], as MATLAB's freqresp. A is reduced to Hessenberg form once,
-// A = Q H Q', so each frequency costs O(n^2 (m + p)): G = (C Q)(sI - H)^{-1}(Q'B) + D.
-// At a pole the entries are infinite.
+// w [rad/s], as MATLAB's freqresp: an LU solve of (sI - A) X = B with partial
+// pivoting on the matrix as given. (A Hessenberg reduction first would cost
+// O(n^2) per frequency instead of O(n^3), but its orthogonal similarity
+// spreads an error ~eps ||A|| over every entry: on the case study's loop,
+// whose entries run from 1/40 to 6.4e7 and whose controller has an exact
+// integrator, that was 5e-7 relative below 1 rad/s.) At a pole the entries
+// are infinite. An object holds its own workspace: use one per thread (the
+// analysis builds its own; nothing shares them).
 class FrequencyResponse {
  public:
   explicit FrequencyResponse(const StateSpace& sys);
   ComplexMatrix operator()(double w) const;
+  // G(w) of a 1 x 1 system, without allocating (throws DesignError otherwise).
+  std::complex<double> scalar(double w) const;
   // The complex variable at w: jw, or e^{jwTs}.
   std::complex<double> variable(double w) const;
   const StateSpace& system() const { return sys_; }
 
  private:
+  template <class Out>
+  void eval(double w, Out& G) const;  // G += C (sI - A)^{-1} B
+
   StateSpace sys_;
-  Matrix H_;    // Hessenberg form of A
-  Matrix QtB_;  // Q'B
-  Matrix CQ_;   // C Q
+  ComplexMatrix Ac_, Bc_, Cc_, Dc_;
+  // The solve's workspace, sized once: no heap per frequency.
+  mutable ComplexMatrix M_, X_;
+  mutable Eigen::PartialPivLU<ComplexMatrix> lu_;
 };
 
 }  // namespace adrc::design
