@@ -8,7 +8,9 @@ Design functions follow python-control's names and conventions:
 :func:`lqr`, :func:`dlqr`, :func:`care`, :func:`dare`, :func:`place`,
 :func:`acker`, :func:`ctrb`, :func:`obsv`, :func:`c2d`; the ADRC design is
 :func:`design`, the runtime controller :class:`Controller`, simulation
-:func:`simulate` and :func:`run_scenario`, figures :mod:`adrc.plot`.
+:func:`simulate` and :func:`run_scenario`, figures :mod:`adrc.plot`; the
+loop analysis :func:`analyze` (as ``adrc analyze``), with :class:`StateSpace`,
+:func:`freqresp`, :func:`hinfnorm`, :func:`h2norm` and :func:`margins`.
 
 Plants: the builtins of the registry (:func:`plants`), a :class:`PlantModel`
 (an LTI truth), equations given as strings (:func:`equations`) or a Python
@@ -31,6 +33,8 @@ import numpy as _np
 from . import _adrc
 from . import _arrays
 from ._result import Result, ScenarioRun
+from ._analysis import (StateSpace, StabilityMargins, LoopAnalysis, LoopSystems, CaseAnalysis,
+                        freqresp, hinfnorm, h2norm, poles, frequency_grid, margins, analyze)
 
 __version__ = _adrc.__version__
 
@@ -63,6 +67,8 @@ __all__ = [
     "Signal", "Reference", "PlantSpec", "SimOptions", "simulate", "Result", "equations", "callable_plant",
     "Scenario", "load_scenario", "parse_scenario", "run_scenario", "ScenarioRun",
     "reproduce",
+    "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
+    "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
 ]
 
 

@@ -1,8 +1,8 @@
 """matplotlib figures of simulation results, in the style of the paper's
 Figs. 1, 2 and 5: the output error over time, one line per Gamma case, with
-the control input below.
+the control input below; and a Bode plot of a loop analysis (``bode``).
 
-Both functions return a ``matplotlib.figure.Figure`` and never call
+Every function returns a ``matplotlib.figure.Figure`` and never calls
 ``plt.show()``; save with ``fig.savefig("out.png")``.
 """
 
@@ -119,4 +119,58 @@ def compare(results, *, labels=None, title=None, output=0, metric="iae", figsize
         cases = {getattr(r, "case", None) for r in results}
         title = f"d: {cases.pop()}" if len(cases) == 1 and None not in cases else "adrc: comparison"
     fig.suptitle(title)
+    return fig
+
+
+def bode(analysis, *, w=None, channel=0, title=None, figsize=(7, 6)):
+    """Bode plot of a loop analysis at the plant input: |l|, |S| and |T| in dB
+    above, the phase of l below, with the summary gain and phase crossovers
+    marked.
+
+    Parameters
+    ----------
+    analysis : adrc.LoopAnalysis or adrc.CaseAnalysis
+        A case draws its continuous loop and, if there is one, its sampled loop.
+    w : array_like, optional
+        Frequencies [rad/s]; default each loop's own grid.
+    channel : int
+        The plant input: l is the loop-at-a-time gain 1/[S]_ii - 1 (L itself
+        for one input), as in ``analysis.input[channel]``.
+    title : str, optional
+    figsize : (float, float)
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if hasattr(analysis, "continuous"):
+        loops = [analysis.continuous] + ([analysis.sampled] if analysis.sampled is not None else [])
+        title = analysis.name if title is None else title
+    elif hasattr(analysis, "sensitivity"):
+        loops = [analysis]
+    else:
+        raise TypeError(f"bode: expected an adrc.LoopAnalysis or CaseAnalysis, got {type(analysis).__name__}")
+    fig, (am, ap) = _figure(2, figsize)
+    for i, a in enumerate(loops):
+        ww = np.asarray(a.grid if w is None else w, dtype=float)
+        S = a.sensitivity(ww)[:, channel, channel]
+        l = a.loop(ww)[:, 0, 0] if a.systems.m == 1 else 1 / S - 1
+        tag = f"sampled, Ts = {a.Ts:g} s" if a.sampled else "continuous"
+        for y, style, name in ((l, "-", "l"), (S, "--", "S"), (1 - S, ":", "T")):
+            am.semilogx(ww, 20 * np.log10(np.abs(y)), color=f"C{i}", ls=style, label=f"|{name}| ({tag})")
+        ap.semilogx(ww, np.degrees(np.unwrap(np.angle(l))), color=f"C{i}", label=tag)
+        m = a.input[channel]
+        if np.isfinite(m.pm_frequency):
+            am.axvline(m.pm_frequency, color=f"C{i}", lw=0.6, alpha=0.6)
+        if np.isfinite(m.gm_frequency):
+            ap.axvline(m.gm_frequency, color=f"C{i}", lw=0.6, alpha=0.6)
+    am.axhline(0, color="0.6", lw=0.6)
+    ap.axhline(-180, color="0.6", lw=0.6)
+    am.set_ylabel("magnitude [dB]")
+    ap.set_ylabel("phase of l [deg]")
+    ap.set_xlabel("w [rad/s]")
+    am.legend(loc="best", fontsize="small")
+    for ax in (am, ap):
+        ax.grid(True, which="both", alpha=0.3)
+    fig.suptitle(title if title is not None else "adrc: loop at the plant input")
     return fig

@@ -101,4 +101,5 @@ PYBIND11_MODULE(_adrc, m) {
   adrc::python::bind_plants(m);
   adrc::python::bind_sim(m);
   adrc::python::bind_controller(m);
+  adrc::python::bind_analysis(m);
 }
