@@ -20,6 +20,7 @@
 #include "adrc/io/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
 #include "adrc/report/figures.hpp"
+#include "adrc/report/loop_figures.hpp"
 #include "adrc/report/run.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
@@ -124,13 +125,22 @@ int run_reproduce(const adrc::report::ReproduceOptions& o, bool json) {
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
-// `analyze FILE [--case NAME] [--json]`: margins, sensitivity peaks, noise
-// and disturbance gains of each Gamma case's linear loop.
-int run_analyze(const std::string& file, const std::string& case_name, bool json) {
+// `analyze FILE [--case NAME] [--json] [--out DIR]`: margins, sensitivity
+// peaks, noise and disturbance gains of each Gamma case's linear loop; --out
+// writes the frequency responses (CSV) and the Bode, Nyquist and sensitivity
+// figures into DIR, atomically (report/loop_figures.hpp).
+int run_analyze(const std::string& file, const std::string& case_name, bool json, const std::string& out_dir) {
   const adrc::io::Scenario s = adrc::io::load_scenario(file);
+  std::optional<adrc::report::StagedDir> dir;  // checked before the analysis
+  if (!out_dir.empty()) dir.emplace(out_dir);
   const auto cases = adrc::io::analyze_scenario(s, case_name);
-  const std::string out =
+  if (dir) {
+    adrc::report::write_loop_figures(*dir, s, cases);
+    dir->commit();
+  }
+  std::string out =
       json ? adrc::io::analysis_json(s, cases).dump(2) + "\n" : adrc::io::analysis_text(s, cases);
+  if (dir && !json) out += "figures and data written to " + out_dir + "\n";
   std::cout << out << std::flush;
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
@@ -217,6 +227,10 @@ int main(int argc, char** argv) {
   analyze->add_option("FILE", file, "scenario file (TOML, see docs/scenarios.md)")->required();
   analyze->add_option("--case", analyze_case, "only this Gamma case");
   analyze->add_flag("--json", analyze_json, "print one JSON object instead of text");
+  std::string analyze_out;
+  analyze->add_option("--out", analyze_out,
+                      "write the frequency responses (CSV) and the Bode, Nyquist and sensitivity figures (PNG, "
+                      "gnuplot) of each loop into DIR, atomically");
 
   bool plants_json = false;
   CLI::App* plants = app.add_subcommand(
@@ -236,7 +250,7 @@ int main(int argc, char** argv) {
     if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
     if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
-    if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json);
+    if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json, analyze_out);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;
       if (no_write) repro.out.clear();

@@ -9,25 +9,15 @@
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
 #include "adrc/report/traces.hpp"
+#include "report_test_util.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace adrc;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::path(ADRC_BINARY_DIR) / "tests" / "report_work" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using report_test::fresh_dir;
+using report_test::read;
 
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
