@@ -213,7 +213,7 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
 
   // Peaks: one pass of the whole closed loop over the grid gives every block
   // (inputs [w_u | d | n], outputs [u | y | z + n]); each block's grid peak,
-  // refined, seeds AB13DD (norms.hpp). H2 by AB13BD. Infinite when unstable.
+  // refined, seeds AB13DD (norms.hpp). H2 from the gramian. Infinite when unstable.
   const FrequencyResponse CL(s.closed);
   const ReferenceToY Tvy(s);
   const Eigen::Index m = s.m, q = s.q, r = s.r, nz = s.nz;

@@ -113,27 +113,35 @@ PeakGain hinfnorm(const StateSpace& sys, const PeakGain& seed) {
   return slicot.value >= seed.value ? slicot : seed;
 }
 
+// H2 from the observability gramian, A' W + W A + C'C = 0 (continuous) or
+// A' W A - W + C'C = 0 (discrete), by SLICOT SB03MD (Bartels-Stewart):
+// ||G||_2^2 = trace(B' W B) (+ trace(D'D) discrete). (SLICOT's own AB13BD
+// hands SB03OU one workspace as two arrays with different leading
+// dimensions, an overlapping copy that AddressSanitizer reports.)
 double h2norm(const StateSpace& sys) {
   validate(sys);
   if (!is_stable(sys)) return kInf;
   if (!sys.discrete() && sys.D.cwiseAbs().maxCoeff() > 0) return kInf;
-  const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
-            p = static_cast<Int>(sys.outputs());
-  if (m == 0 || p == 0) return 0;
-  if (n == 0) return sys.D.norm();
-  const Int lda = std::max<Int>(1, n), ldc = std::max<Int>(1, p);
-  const Int ldwork = std::max<Int>({1, m * (n + m) + std::max({n * (n + 5), m * (m + 2), 4 * p, 4 * m}),
-                                    n * (std::max(n, p) + 4) + std::min(n, p)}) + 64;
-  Matrix A = sys.A, B = sys.B, C = sys.C, D = sys.D;
-  std::vector<double> dwork(static_cast<std::size_t>(ldwork));
-  Int nq = 0, iwarn = 0, info = 0;
-  const double tol = 0;
-  const char dico = sys.discrete() ? 'D' : 'C';
-  const double v = ab13bd_(&dico, "H", &n, &m, &p, A.data(), &lda, B.data(), &lda, C.data(), &ldc, D.data(),
-                           &ldc, &nq, &tol, dwork.data(), &ldwork, &iwarn, &info, 1, 1);
-  if (info == 5 || info == 6) return kInf;
-  if (info != 0) throw DesignError("h2norm: SLICOT AB13BD failed, INFO = " + std::to_string(info));
-  return v;
+  const Int n = static_cast<Int>(sys.order());
+  if (sys.inputs() == 0 || sys.outputs() == 0) return 0;
+  const double dd = sys.discrete() ? sys.D.squaredNorm() : 0.0;
+  if (n == 0) return std::sqrt(dd);
+  Matrix A = sys.A, U(n, n), W = -(sys.C.transpose() * sys.C);
+  const Int ldwork = std::max<Int>(1, std::max(n * n, 3 * n)) + 64;
+  std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n)),
+      dwork(static_cast<std::size_t>(ldwork));
+  std::vector<Int> iwork(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) + 1);
+  double scale = 1, sep = 0, ferr = 0;
+  Int info = 0;
+  sb03md_(sys.discrete() ? "D" : "C", "X", "N", "N", &n, A.data(), &n, U.data(), &n, W.data(), &n, &scale, &sep,
+          &ferr, wr.data(), wi.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1);
+  if (info != 0 || !(scale > 0))
+    throw DesignError("h2norm: SLICOT SB03MD failed, INFO = " + std::to_string(info) + ", scale " +
+                      std::to_string(scale));
+  W /= scale;
+  // W is positive semidefinite; its trace form can round to a tiny negative.
+  const double t = (sys.B.transpose() * (0.5 * (W + W.transpose())) * sys.B).trace() + dd;
+  return std::sqrt(std::max(t, 0.0));
 }
 
 }  // namespace adrc::design

@@ -107,16 +107,4 @@ void ab13dd_(const char* dico, const char* jobe, const char* equil, const char* 
              const adrc::design::fortran::Int* lcwork, adrc::design::fortran::Int* info, std::size_t dico_len,
              std::size_t jobe_len, std::size_t equil_len, std::size_t jobd_len);
 
-// SLICOT AB13BD: the H2 (JOBN = 'H') norm of C (lambda I - A)^{-1} B + D,
-// via a coprime factorization and a Lyapunov equation. A, B, C, D are
-// overwritten. INFO = 5: continuous with D != 0 (infinite norm); INFO = 6:
-// unstable. LDWORK >= max(1, M(N+M) + max(N(N+5), M(M+2), 4P), N(max(N,P)+4) + min(N,P)).
-double ab13bd_(const char* dico, const char* jobn, const adrc::design::fortran::Int* n,
-               const adrc::design::fortran::Int* m, const adrc::design::fortran::Int* p, double* a,
-               const adrc::design::fortran::Int* lda, double* b, const adrc::design::fortran::Int* ldb, double* c,
-               const adrc::design::fortran::Int* ldc, double* d, const adrc::design::fortran::Int* ldd,
-               adrc::design::fortran::Int* nq, const double* tol, double* dwork,
-               const adrc::design::fortran::Int* ldwork, adrc::design::fortran::Int* iwarn,
-               adrc::design::fortran::Int* info, std::size_t dico_len, std::size_t jobn_len);
-
 }  // extern "C"

@@ -20,7 +20,7 @@ Lp = 0). Then:
     (1e-4, the refinement's resolution; 3001 + 301 points). Octave's own norm(sys, inf) is not
     used: on the case study's S it returns 1.29115 at 368 rad/s, below the
     grid's 1.2935382 at 345.06 rad/s (Octave 7.3, control 3.4.0);
-  - norm(sys, 2) of noise -> u: 1e-8 relative (both AB13BD, on different
+  - norm(sys, 2) of noise -> u: 1e-8 relative (Octave: AB13BD; ours: the gramian by SB03MD; different
     realizations).
 Exit 0 if every check passes, 77 (CTest's skip) if octave-cli or the control
 package is missing.

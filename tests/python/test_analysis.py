@@ -20,7 +20,7 @@ import adrc
 # cond(sI - A) eps (below 1e-13 on these systems); scipy goes through
 # ss2tf and polynomial roots (tf2zpk), which loses a few more digits.
 FREQRESP_RTOL = 1e-10
-# Peak values and H2 norms: SLICOT AB13DD/AB13BD against a dense grid and a
+# Peak values and H2 norms: SLICOT AB13DD/SB03MD against a dense grid and a
 # Lyapunov solve, both accurate to ~1e-13 here.
 NORM_RTOL = 1e-9
 # Crossing frequencies, margins: ours are refined by TOMS 748 to 2 ulp,

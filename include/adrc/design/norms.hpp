@@ -1,6 +1,6 @@
 // System norms, as MATLAB's hinfnorm and norm(sys, 2), from SLICOT:
 // AB13DD (the Bruinsma-Steinbuch iteration on the Hamiltonian or its
-// symplectic pencil) and AB13BD (a Lyapunov equation).
+// symplectic pencil) and SB03MD (the gramian's Lyapunov equation).
 #pragma once
 
 #include <functional>
