@@ -36,6 +36,7 @@ add_library(adrc::core ALIAS adrc_core)
 add_subdirectory(src/design)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
+add_subdirectory(src/studies)
 add_subdirectory(src/report)
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11

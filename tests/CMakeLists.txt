@@ -22,6 +22,7 @@ adrc_test_binary(test_io io adrc::io)
 target_compile_definitions(test_io PRIVATE ADRC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 adrc_test_binary(test_sim sim adrc::sim)
 adrc_test_binary(test_report report adrc::report)
+adrc_test_binary(test_studies studies adrc::studies)
 
 if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)

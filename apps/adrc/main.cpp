@@ -3,9 +3,16 @@
 // error never leaves a partial report (or partial JSON) on stdout.
 //
 // Exit codes: 0 success; 2 bad input (scenario or design error, missing file,
-// usage error); 1 anything unexpected.
+// usage error); 3 every row of a sweep failed; 130 interrupted (SIGINT or
+// SIGTERM during a sweep); 1 anything unexpected.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -18,6 +25,7 @@
 #include "adrc/io/loop_report.hpp"
 #include "adrc/io/plant_table.hpp"
 #include "adrc/io/scenario.hpp"
+#include "adrc/io/text_file.hpp"
 #include "adrc/report/reproduce.hpp"
 #include "adrc/report/figures.hpp"
 #include "adrc/report/loop_figures.hpp"
@@ -25,6 +33,7 @@
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
 #include "adrc/report/traces.hpp"
+#include "adrc/studies/sweep.hpp"
 
 // The project version (CMakeLists.txt project(VERSION)); a CLI test checks
 // that the two agree.
@@ -34,6 +43,8 @@ namespace {
 
 constexpr int kBadInput = 2;
 constexpr int kUnexpected = 1;
+constexpr int kAllFailed = 3;
+constexpr int kInterrupted = 130;
 
 int error(const std::string& message, int code) {
   std::cout.flush();
@@ -145,6 +156,95 @@ int run_analyze(const std::string& file, const std::string& case_name, bool json
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
+// `sweep FILE [--vary KEY=SPEC ...] [--combine zip] [--case C] [--disturbance D]
+// [--no-analysis] [--no-simulation] [--jobs N] [--csv F] [--json F] [--quiet]`:
+// the scenario at every point of --vary (or of its [sweep] table); the result
+// table goes to F atomically ("-": stdout). SIGINT/SIGTERM stop the sweep and
+// nothing is written.
+struct SweepArgs {
+  std::vector<std::string> vary;
+  std::string combine = "product", csv, json;
+  bool no_analysis = false, no_simulation = false, quiet = false;
+  adrc::studies::SweepOptions opt;
+};
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_signal(int) { g_cancel.store(true); }
+
+// "1200/5000 points, 640 points/s, ETA 5.9 s", at most once a second (and at the end).
+std::function<void(std::size_t, std::size_t)> sweep_progress() {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last = start;
+  return [start, last](std::size_t done, std::size_t total) mutable {
+    const auto now = clock::now();
+    if (done != total && now - last < std::chrono::seconds(1)) return;
+    last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+    char buf[160];
+    if (done == total)
+      std::snprintf(buf, sizeof buf, "adrc: sweep: %zu points in %.3g s (%.4g points/s)\n", total, elapsed, rate);
+    else
+      std::snprintf(buf, sizeof buf, "adrc: sweep: %zu/%zu points, %.4g points/s, ETA %.3g s\n", done, total, rate,
+                    rate > 0 ? static_cast<double>(total - done) / rate : 0.0);
+    std::cerr << buf << std::flush;
+  };
+}
+
+int run_sweep(const std::string& file, SweepArgs& a) {
+  const std::string text = adrc::io::read_text_file(file);
+  adrc::io::SweepSpec spec;
+  if (a.vary.empty()) {
+    spec = adrc::io::parse_sweep_table(text, file);
+  } else {
+    for (const std::string& v : a.vary) spec.axes.push_back(adrc::io::parse_vary(v));
+  }
+  if (a.combine != "product" && a.combine != "zip")
+    return error("--combine \"" + a.combine + "\": expected \"product\" or \"zip\"", kBadInput);
+  if (!a.vary.empty()) spec.combine = a.combine == "zip" ? adrc::io::SweepSpec::Combine::zip
+                                                          : adrc::io::SweepSpec::Combine::product;
+  a.opt.analysis = !a.no_analysis;
+  a.opt.simulation = !a.no_simulation;
+  if (!a.quiet) a.opt.progress = sweep_progress();
+  a.opt.cancel = &g_cancel;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  adrc::studies::ResultTable t;
+  try {
+    t = adrc::studies::run_sweep(text, file, spec, a.opt);
+  } catch (const adrc::studies::SweepCancelled& e) {
+    return error(std::string(e.what()) + "; no result written", kInterrupted);
+  }
+  std::string out;
+  for (const auto& [path, json] : {std::pair{a.csv, false}, std::pair{a.json, true}}) {
+    if (path.empty()) continue;
+    const std::string body = json ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
+    if (path == "-")
+      out += body;
+    else
+      adrc::io::write_text_file(path, body);
+  }
+  const auto fails = adrc::studies::failures(t);
+  std::size_t failed = 0;
+  for (const auto& f : fails) failed += f.rows;
+  std::string summary = t.meta["scenario"].get<std::string>() + ": " + std::to_string(t.meta["last"].get<std::size_t>() -
+      t.meta["first"].get<std::size_t>()) + " points, " + std::to_string(t.rows()) + " rows: " +
+      std::to_string(t.rows() - failed) + " ok, " + std::to_string(failed) + " failed\n";
+  for (const auto& f : fails)
+    summary += "  " + f.status + ": " + std::to_string(f.rows) + " rows, e.g. " + f.first_reason + "\n";
+  for (const std::string* p : {&a.csv, &a.json})
+    if (!p->empty() && *p != "-") summary += "wrote " + *p + "\n";
+  const bool all_failed = t.rows() > 0 && failed == t.rows();
+  if (a.csv == "-" || a.json == "-")
+    std::cerr << summary;  // stdout is the table
+  else
+    out += summary;
+  std::cout << out << std::flush;
+  if (!std::cout) return error("cannot write to stdout", kUnexpected);
+  return all_failed ? error("every row of the sweep failed (reasons above)", kAllFailed) : 0;
+}
+
 // `plants [--json]`: the builtin plants of the registry (docs/scenarios.md holds the same text).
 int run_plants(bool json) {
   const std::string out = json ? adrc::io::plants_json().dump(2) + "\n" : adrc::io::plants_markdown();
@@ -238,6 +338,26 @@ int main(int argc, char** argv) {
                 "ranges (Markdown)");
   plants->add_flag("--json", plants_json, "print one JSON array instead");
 
+  SweepArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Run the scenario at every point of a parameter sweep (--vary, or its [sweep] table): design, loop analysis "
+      "and simulation of each point, one row per point, Gamma case and disturbance case (docs/sweeps.md)");
+  sweep->add_option("FILE", file, "scenario file (TOML, see docs/scenarios.md)")->required();
+  sweep->add_option("--vary", sweep_args.vary,
+                    "KEY=SPEC: a numeric path of the file and its values, LO..HI:N[:log] or v1,v2,... "
+                    "(repeatable; replaces the file's [sweep] table)");
+  sweep->add_option("--combine", sweep_args.combine, "how the --vary axes combine: product or zip")
+      ->capture_default_str();
+  sweep->add_option("--case", sweep_args.opt.case_name, "only this Gamma case");
+  sweep->add_option("--disturbance", sweep_args.opt.disturbance, "only this disturbance case");
+  sweep->add_flag("--no-analysis", sweep_args.no_analysis, "skip the loop analysis (margins, peaks, noise gains)");
+  sweep->add_flag("--no-simulation", sweep_args.no_simulation, "skip the simulation (time-domain metrics)");
+  sweep->add_option("--jobs,-j", sweep_args.opt.jobs, "threads (default: all cores)");
+  sweep->add_option("--csv", sweep_args.csv, "write the result table as CSV to this file (- for stdout)");
+  sweep->add_option("--json", sweep_args.json, "write the result table as JSON to this file (- for stdout)");
+  sweep->add_flag("--quiet,-q", sweep_args.quiet, "no progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --help-all, --version
@@ -250,6 +370,7 @@ int main(int argc, char** argv) {
     if (design->parsed()) return emit_opt->count() ? run_emit_header(file, emit) : run_design(file, json);
     if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
+    if (sweep->parsed()) return run_sweep(file, sweep_args);
     if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json, analyze_out);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;
@@ -262,6 +383,8 @@ int main(int argc, char** argv) {
   } catch (const adrc::design::DesignError& e) {
     return error(e.what(), kBadInput);
   } catch (const adrc::report::OutputError& e) {
+    return error(e.what(), kBadInput);
+  } catch (const adrc::studies::TableError& e) {
     return error(e.what(), kBadInput);
   } catch (const std::exception& e) {
     return error(std::string("unexpected: ") + e.what(), kUnexpected);

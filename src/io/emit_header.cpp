@@ -272,12 +272,4 @@ std::string emit_header(const Scenario& s, const GammaCase& c, const design::Des
   return h;
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw ScenarioError(path + ": cannot open for writing");
-  f << text;
-  f.close();
-  if (!f) throw ScenarioError(path + ": write failed");
-}
-
 }  // namespace adrc::io

@@ -23,6 +23,7 @@
 
 #include "toml_reader.hpp"
 
+#include "adrc/io/text_file.hpp"
 #include "adrc/design/compensator.hpp"
 #include "adrc/design/error.hpp"
 
@@ -258,18 +259,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ScenarioError(path + ": cannot open scenario: no such file");
-  if (fs::is_directory(path, ec)) throw ScenarioError(path + ": cannot open scenario: is a directory");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ScenarioError(path + ": cannot open scenario for reading");
-  std::ostringstream text;
-  text << f.rdbuf();
-  if (f.bad()) throw ScenarioError(path + ": error reading the scenario");
-  return parse_scenario(text.str(), path);
-}
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_text_file(path, "scenario"), path); }
 
 design::Design design_case(const Scenario& s, const GammaCase& c) {
   design::DesignSpec spec = s.spec;
@@ -286,6 +276,13 @@ std::vector<design::Design> design_all(const Scenario& s) {
   out.reserve(s.cases.size());
   for (const GammaCase& c : s.cases) out.push_back(design_case(s, c));
   return out;
+}
+
+sim::SimOptions simulation_options(const Scenario& s, std::size_t disturbance) {
+  if (!s.simulation) throw ScenarioError(s.source + ": no [simulation] table: nothing to run (see docs/scenarios.md)");
+  sim::SimOptions o = s.simulation->options;
+  o.disturbance = s.simulation->disturbances.at(disturbance).d;
+  return o;
 }
 
 }  // namespace adrc::io

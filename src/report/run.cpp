@@ -43,8 +43,7 @@ ScenarioRun run_scenario(const io::Scenario& s, bool record, const Progress& pro
           const std::lock_guard<std::mutex> lock(progress_mutex);
           progress(started++, total, s.name + ": Gamma " + s.cases[g].name + ", d = " + sp.disturbances[k].name);
         }
-        sim::SimOptions o = sp.options;
-        o.disturbance = sp.disturbances[k].d;
+        sim::SimOptions o = io::simulation_options(s, k);
         if (!record) o.record_every = 0;
         c.result = sim::simulate(sp.plant, run.designs[g], o);
       } catch (const sim::SimError& e) {

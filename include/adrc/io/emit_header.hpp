@@ -36,6 +36,7 @@
 
 #include "adrc/design/design.hpp"
 #include "adrc/io/scenario.hpp"
+#include "adrc/io/text_file.hpp"  // write_text_file
 
 namespace adrc::io {
 
@@ -65,8 +66,5 @@ std::string make_header_name(const Scenario& s, const GammaCase& c);
 // The header text for design d of case c (d = design_case(s, c)).
 std::string emit_header(const Scenario& s, const GammaCase& c, const design::Design& d,
                         const HeaderOptions& o = {});
-
-// Writes text to path; ScenarioError if the file cannot be written.
-void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace adrc::io

@@ -103,4 +103,8 @@ design::Design design_case(const Scenario& s, const GammaCase& c);
 // design_case for every case, in the file's order (result i is s.cases[i]).
 std::vector<design::Design> design_all(const Scenario& s);
 
+// The options of one run: [simulation]'s, under disturbance case k (an index
+// into SimulationSpec::disturbances). A ScenarioError without [simulation].
+sim::SimOptions simulation_options(const Scenario& s, std::size_t disturbance);
+
 }  // namespace adrc::io

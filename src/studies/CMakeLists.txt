@@ -1,0 +1,9 @@
+# studies: maps over many runs of one scenario (sweeps; Pareto fronts and
+# tuning build on them), and the result table they read and write.
+file(GLOB ADRC_STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(adrc_studies STATIC ${ADRC_STUDIES_SOURCES})
+add_library(adrc::studies ALIAS adrc_studies)
+target_include_directories(adrc_studies PUBLIC ${PROJECT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(adrc_studies PUBLIC adrc::io nlohmann_json::nlohmann_json PRIVATE fmt::fmt Threads::Threads)
+target_compile_options(adrc_studies PRIVATE ${ADRC_WARNINGS})

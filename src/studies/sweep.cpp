@@ -1,0 +1,282 @@
+#include "adrc/studies/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "adrc/design/loop_analysis.hpp"
+#include "adrc/io/emit_header.hpp"
+#include "adrc/io/loop_report.hpp"
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/sim/error.hpp"
+#include "adrc/sim/simulate.hpp"
+
+namespace adrc::studies {
+namespace {
+
+using Kind = Column::Kind;
+
+// The loop columns of one loop-at-a-time margin set, in order.
+constexpr const char* kMarginColumns[] = {"gain_margin", "gm_frequency", "phase_margin", "pm_frequency",
+                                          "delay_margin"};
+constexpr const char* kPeakColumns[] = {"Ms",         "Mt",           "Ms_output",      "Mt_output",
+                                        "noise_to_u", "noise_to_u_h2", "disturbance_dc", "disturbance_peak",
+                                        "bandwidth"};
+
+std::string indexed(const std::string& name, std::size_t i, std::size_t n) {
+  return n == 1 ? name : name + "[" + std::to_string(i) + "]";
+}
+
+// The columns, and which cases and disturbances run, from the base scenario.
+struct Layout {
+  ResultTable empty;  // the columns
+  std::vector<std::size_t> cases, disturbances;  // indices into the scenario's lists
+  std::size_t axes = 0, inputs = 0, outputs = 0, true_inputs = 0;
+  bool analysis = false, simulation = false;
+  std::size_t col_case = 0, col_disturbance = 0, col_status = 0, col_reason = 0, col_loop = 0, col_metric = 0;
+};
+
+Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const SweepOptions& o) {
+  Layout l;
+  l.analysis = o.analysis;
+  l.simulation = o.simulation && s.simulation.has_value();
+  if (!l.analysis && !l.simulation)
+    throw io::ScenarioError(s.source + ": nothing to compute: the loop analysis is off and " +
+                            (o.simulation ? "the scenario has no [simulation] table" : "so is the simulation"));
+  if (o.case_name.empty()) {
+    for (std::size_t i = 0; i < s.cases.size(); ++i) l.cases.push_back(i);
+  } else {
+    l.cases.push_back(static_cast<std::size_t>(&io::find_case(s, o.case_name) - s.cases.data()));
+  }
+  if (l.simulation) {
+    const auto& ds = s.simulation->disturbances;
+    for (std::size_t k = 0; k < ds.size(); ++k)
+      if (o.disturbance.empty() || ds[k].name == o.disturbance) l.disturbances.push_back(k);
+    if (l.disturbances.empty()) {
+      std::string names;
+      for (const auto& d : ds) names += (names.empty() ? "\"" : ", \"") + d.name + "\"";
+      throw io::ScenarioError(s.source + ": no disturbance case \"" + o.disturbance + "\"; the cases are " + names);
+    }
+  } else if (!o.disturbance.empty()) {
+    throw io::ScenarioError(s.source + ": --disturbance \"" + o.disturbance + "\" given, but " +
+                            (s.simulation ? "the simulation is off" : "the scenario has no [simulation] table"));
+  }
+  l.axes = spec.axes.size();
+  l.inputs = static_cast<std::size_t>(s.spec.plant.Bu.cols());
+  ResultTable& t = l.empty;
+  t.add_column("point", Kind::number);
+  for (const io::SweepAxis& a : spec.axes) t.add_column(a.key, Kind::number);
+  l.col_case = t.columns();
+  t.add_column("case", Kind::text);
+  l.col_disturbance = t.columns();
+  t.add_column("disturbance", Kind::text);
+  l.col_status = t.columns();
+  t.add_column("status", Kind::text);
+  l.col_reason = t.columns();
+  t.add_column("reason", Kind::text);
+  l.col_loop = t.columns();
+  if (l.analysis) {
+    for (const char* c : {"stable", "slowest_rate", "spectral_radius"}) t.add_column(c, Kind::number);
+    for (std::size_t j = 0; j < l.inputs; ++j)
+      for (const char* c : kMarginColumns) t.add_column(indexed(c, j, l.inputs), Kind::number);
+    t.add_column("disk_margin", Kind::number);
+    for (const char* c : kPeakColumns) t.add_column(c, Kind::number);
+  }
+  l.col_metric = t.columns();
+  if (l.simulation) {
+    const sim::PlantInfo& truth = s.simulation->plant.plant();
+    l.outputs = truth.outputs.size();
+    l.true_inputs = truth.inputs.size();
+    for (const sim::MetricInfo& m : sim::kMetrics) {
+      const std::size_t n =
+          m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
+      for (std::size_t i = 0; i < n; ++i) t.add_column(indexed(std::string(m.name), i, n), Kind::number);
+    }
+    t.add_column("steps", Kind::number);
+  }
+  t.meta["scenario"] = s.name;
+  t.meta["source"] = s.source;
+  return l;
+}
+
+void fill_loop(ResultTable& t, std::size_t row, const Layout& l, const design::LoopAnalysis& a) {
+  std::size_t c = l.col_loop;
+  t.set(row, c++, a.stable ? 1.0 : 0.0);
+  t.set(row, c++, a.slowest_rate);
+  t.set(row, c++, a.sampled ? a.spectral_radius : std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t j = 0; j < l.inputs; ++j) {
+    const design::StabilityMargins& m = a.input.at(j);
+    for (double v : {m.gain_margin, m.gm_frequency, m.phase_margin, m.pm_frequency, m.delay_margin}) t.set(row, c++, v);
+  }
+  t.set(row, c++, a.disk_margin);
+  for (double v : {a.Ms.value, a.Mt.value, a.Ms_output.value, a.Mt_output.value, a.noise_to_u.value,
+                   a.noise_to_u_h2, a.disturbance_dc, a.disturbance_peak.value, a.bandwidth})
+    t.set(row, c++, v);
+}
+
+void fill_metrics(ResultTable& t, std::size_t row, const Layout& l, const sim::Metrics& m) {
+  std::size_t c = l.col_metric;
+  for (std::size_t k = 0; k < sim::kMetricCount; ++k) {
+    const sim::MetricInfo& info = sim::kMetrics[k];
+    const std::size_t n =
+        info.of == sim::MetricOf::output ? l.outputs : info.of == sim::MetricOf::input ? l.true_inputs : 1;
+    for (std::size_t i = 0; i < n; ++i, ++c)
+      if (i < m.value[k].size()) t.set(row, c, m.value[k][i]);
+  }
+  t.set(row, c, static_cast<double>(m.steps));
+}
+
+std::string unstable_reason(const design::LoopAnalysis& a) {
+  char buf[160];
+  if (a.sampled)
+    std::snprintf(buf, sizeof buf, "the sampled closed loop is unstable: spectral radius %.6g >= 1", a.spectral_radius);
+  else
+    std::snprintf(buf, sizeof buf, "the closed loop is unstable: slowest rate %.6g 1/s >= 0", a.slowest_rate);
+  return buf;
+}
+
+// The rows of one point, appended to t.
+void run_point(ResultTable& t, std::string_view base, const std::string& source, const io::SweepSpec& spec,
+               std::size_t index, const Layout& l) {
+  const io::SweepPoint point = io::sweep_point(spec, index);
+  // Rows first, so that every failure below still leaves them, with the parameters.
+  const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
+  const std::size_t row0 = t.rows();
+  for (std::size_t r = 0; r < l.cases.size() * nd; ++r) {
+    const std::size_t row = t.add_row();
+    t.set(row, 0, static_cast<double>(index));
+    for (std::size_t a = 0; a < l.axes; ++a) t.set(row, 1 + a, point[a].second);
+    t.set(row, l.col_status, std::string("ok"));
+  }
+  const auto fail = [&](std::size_t first, std::size_t count, const char* status, const std::string& why) {
+    for (std::size_t r = first; r < first + count; ++r) {
+      t.set(r, l.col_status, std::string(status));
+      t.set(r, l.col_reason, why);
+    }
+  };
+  io::Scenario s;
+  try {
+    s = io::parse_scenario(point.empty() ? std::string(base) : io::set_numeric(base, point, source), source);
+  } catch (const std::exception& e) {
+    fail(row0, l.cases.size() * nd, "invalid", e.what());
+    return;
+  }
+  for (std::size_t ci = 0; ci < l.cases.size(); ++ci) {
+    const io::GammaCase& gc = s.cases.at(l.cases[ci]);
+    const std::size_t first = row0 + ci * nd;
+    for (std::size_t k = 0; k < nd; ++k) {
+      t.set(first + k, l.col_case, gc.name);
+      if (l.simulation) t.set(first + k, l.col_disturbance, s.simulation->disturbances.at(l.disturbances[k]).name);
+    }
+    design::Design d;
+    try {
+      d = io::design_case(s, gc);
+    } catch (const std::exception& e) {
+      fail(first, nd, "design", e.what());
+      continue;
+    }
+    const bool sampled =
+        d.eso.has_value() && !(s.simulation && s.simulation->options.mode == sim::ControllerMode::continuous);
+    bool stable = true;
+    std::string why_unstable;
+    if (l.analysis) {
+      try {
+        const design::LoopAnalysis a = design::analyze_loop(s.spec.plant, d, io::loop_options(s, d, sampled));
+        for (std::size_t k = 0; k < nd; ++k) fill_loop(t, first + k, l, a);
+        stable = a.stable;
+        if (!stable) why_unstable = unstable_reason(a);
+      } catch (const std::exception& e) {
+        fail(first, nd, "analysis", e.what());
+        continue;
+      }
+    }
+    for (std::size_t k = 0; k < nd && l.simulation; ++k) {
+      try {
+        const sim::Result r = sim::simulate(s.simulation->plant, d, io::simulation_options(s, l.disturbances[k]));
+        fill_metrics(t, first + k, l, r.metrics);
+        if (!stable) fail(first + k, 1, "unstable", why_unstable);
+      } catch (const std::exception& e) {
+        fail(first + k, 1, "simulation", e.what());
+      }
+    }
+    if (!stable && !l.simulation) fail(first, nd, "unstable", why_unstable);
+  }
+}
+
+}  // namespace
+
+ResultTable run_sweep(std::string_view text, const std::string& source, const io::SweepSpec& spec,
+                      const SweepOptions& o) {
+  const io::Scenario base = io::parse_scenario(text, source);
+  const std::size_t n = io::point_count(spec);
+  io::check_keys(spec, text, source);
+  const Layout layout = make_layout(base, spec, o);
+  const std::size_t first = std::min(o.first, n), last = std::min(o.last, n);
+  if (first > last)
+    throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
+                            ") is empty");
+  const std::size_t total = last - first;
+  std::vector<ResultTable> parts(total, layout.empty);
+  std::vector<std::exception_ptr> errors(total);
+  std::atomic<std::size_t> next{0};
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const auto cancelled = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
+  const auto worker = [&] {
+    for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
+      try {
+        run_point(parts[i], text, source, spec, first + i, layout);
+      } catch (...) {  // not a failure of the point (those are rows): e.g. out of memory
+        errors[i] = std::current_exception();
+      }
+      if (o.progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        o.progress(++done, total);
+      }
+    }
+  };
+  const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::min(std::max<std::size_t>(total, 1), o.jobs ? o.jobs : hw);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < jobs; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (cancelled()) throw SweepCancelled("the sweep was interrupted after " + std::to_string(done) + " of " +
+                                        std::to_string(total) + " points");
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  ResultTable t = layout.empty;
+  for (const ResultTable& p : parts) t.append(p);
+  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  for (const io::SweepAxis& a : spec.axes)
+    axes.push_back({{"key", a.key}, {"spec", a.spec}, {"values", a.values.size()}});
+  t.meta["axes"] = axes;
+  t.meta["combine"] = spec.combine == io::SweepSpec::Combine::zip ? "zip" : "product";
+  t.meta["points"] = n;
+  t.meta["first"] = first;
+  t.meta["last"] = last;
+  return t;
+}
+
+std::vector<FailureCount> failures(const ResultTable& t) {
+  std::vector<FailureCount> out;
+  const Column* status = t.find("status");
+  const Column* reason = t.find("reason");
+  if (!status || status->kind != Kind::text) return out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& st = status->texts[r];
+    if (st == "ok") continue;
+    auto it = std::find_if(out.begin(), out.end(), [&](const FailureCount& f) { return f.status == st; });
+    if (it == out.end()) {
+      out.push_back({st, 0, reason && reason->kind == Kind::text ? reason->texts[r] : ""});
+      it = out.end() - 1;
+    }
+    ++it->rows;
+  }
+  return out;
+}
+
+}  // namespace adrc::studies
