@@ -34,6 +34,7 @@ std::string indexed(const std::string& name, std::size_t i, std::size_t n) {
 struct Layout {
   ResultTable empty;  // the columns
   std::vector<std::size_t> cases, disturbances;  // indices into the scenario's lists
+  std::vector<std::string> case_names, disturbance_names;  // theirs (a point cannot change a name)
   std::size_t axes = 0, inputs = 0, outputs = 0, true_inputs = 0;
   bool analysis = false, simulation = false;
   std::size_t col_case = 0, col_disturbance = 0, col_status = 0, col_reason = 0, col_loop = 0, col_metric = 0;
@@ -64,6 +65,8 @@ Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const Sweep
     throw io::ScenarioError(s.source + ": --disturbance \"" + o.disturbance + "\" given, but " +
                             (s.simulation ? "the simulation is off" : "the scenario has no [simulation] table"));
   }
+  for (std::size_t c : l.cases) l.case_names.push_back(s.cases[c].name);
+  for (std::size_t k : l.disturbances) l.disturbance_names.push_back(s.simulation->disturbances[k].name);
   l.axes = spec.axes.size();
   l.inputs = static_cast<std::size_t>(s.spec.plant.Bu.cols());
   ResultTable& t = l.empty;
@@ -149,6 +152,8 @@ void run_point(ResultTable& t, std::string_view base, const std::string& source,
     const std::size_t row = t.add_row();
     t.set(row, 0, static_cast<double>(index));
     for (std::size_t a = 0; a < l.axes; ++a) t.set(row, 1 + a, point[a].second);
+    t.set(row, l.col_case, l.case_names[r / nd]);
+    if (l.simulation) t.set(row, l.col_disturbance, l.disturbance_names[r % nd]);
     t.set(row, l.col_status, std::string("ok"));
   }
   const auto fail = [&](std::size_t first, std::size_t count, const char* status, const std::string& why) {
@@ -167,10 +172,6 @@ void run_point(ResultTable& t, std::string_view base, const std::string& source,
   for (std::size_t ci = 0; ci < l.cases.size(); ++ci) {
     const io::GammaCase& gc = s.cases.at(l.cases[ci]);
     const std::size_t first = row0 + ci * nd;
-    for (std::size_t k = 0; k < nd; ++k) {
-      t.set(first + k, l.col_case, gc.name);
-      if (l.simulation) t.set(first + k, l.col_disturbance, s.simulation->disturbances.at(l.disturbances[k]).name);
-    }
     design::Design d;
     try {
       d = io::design_case(s, gc);
@@ -198,8 +199,11 @@ void run_point(ResultTable& t, std::string_view base, const std::string& source,
         const sim::Result r = sim::simulate(s.simulation->plant, d, io::simulation_options(s, l.disturbances[k]));
         fill_metrics(t, first + k, l, r.metrics);
         if (!stable) fail(first + k, 1, "unstable", why_unstable);
-      } catch (const std::exception& e) {
-        fail(first + k, 1, "simulation", e.what());
+      } catch (const std::exception& e) {  // an unstable loop is the reason a run diverges
+        if (stable)
+          fail(first + k, 1, "simulation", e.what());
+        else
+          fail(first + k, 1, "unstable", why_unstable + "; the run: " + e.what());
       }
     }
     if (!stable && !l.simulation) fail(first, nd, "unstable", why_unstable);
