@@ -33,6 +33,7 @@ import numpy as _np
 from . import _adrc
 from . import _arrays
 from ._result import Result, ScenarioRun
+from ._sweep import SweepResult, sweep, read_table
 from ._analysis import (StateSpace, StabilityMargins, LoopAnalysis, LoopSystems, CaseAnalysis,
                         freqresp, hinfnorm, h2norm, poles, frequency_grid, margins, analyze)
 
@@ -44,7 +45,8 @@ ScenarioError = _adrc.ScenarioError
 SimError = _adrc.SimError
 OutputError = _adrc.OutputError
 EquationError = _adrc.EquationError
-for _e in (Error, DesignError, ScenarioError, SimError, OutputError, EquationError):
+TableError = _adrc.TableError
+for _e in (Error, DesignError, ScenarioError, SimError, OutputError, EquationError, TableError):
     _e.__module__ = "adrc"
 
 PlantModel = _adrc.PlantModel
@@ -69,6 +71,7 @@ __all__ = [
     "reproduce",
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
     "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
+    "sweep", "SweepResult", "read_table", "TableError",
 ]
 
 

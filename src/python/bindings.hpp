@@ -21,6 +21,7 @@ void bind_sim(py::module_& m);
 void bind_controller(py::module_& m);  // adrc.Controller (bind_controller.cpp)
 void bind_plants(py::module_& m);  // before bind_sim: Scenario.true_plant returns a PlantSpec
 void bind_analysis(py::module_& m);  // adrc.StateSpace, margins, analyze (bind_analysis.cpp)
+void bind_studies(py::module_& m);   // adrc.sweep, the result table (bind_studies.cpp)
 
 // A numpy array that owns `v` (moved, no copy), with the given shape.
 py::array take_vector(std::vector<double>&& v, const std::vector<py::ssize_t>& shape);

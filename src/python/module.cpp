@@ -102,4 +102,5 @@ PYBIND11_MODULE(_adrc, m) {
   adrc::python::bind_sim(m);
   adrc::python::bind_controller(m);
   adrc::python::bind_analysis(m);
+  adrc::python::bind_studies(m);
 }

@@ -20,19 +20,25 @@ bool parse_number(std::string_view s, double& v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && !std::isnan(v);
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+std::string csv_field(const std::string& s, bool force_quotes = false) {
+  if (!force_quotes && s.find_first_of(",\"\r\n") == std::string::npos) return s;
   std::string q = "\"";
   for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
 
+struct Field {
+  std::string text;
+  bool quoted = false;  // written in quotes: text, even when empty or numeric
+  bool empty() const { return text.empty() && !quoted; }
+};
+
 // RFC 4180 records; line numbers (1-based) of each record's start.
-std::vector<std::vector<std::string>> csv_records(std::string_view text, const std::string& source,
-                                                  std::vector<std::size_t>& lines) {
-  std::vector<std::vector<std::string>> out;
-  std::vector<std::string> rec;
-  std::string field;
+std::vector<std::vector<Field>> csv_records(std::string_view text, const std::string& source,
+                                            std::vector<std::size_t>& lines) {
+  std::vector<std::vector<Field>> out;
+  std::vector<Field> rec;
+  Field field;
   bool quoted = false, in_record = false;
   std::size_t line = 1, start = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -40,14 +46,14 @@ std::vector<std::vector<std::string>> csv_records(std::string_view text, const s
     if (quoted) {
       if (c == '"') {
         if (i + 1 < text.size() && text[i + 1] == '"') {
-          field += '"';
+          field.text += '"';
           ++i;
         } else {
           quoted = false;
         }
       } else {
         if (c == '\n') ++line;
-        field += c;
+        field.text += c;
       }
       continue;
     }
@@ -58,14 +64,14 @@ std::vector<std::vector<std::string>> csv_records(std::string_view text, const s
     if (c == '"') {
       if (!field.empty())
         throw TableError(source + ":" + std::to_string(line) + ": a quote inside an unquoted field");
-      quoted = true;
+      quoted = field.quoted = true;
     } else if (c == ',') {
       rec.push_back(std::move(field));
-      field.clear();
+      field = {};
     } else if (c == '\n' || c == '\r') {
       if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
       rec.push_back(std::move(field));
-      field.clear();
+      field = {};
       if (!(rec.size() == 1 && rec[0].empty())) {  // blank lines are skipped
         out.push_back(std::move(rec));
         lines.push_back(start);
@@ -74,7 +80,7 @@ std::vector<std::vector<std::string>> csv_records(std::string_view text, const s
       in_record = false;
       ++line;
     } else {
-      field += c;
+      field.text += c;
     }
   }
   if (quoted) throw TableError(source + ":" + std::to_string(start) + ": a quoted field is not closed");
@@ -92,7 +98,7 @@ ResultTable read_csv(std::string_view text, const std::string& source) {
   std::vector<std::size_t> lines;
   const auto recs = csv_records(text, source, lines);
   if (recs.empty()) throw TableError(source + ": empty: expected a header row of column names");
-  const std::vector<std::string>& head = recs[0];
+  const std::vector<Field>& head = recs[0];
   const std::size_t nc = head.size();
   std::vector<bool> numeric(nc, true);
   for (std::size_t r = 1; r < recs.size(); ++r) {
@@ -100,15 +106,16 @@ ResultTable read_csv(std::string_view text, const std::string& source) {
       throw TableError(source + ":" + std::to_string(lines[r]) + ": " + std::to_string(recs[r].size()) +
                        " fields, expected " + std::to_string(nc) + " (the header's)");
     for (std::size_t c = 0; c < nc; ++c) {
+      const Field& f = recs[r][c];
       double v;
-      if (!recs[r][c].empty() && !parse_number(recs[r][c], v)) numeric[c] = false;
+      if (f.quoted || (!f.empty() && !parse_number(f.text, v))) numeric[c] = false;
     }
   }
   ResultTable t;
   for (std::size_t c = 0; c < nc; ++c) {
-    if (head[c].empty()) throw TableError(source + ":" + std::to_string(lines[0]) + ": column " + std::to_string(c + 1) + " has no name");
+    if (head[c].text.empty()) throw TableError(source + ":" + std::to_string(lines[0]) + ": column " + std::to_string(c + 1) + " has no name");
     try {
-      t.add_column(head[c], numeric[c] ? Column::Kind::number : Column::Kind::text);
+      t.add_column(head[c].text, numeric[c] ? Column::Kind::number : Column::Kind::text);
     } catch (const TableError& e) {
       throw TableError(source + ":" + std::to_string(lines[0]) + ": " + e.what());
     }
@@ -118,10 +125,10 @@ ResultTable read_csv(std::string_view text, const std::string& source) {
     for (std::size_t c = 0; c < nc; ++c) {
       if (numeric[c]) {
         double v = kMissing;
-        if (!recs[r][c].empty()) parse_number(recs[r][c], v);
+        if (!recs[r][c].empty()) parse_number(recs[r][c].text, v);
         t.set(row, c, v);
       } else {
-        t.set(row, c, recs[r][c]);
+        t.set(row, c, recs[r][c].text);
       }
     }
   }
@@ -262,7 +269,13 @@ std::string to_csv(const ResultTable& t) {
   for (std::size_t c = 0; c < t.columns(); ++c) out += (c ? "," : "") + csv_field(t.column(c).name);
   out += "\n";
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    for (std::size_t c = 0; c < t.columns(); ++c) out += (c ? "," : "") + csv_field(t.cell_text(r, c));
+    for (std::size_t c = 0; c < t.columns(); ++c) {
+      // text is quoted when it could read as a number or as missing
+      double v;
+      const bool text = t.column(c).kind == Column::Kind::text;
+      const std::string cell = t.cell_text(r, c);
+      out += (c ? "," : "") + csv_field(cell, text && (cell.empty() || parse_number(cell, v)));
+    }
     out += "\n";
   }
   return out;

@@ -50,7 +50,7 @@ ResultTable random_table(std::uint64_t seed, std::size_t rows) {
   t.add_column("a", Kind::number);
   t.add_column("name, with \"quotes\"", Kind::text);
   t.add_column("b[1]", Kind::number);
-  const char* texts[] = {"ok", "diag(1,10)", "say \"hi\"", "two\nlines", "", "x,y", " spaced "};
+  const char* texts[] = {"ok", "diag(1,10)", "say \"hi\"", "two\nlines", "", "x,y", " spaced ", "1", "inf"};
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = t.add_row();
     double v;
@@ -116,6 +116,19 @@ TEST(ResultTable, CsvQuotesOnlyWhatNeedsIt) {
   t.set(r, 1, 0.1);
   t.set(r, 2, std::string("say \"x\""));
   EXPECT_EQ(to_csv(t), "point,\"compensator.Gamma[diag(1,10)].value[1][1]\",case\n3,0.1,\"say \"\"x\"\"\"\n");
+}
+
+// An empty or numeric-looking text is quoted, so that an all-empty text
+// column (a sweep's reasons when every row is ok) reads back as text.
+TEST(ResultTable, TextThatLooksLikeANumberOrMissingStaysText) {
+  ResultTable t;
+  t.add_column("reason", Kind::text);
+  t.add_column("case", Kind::text);
+  t.add_column("spectral_radius", Kind::number);
+  const std::size_t r = t.add_row();
+  t.set(r, 1, std::string("1"));
+  EXPECT_EQ(to_csv(t), "reason,case,spectral_radius\n\"\",\"1\",\n");
+  expect_same(t, read_table(to_csv(t), "t.csv"));
 }
 
 TEST(ResultTable, ReadsCrlfBlankLinesAndPlusSign) {

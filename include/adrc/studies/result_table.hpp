@@ -2,17 +2,19 @@
 // or of text. What `adrc sweep` writes and `adrc pareto` reads, as CSV or JSON.
 //
 // CSV (RFC 4180): a header row of the column names, then one line per row; a
-// field holding a comma, a quote or a line break is quoted ("" for a quote).
+// field holding a comma, a quote or a line break is quoted ("" for a quote),
+// and so is a text that would read as a number or as missing ("", "1").
 // Numbers are written in the shortest form that reads back bit for bit
-// (0.1, 5e-324, inf, -inf); a missing number (NaN) is an empty field.
+// (0.1, 5e-324, inf, -inf), never quoted; a missing number (NaN) is an empty
+// field.
 //
 // JSON: {"meta": {...}, "columns": [{"name": ..., "kind": "number"|"text"}],
 // "rows": [{name: value, ...}, ...]}. JSON has no infinity, so +-inf are the
 // strings "inf" and "-inf"; a missing number is null.
 //
-// Reading either back gives the same table (numbers bit for bit); a text
-// column is one that holds something other than a number in some row (CSV), or
-// that the JSON declares as text.
+// Reading either back gives the same table (numbers bit for bit); in CSV a
+// text column is one with a quoted field or a field that is not a number in
+// some row (a table with no rows reads as all numbers), in JSON the declared kind.
 #pragma once
 
 #include <cstddef>
