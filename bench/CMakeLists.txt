@@ -17,3 +17,9 @@ target_compile_options(bench_design PRIVATE ${ADRC_WARNINGS})
 add_executable(peer_adrc peer_adrc.cpp)
 target_link_libraries(peer_adrc PRIVATE adrc::sim adrc_bench_baseline)
 target_compile_options(peer_adrc PRIVATE ${ADRC_WARNINGS})
+
+# `adrc sweep`: a 1,000-point sweep on one and two threads, and one point's parts.
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE adrc::studies benchmark::benchmark)
+target_compile_options(bench_sweep PRIVATE ${ADRC_WARNINGS})
+target_compile_definitions(bench_sweep PRIVATE ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
