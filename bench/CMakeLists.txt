@@ -15,8 +15,9 @@ target_compile_options(bench_design PRIVATE ${ADRC_WARNINGS})
 
 # The adrc side of bench/peers/run (one piece of work per call, JSON out).
 add_executable(peer_adrc peer_adrc.cpp)
-target_link_libraries(peer_adrc PRIVATE adrc::sim adrc_bench_baseline)
+target_link_libraries(peer_adrc PRIVATE adrc::sim adrc::studies adrc_bench_baseline)
 target_compile_options(peer_adrc PRIVATE ${ADRC_WARNINGS})
+target_compile_definitions(peer_adrc PRIVATE ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `adrc sweep`: a 1,000-point sweep on one and two threads, and one point's parts.
 add_executable(bench_sweep bench_sweep.cpp)

@@ -14,8 +14,6 @@
 // Not a test: run build/release/bench/bench_sweep.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -26,44 +24,15 @@
 #include "adrc/io/scenario_paths.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "sweep_setup.hpp"
 
 namespace {
 
 using namespace adrc;
 
-const std::string& scenario() {
-  static const std::string text = [] {
-    std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_case_study.toml");
-    std::stringstream s;
-    s << f.rdbuf();
-    std::string t = s.str();
-    for (const auto& [from, to] : {std::pair<std::string, std::string>{"integrator = \"rk4\"",
-                                                                        "integrator = \"dopri5\"\nrtol = 1e-8"},
-                                   {"poles = [-400.0, -400.0, -400.0]", "bandwidth = 400.0"},
-                                   {"record_every = 10", "record_every = 0"}}) {
-      const auto at = t.find(from);
-      if (at == std::string::npos) throw std::runtime_error("bench_sweep: the case study changed: no " + from);
-      t.replace(at, from.size(), to);
-    }
-    return io::set_numeric(t, {{"simulation.h", 1e-2}});
-  }();
-  return text;
-}
-
-io::SweepSpec spec() {
-  io::SweepSpec s;
-  s.axes = {io::parse_vary("compensator.Gamma[diag(1,10)].value[1][1]=0..100:25"),
-            io::parse_vary("observer.bandwidth=100..1000:40:log")};
-  return s;
-}
-
-studies::SweepOptions options(std::size_t jobs) {
-  studies::SweepOptions o;
-  o.case_name = "diag(1,10)";
-  o.disturbance = "sin";
-  o.jobs = jobs;
-  return o;
-}
+const std::string& scenario() { return bench::sweep_scenario(); }
+io::SweepSpec spec() { return bench::sweep_spec(); }
+studies::SweepOptions options(std::size_t jobs) { return bench::sweep_options(jobs); }
 
 void BM_sweep(benchmark::State& st) {
   const io::SweepSpec sp = spec();

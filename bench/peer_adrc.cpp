@@ -11,6 +11,9 @@
 //   peer_adrc cloop REPS       the hand-written C loop of the same (bench/baseline_case_study.c); check = IAE
 //   peer_adrc step REPS        core::Controller::step(), case study, double, Ts = 1e-4; check = last u
 //   peer_adrc gains            F and L of the simulated design, for the peers' own loops
+//   peer_adrc sweep REPS JOBS  the 1,000-point sweep of bench/sweep_setup.hpp (design, loop analysis and
+//                              simulation of every point) on JOBS threads; median_s is per point (wall);
+//                              check = the IAE of point 0; "iae" lists every point's
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +32,7 @@
 #include "adrc/sim/plants/case_study.hpp"
 #include "adrc/sim/simulator.hpp"
 #include "case_study_setup.hpp"
+#include "sweep_setup.hpp"
 
 namespace {
 
@@ -58,12 +62,28 @@ void print(double median, long calls, double check) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: peer_adrc care|sim|dopri5|cloop|step REPS | gains\n");
+    std::fprintf(stderr, "usage: peer_adrc care|sim|dopri5|cloop|step REPS | sweep REPS JOBS | gains\n");
     return 2;
   }
   const std::string what = argv[1];
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const design::DesignSpec s = spec();
+  if (what == "sweep") {
+    const std::size_t jobs = argc > 3 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[3]))) : 0;
+    studies::ResultTable t;
+    const double per_point = median_seconds(reps, 1, [&] {
+      t = studies::run_sweep(bench::sweep_scenario(), "sweep.toml", bench::sweep_spec(), bench::sweep_options(jobs));
+    }) / 1000.0;
+    if (!studies::failures(t).empty() || t.rows() != 1000) {
+      std::fprintf(stderr, "peer_adrc sweep: %zu rows, some failed\n", t.rows());
+      return 1;
+    }
+    const auto& iae = t.at("iae").numbers;
+    std::printf("{\"median_s\": %.9e, \"calls\": %d, \"check\": %.17g, \"iae\": [", per_point, reps * 1000, iae.at(0));
+    for (std::size_t i = 0; i < iae.size(); ++i) std::printf("%s%.17g", i ? ", " : "", iae[i]);
+    std::printf("]}\n");
+    return 0;
+  }
   if (what == "gains") {
     const design::Design d = design::design(s);
     std::printf("{\"F\": [%.17g, %.17g, %.17g], \"L\": [%.17g, %.17g, %.17g]}\n", d.F(0, 0), d.F(0, 1), d.F(0, 2),

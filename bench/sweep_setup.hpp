@@ -1,0 +1,54 @@
+// The 1,000-point sweep shared by bench_sweep.cpp and peer_adrc.cpp (the
+// adrc side of bench/peers/run's sweep item): the case study with the
+// bandwidth-parametrized observer, Dormand-Prince at rtol 1e-8, atol 1e-10,
+// T = 10 s, metrics on a 1e-2 grid; Gamma_22 = 0..100 (25 values) x
+// omega_o = 100..1000 (40, log), case diag(1,10), d = 2 sin t.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/io/sweep_spec.hpp"
+#include "adrc/studies/sweep.hpp"
+
+namespace adrc::bench {
+
+inline const std::string& sweep_scenario() {
+  static const std::string text = [] {
+    std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_case_study.toml");
+    std::stringstream s;
+    s << f.rdbuf();
+    std::string t = s.str();
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"integrator = \"rk4\"",
+                                                                        "integrator = \"dopri5\"\nrtol = 1e-8"},
+                                   {"poles = [-400.0, -400.0, -400.0]", "bandwidth = 400.0"},
+                                   {"record_every = 10", "record_every = 0"}}) {
+      const auto at = t.find(from);
+      if (at == std::string::npos) throw std::runtime_error("sweep_setup: the case study changed: no " + from);
+      t.replace(at, from.size(), to);
+    }
+    return io::set_numeric(t, {{"simulation.h", 1e-2}});
+  }();
+  return text;
+}
+
+inline io::SweepSpec sweep_spec() {
+  io::SweepSpec s;
+  s.axes = {io::parse_vary("compensator.Gamma[diag(1,10)].value[1][1]=0..100:25"),
+            io::parse_vary("observer.bandwidth=100..1000:40:log")};
+  return s;
+}
+
+inline studies::SweepOptions sweep_options(std::size_t jobs) {
+  studies::SweepOptions o;
+  o.case_name = "diag(1,10)";
+  o.disturbance = "sin";
+  o.jobs = jobs;
+  return o;
+}
+
+}  // namespace adrc::bench
