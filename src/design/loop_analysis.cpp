@@ -150,10 +150,7 @@ StateSpace LoopSystems::noise_to_u() const { return subsystem(closed, range(0, m
 StateSpace LoopSystems::disturbance_to_y() const { return subsystem(closed, range(m, r), range(m, q)); }
 StateSpace LoopSystems::reference_to_y_error() const { return subsystem(closed, range(m, r), range(m + q, nz)); }
 
-ReferenceToY::ReferenceToY(const LoopSystems& s)
-    : n_to_y_(s.reference_to_y_error()), M_(s.reference_M), rho_(s.rho), r_(s.r), nz_(s.nz) {}
-
-ComplexMatrix ReferenceToY::operator()(double w) const { return from(n_to_y_(w), w); }
+ReferenceToY::ReferenceToY(const LoopSystems& s) : M_(s.reference_M), rho_(s.rho), r_(s.r), nz_(s.nz) {}
 
 ComplexMatrix ReferenceToY::from(const ComplexMatrix& n_to_y, double w) const {
   // y = (n -> y) (-z_ref), z_ref = Xi v.
@@ -181,8 +178,9 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
   a.sampled = s.closed.discrete();
   a.Ts = s.closed.Ts;
   a.one_sample_delay = a.sampled && opt.one_sample_delay;
+  // One eigendecomposition of the closed loop: every block below shares its A.
   a.poles = poles(s.closed);
-  a.stable = is_stable(s.closed);
+  a.stable = is_stable(a.poles, a.sampled);
   if (a.sampled) {
     a.spectral_radius = a.poles.size() ? a.poles.cwiseAbs().maxCoeff() : 0;
     a.slowest_rate = std::log(a.spectral_radius) / a.Ts;
@@ -192,31 +190,44 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
 
   // The grid: shaped by the open-loop and the closed-loop poles.
   std::vector<std::complex<double>> features = frequency_features(s.loop_input);
-  for (const auto& f : frequency_features(s.closed)) features.push_back(f);
+  for (const auto& f : frequency_features(s.closed, a.poles)) features.push_back(f);
   a.grid = frequency_grid(features, a.Ts);
+  const std::size_t K = a.grid.size();
+
+  // One pass of the whole closed loop over the grid gives every block
+  // (inputs [w_u | d | n], outputs [u | y | z + n]): the sensitivities of the
+  // multiloop margins, the peaks' grid values, the bandwidth's scan.
+  const FrequencyResponse CL(s.closed);
+  const ComplexMatrix G0 = CL(0.0);
+  const auto cl = [&](double w) { return w == 0 ? G0 : CL(w); };
+  std::vector<ComplexMatrix> Gk(K);
+  for (std::size_t k = 0; k < K; ++k) Gk[k] = CL(a.grid[k]);
+  const Eigen::Index m = s.m, q = s.q, r = s.r, nz = s.nz;
 
   // Loop-at-a-time margins: l_i = 1/[S]_ii - 1; one channel: l = L directly.
-  const FrequencyResponse Li(s.loop_input), Si(s.input_sensitivity()), So(s.output_sensitivity());
-  for (Eigen::Index i = 0; i < s.m; ++i) {
-    const LoopGain l = s.m == 1 ? LoopGain([&](double w) { return Li.scalar(w); })
-                                : LoopGain([&, i](double w) { return 1.0 / Si(w)(i, i) - 1.0; });
-    a.input.push_back(margins(l, a.grid, a.Ts));
+  // S_i is the closed loop's block w_u -> u, S_o its block n -> z + n.
+  const auto sensitivity_margins = [&](Eigen::Index row, Eigen::Index col) {
+    std::vector<std::complex<double>> v(K);
+    for (std::size_t k = 0; k < K; ++k) v[k] = 1.0 / Gk[k](row, col) - 1.0;
+    return margins([&](double w) { return 1.0 / CL(w)(row, col) - 1.0; }, a.grid, v, a.Ts);
+  };
+  if (m == 1) {
+    const FrequencyResponse Li(s.loop_input);
+    a.input.push_back(margins([&](double w) { return Li.scalar(w); }, a.grid, a.Ts));
+  } else {
+    for (Eigen::Index i = 0; i < m; ++i) a.input.push_back(sensitivity_margins(i, i));
   }
-  for (Eigen::Index i = 0; i < s.r; ++i) {
-    if (s.m == 1 && s.nz == 1) {  // one loop: broken at the output it is L again
+  for (Eigen::Index i = 0; i < r; ++i) {
+    if (m == 1 && nz == 1) {  // one loop: broken at the output it is L again
       a.output.push_back(a.input[0]);
       continue;
     }
-    const LoopGain l = [&, i](double w) { return 1.0 / So(w)(i, i) - 1.0; };
-    a.output.push_back(margins(l, a.grid, a.Ts));
+    a.output.push_back(sensitivity_margins(m + r + i, m + q + i));
   }
 
-  // Peaks: one pass of the whole closed loop over the grid gives every block
-  // (inputs [w_u | d | n], outputs [u | y | z + n]); each block's grid peak,
-  // refined, seeds AB13DD (norms.hpp). H2 from the gramian. Infinite when unstable.
-  const FrequencyResponse CL(s.closed);
+  // Peaks: each block's grid peak, refined, seeds AB13DD (norms.hpp). H2
+  // from the gramian. Infinite when unstable.
   const ReferenceToY Tvy(s);
-  const Eigen::Index m = s.m, q = s.q, r = s.r, nz = s.nz;
   const ComplexMatrix Im = ComplexMatrix::Identity(m, m), Iz = ComplexMatrix::Identity(nz, nz);
   // The blocks as functions of the closed loop's response G.
   const std::vector<std::function<double(const ComplexMatrix&)>> block = {
@@ -228,36 +239,35 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
       [&](const ComplexMatrix& G) { return max_singular_value(G.block(m, m, r, q)); },             // d -> y
       [&](const ComplexMatrix& G) { return max_singular_value(G.topLeftCorner(m, m) - 0.5 * Im); },  // S_i - I/2
   };
-  std::vector<std::vector<double>> values(block.size(), std::vector<double>(a.grid.size()));
-  for (std::size_t k = 0; k < a.grid.size(); ++k) {
-    const ComplexMatrix G = CL(a.grid[k]);
-    for (std::size_t b = 0; b < block.size(); ++b) values[b][k] = block[b](G);
-  }
   std::vector<PeakGain> peaks(block.size());
-  for (std::size_t b = 0; b < block.size(); ++b)
-    peaks[b] = grid_peak([&](double w) { return block[b](CL(w)); }, a.grid, values[b]);
+  std::vector<double> values(K);
+  for (std::size_t b = 0; b < block.size(); ++b) {
+    for (std::size_t k = 0; k < K; ++k) values[k] = block[b](Gk[k]);
+    peaks[b] = grid_peak([&](double w) { return block[b](cl(w)); }, a.grid, values);
+  }
   const StateSpace S = s.input_sensitivity(), Sout = s.output_sensitivity();
-  a.Ms = hinfnorm(S, peaks[0]);
-  a.Mt = hinfnorm(complement(S), peaks[1]);
-  a.Ms_output = hinfnorm(Sout, peaks[2]);
-  a.Mt_output = hinfnorm(complement(Sout), peaks[3]);
+  a.Ms = hinfnorm(S, peaks[0], a.poles);
+  a.Mt = hinfnorm(complement(S), peaks[1], a.poles);
+  a.Ms_output = hinfnorm(Sout, peaks[2], a.poles);
+  a.Mt_output = hinfnorm(complement(Sout), peaks[3], a.poles);
   const StateSpace nu = s.noise_to_u();
-  a.noise_to_u = hinfnorm(nu, peaks[4]);
+  a.noise_to_u = hinfnorm(nu, peaks[4], a.poles);
   a.noise_to_u_h2 = h2norm(nu);
-  const StateSpace dy = s.disturbance_to_y();
-  a.disturbance_peak = hinfnorm(dy, peaks[5]);
-  a.disk_margin = disk_margin_from_peak(hinfnorm(shifted(S, -0.5), peaks[6]).value);
-  a.disturbance_dc = a.stable ? max_singular_value(CL(0.0).block(m, m, r, q)) : kInf;
+  a.disturbance_peak = hinfnorm(s.disturbance_to_y(), peaks[5], a.poles);
+  a.disk_margin = disk_margin_from_peak(hinfnorm(shifted(S, -0.5), peaks[6], a.poles).value);
+  a.disturbance_dc = a.stable ? max_singular_value(G0.block(m, m, r, q)) : kInf;
 
   // Bandwidth: the first -3 dB point of v -> y below the DC gain.
   a.bandwidth = kNaN;
   if (a.stable) {
-    const auto gain = [&](double w) { return max_singular_value(Tvy.from(CL(w).block(m, m + q, r, nz), w)); };
-    const double target = gain(0.0) / std::sqrt(2.0);
-    const auto f = [&](double w) { return gain(w) - target; };
-    double prev_w = 0, prev_f = f(0.0);
-    for (double w : a.grid) {
-      const double fw = f(w);
+    const auto gain = [&](const ComplexMatrix& G, double w) {
+      return max_singular_value(Tvy.from(G.block(m, m + q, r, nz), w));
+    };
+    const double target = gain(G0, 0.0) / std::sqrt(2.0);
+    const auto f = [&](double w) { return gain(cl(w), w) - target; };
+    double prev_w = 0, prev_f = gain(G0, 0.0) - target;
+    for (std::size_t k = 0; k < K; ++k) {
+      const double w = a.grid[k], fw = gain(Gk[k], w) - target;
       if (prev_f > 0 && fw <= 0) {
         std::uintmax_t iters = 200;
         const auto root = boost::math::tools::toms748_solve(f, prev_w, w, prev_f, fw,

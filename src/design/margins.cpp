@@ -5,6 +5,9 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
+#include <string>
+
+#include "adrc/design/error.hpp"
 
 namespace adrc::design {
 namespace {
@@ -68,10 +71,18 @@ std::vector<double> frequency_grid(const std::vector<std::complex<double>>& feat
 }
 
 StabilityMargins margins(const LoopGain& l, const std::vector<double>& grid, double Ts) {
+  std::vector<std::complex<double>> v(grid.size());
+  for (std::size_t k = 0; k < grid.size(); ++k) v[k] = l(grid[k]);
+  return margins(l, grid, v, Ts);
+}
+
+StabilityMargins margins(const LoopGain& l, const std::vector<double>& grid,
+                         const std::vector<std::complex<double>>& v, double Ts) {
+  if (v.size() != grid.size())
+    throw DesignError("margins: " + std::to_string(v.size()) + " values for " + std::to_string(grid.size()) +
+                      " frequencies");
   StabilityMargins m;
   const std::size_t K = grid.size();
-  std::vector<std::complex<double>> v(K);
-  for (std::size_t k = 0; k < K; ++k) v[k] = l(grid[k]);
   const auto logmag = [&](double w) { return std::log(std::abs(l(w))); };
   const auto imag = [&](double w) { return l(w).imag(); };
 

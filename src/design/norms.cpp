@@ -65,17 +65,18 @@ PeakGain grid_peak(const std::function<double(double)>& gain, const std::vector<
 
 PeakGain hinfnorm(const StateSpace& sys) {
   validate(sys);
-  if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
+  const ComplexVector p = poles(sys);
+  if (!is_stable(p, sys.discrete())) return {kInf, std::numeric_limits<double>::quiet_NaN()};
   if (sys.inputs() == 0 || sys.outputs() == 0) return {0, 0};
   if (sys.order() == 0) return {Eigen::JacobiSVD<Matrix>(sys.D).singularValues()(0), 0};
   // The pole-shaped grid of margins.hpp, and w -> infinity for a continuous system.
   const FrequencyResponse fr(sys);
-  const std::vector<double> grid = frequency_grid(frequency_features(sys), sys.Ts);
+  const std::vector<double> grid = frequency_grid(frequency_features(sys, p), sys.Ts);
   std::vector<double> values(grid.size());
   for (std::size_t k = 0; k < grid.size(); ++k) values[k] = gain_at(fr, grid[k]);
   PeakGain seed = grid_peak([&](double w) { return gain_at(fr, w); }, grid, values);
   if (!sys.discrete() && gain_at(fr, kInf) > seed.value) seed = {gain_at(fr, kInf), kInf};
-  return hinfnorm(sys, seed);
+  return hinfnorm(sys, seed, p);
 }
 
 // AB13DD alone can stall at a local peak or at the lower bound ||D|| (as
@@ -83,7 +84,12 @@ PeakGain hinfnorm(const StateSpace& sys) {
 // response seeds AB13DD's FPEAK and bounds its answer from below.
 PeakGain hinfnorm(const StateSpace& sys, const PeakGain& seed) {
   validate(sys);
-  if (!is_stable(sys)) return {kInf, std::numeric_limits<double>::quiet_NaN()};
+  return hinfnorm(sys, seed, poles(sys));
+}
+
+PeakGain hinfnorm(const StateSpace& sys, const PeakGain& seed, const ComplexVector& poles) {
+  validate(sys);
+  if (!is_stable(poles, sys.discrete())) return {kInf, std::numeric_limits<double>::quiet_NaN()};
   const Int n = static_cast<Int>(sys.order()), m = static_cast<Int>(sys.inputs()),
             p = static_cast<Int>(sys.outputs());
   if (m == 0 || p == 0) return {0, 0};

@@ -59,10 +59,11 @@ ComplexVector poles(const StateSpace& s) {
   return Eigen::EigenSolver<Matrix>(s.A, false).eigenvalues();
 }
 
-bool is_stable(const StateSpace& s) {
-  const ComplexVector p = poles(s);
+bool is_stable(const StateSpace& s) { return is_stable(poles(s), s.discrete()); }
+
+bool is_stable(const ComplexVector& p, bool discrete) {
   for (Eigen::Index i = 0; i < p.size(); ++i)
-    if (s.discrete() ? !(std::abs(p[i]) < 1) : !(p[i].real() < 0)) return false;
+    if (discrete ? !(std::abs(p[i]) < 1) : !(p[i].real() < 0)) return false;
   return true;
 }
 
@@ -70,9 +71,10 @@ std::complex<double> s_equivalent(std::complex<double> pole, double Ts) {
   return Ts > 0 ? std::log(pole) / Ts : pole;
 }
 
-std::vector<std::complex<double>> frequency_features(const StateSpace& s) {
+std::vector<std::complex<double>> frequency_features(const StateSpace& s) { return frequency_features(s, poles(s)); }
+
+std::vector<std::complex<double>> frequency_features(const StateSpace& s, const ComplexVector& p) {
   std::vector<std::complex<double>> out;
-  const ComplexVector p = poles(s);
   const double scale = s.A.size() ? s.A.cwiseAbs().colwise().sum().maxCoeff() : 0;  // ||A||_1
   const double tiny = 1e3 * std::numeric_limits<double>::epsilon() * scale;
   for (Eigen::Index i = 0; i < p.size(); ++i) {
@@ -91,7 +93,7 @@ FrequencyResponse::FrequencyResponse(const StateSpace& sys) : sys_(sys) {
   Cc_ = sys_.C.cast<std::complex<double>>();
   M_.resize(Ac_.rows(), Ac_.cols());
   X_.resize(Bc_.rows(), Bc_.cols());
-  lu_ = Eigen::PartialPivLU<ComplexMatrix>(Ac_.rows());
+  inv_pivot_.resize(Ac_.rows());
 }
 
 std::complex<double> FrequencyResponse::variable(double w) const {
@@ -100,17 +102,51 @@ std::complex<double> FrequencyResponse::variable(double w) const {
 
 template <class Out>
 void FrequencyResponse::eval(double w, Out& G) const {
-  const auto n = sys_.order();
+  using cd = std::complex<double>;
+  const Eigen::Index n = sys_.order(), m = X_.cols();
   if (n == 0) return;
   M_ = -Ac_;
   M_.diagonal().array() += variable(w);
-  lu_.compute(M_);
-  // A singular sI - A (s is a pole): LU's pivots hold an exact zero.
-  if ((lu_.matrixLU().diagonal().array() == std::complex<double>(0)).any()) {
-    G.setConstant(std::numeric_limits<double>::infinity());
-    return;
+  X_ = Bc_;
+  // P M = L U in place (column-major, M(i, j) = a[i + j n]), P applied to X
+  // as the rows swap; the unit L below the diagonal, U on and above it.
+  cd* a = M_.data();
+  cd* x = X_.data();
+  const auto cabs1 = [](cd z) { return std::abs(z.real()) + std::abs(z.imag()); };
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    double best = cabs1(a[k + k * n]);
+    for (Eigen::Index i = k + 1; i < n; ++i)
+      if (cabs1(a[i + k * n]) > best) best = cabs1(a[i + k * n]), p = i;
+    // A singular sI - A (s is a pole): a pivot column of exact zeros.
+    if (!(best > 0)) {
+      G.setConstant(std::numeric_limits<double>::infinity());
+      return;
+    }
+    if (p != k) {
+      for (Eigen::Index j = 0; j < n; ++j) std::swap(a[k + j * n], a[p + j * n]);
+      for (Eigen::Index j = 0; j < m; ++j) std::swap(x[k + j * n], x[p + j * n]);
+    }
+    const cd r = 1.0 / a[k + k * n];
+    inv_pivot_[k] = r;
+    for (Eigen::Index i = k + 1; i < n; ++i) a[i + k * n] *= r;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const cd u = a[k + j * n];
+      for (Eigen::Index i = k + 1; i < n; ++i) a[i + j * n] -= a[i + k * n] * u;
+    }
   }
-  X_.noalias() = lu_.solve(Bc_);
+  // X = U^{-1} L^{-1} P B, column by column.
+  for (Eigen::Index j = 0; j < m; ++j) {
+    cd* b = x + j * n;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const cd bk = b[k];
+      for (Eigen::Index i = k + 1; i < n; ++i) b[i] -= bk * a[i + k * n];
+    }
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+      const cd bk = b[k] *= inv_pivot_[k];
+      for (Eigen::Index i = 0; i < k; ++i) b[i] -= bk * a[i + k * n];
+    }
+  }
   G.noalias() += Cc_ * X_;
 }
 

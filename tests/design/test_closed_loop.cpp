@@ -9,21 +9,14 @@
 #include "adrc/design/design.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
+#include "case_study_spec.hpp"
 
 namespace {
 
 using namespace adrc::design;
 using adrc::core::EsoForm;
 
-DesignSpec case_study(double gamma22) {
-  DesignSpec s;
-  s.plant = case_study_model();
-  s.Q = (Matrix(2, 2) << 20, 0, 0, 1).finished();
-  s.R = Matrix::Constant(1, 1, 100);
-  s.observer.poles = bandwidth_poles(400, 3);
-  s.Gamma = (Matrix(2, 2) << 1, 0, 0, gamma22).finished();
-  return s;
-}
+using test::case_study;
 
 TEST(ClosedLoop, SlowestModeMatchesTheSeparationClosedForm) {
   // On the design model the loop's poles are eig(A - B_u (K_LQ + Pi Gamma))

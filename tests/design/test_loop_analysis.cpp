@@ -10,22 +10,14 @@
 #include "adrc/design/loop_analysis.hpp"
 #include "adrc/design/observer.hpp"
 #include "adrc/design/paper_plants.hpp"
+#include "case_study_spec.hpp"
 
 namespace {
 
 using namespace adrc::design;
 using cd = std::complex<double>;
 
-DesignSpec case_study(double gamma22, std::optional<double> Ts = std::nullopt) {
-  DesignSpec s;
-  s.plant = case_study_model();
-  s.Q = (Matrix(2, 2) << 20, 0, 0, 1).finished();
-  s.R = Matrix::Constant(1, 1, 100);
-  s.observer.poles = bandwidth_poles(400, 3);
-  s.Gamma = (Matrix(2, 2) << 1, 0, 0, gamma22).finished();
-  s.Ts = Ts;
-  return s;
-}
+using test::case_study;
 
 ComplexMatrix solve(cd s, const Matrix& A, const Matrix& B) {
   return (s * ComplexMatrix::Identity(A.rows(), A.cols()) - A.cast<cd>()).partialPivLu().solve(B.cast<cd>());

@@ -89,12 +89,10 @@ LoopAnalysis analyze_loop(const PlantModel& plant, const Design& d, const LoopOp
 class ReferenceToY {
  public:
   explicit ReferenceToY(const LoopSystems& s);
-  ComplexMatrix operator()(double w) const;
-  // The same from a response n -> y (r x nz) already evaluated at w.
+  // T_vy(w) from the response n -> y (r x nz) already evaluated at w.
   ComplexMatrix from(const ComplexMatrix& n_to_y, double w) const;
 
  private:
-  FrequencyResponse n_to_y_;
   Matrix M_;
   std::vector<unsigned> rho_;
   Eigen::Index r_, nz_;

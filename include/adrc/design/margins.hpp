@@ -51,6 +51,9 @@ struct StabilityMargins {
 std::vector<double> frequency_grid(const std::vector<std::complex<double>>& features, double Ts);
 
 StabilityMargins margins(const LoopGain& l, const std::vector<double>& grid, double Ts);
+// The same with l on the grid already evaluated: values[k] = l(grid[k]).
+StabilityMargins margins(const LoopGain& l, const std::vector<double>& grid,
+                         const std::vector<std::complex<double>>& values, double Ts);
 
 // The symmetric disk margin alpha of a sensitivity peak |S - 1/2| = peak.
 double disk_margin_from_peak(double peak);

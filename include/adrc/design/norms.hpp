@@ -24,6 +24,9 @@ PeakGain hinfnorm(const StateSpace& sys);
 // The same with a known point of the response (its gain and frequency, from
 // a grid the caller scanned already) as the seed and lower bound.
 PeakGain hinfnorm(const StateSpace& sys, const PeakGain& lower_bound);
+// The same with sys's poles, eig(A), already computed (the loop's blocks
+// share one A).
+PeakGain hinfnorm(const StateSpace& sys, const PeakGain& lower_bound, const ComplexVector& poles);
 
 // The largest singular value of a frequency response (|g| for 1 x 1; inf if
 // an entry is not finite).

@@ -40,6 +40,8 @@ StateSpace shifted(const StateSpace& sys, double c);
 // Poles: eig(A). Stable: all Re < 0 (continuous) or all |z| < 1 (discrete).
 ComplexVector poles(const StateSpace& sys);
 bool is_stable(const StateSpace& sys);
+// The same test on poles already computed.
+bool is_stable(const ComplexVector& poles, bool discrete);
 // The s-plane equivalent of a pole: itself (continuous) or ln(z)/Ts.
 std::complex<double> s_equivalent(std::complex<double> pole, double Ts);
 // The s-plane equivalents of the poles that shape the frequency response, for
@@ -47,10 +49,14 @@ std::complex<double> s_equivalent(std::complex<double> pole, double Ts);
 // integrator computed as 2e-10) is left out, or the grid would reach down
 // to 1e-12 rad/s for nothing.
 std::vector<std::complex<double>> frequency_features(const StateSpace& sys);
+// The same from sys's poles, already computed.
+std::vector<std::complex<double>> frequency_features(const StateSpace& sys, const ComplexVector& poles);
 
 // The frequency response G(jw) (continuous) or G(e^{jwTs}) (discrete) at
 // w [rad/s], as MATLAB's freqresp: an LU solve of (sI - A) X = B with partial
-// pivoting on the matrix as given. (A Hessenberg reduction first would cost
+// pivoting (by |Re| + |Im|, as LAPACK's zgetf2) on the matrix as given, in
+// plain loops: for the loop's n ~ 5, Eigen's blocked kernels cost several
+// times the arithmetic. (A Hessenberg reduction first would cost
 // O(n^2) per frequency instead of O(n^3), but its orthogonal similarity
 // spreads an error ~eps ||A|| over every entry: on the case study's loop,
 // whose entries run from 1/40 to 6.4e7 and whose controller has an exact
@@ -75,7 +81,7 @@ class FrequencyResponse {
   ComplexMatrix Ac_, Bc_, Cc_, Dc_;
   // The solve's workspace, sized once: no heap per frequency.
   mutable ComplexMatrix M_, X_;
-  mutable Eigen::PartialPivLU<ComplexMatrix> lu_;
+  mutable ComplexVector inv_pivot_;
 };
 
 }  // namespace adrc::design
