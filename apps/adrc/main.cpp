@@ -34,6 +34,8 @@
 #include "adrc/report/tables.hpp"
 #include "adrc/report/traces.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "pareto_command.hpp"
+#include "tune_command.hpp"
 
 // The project version (CMakeLists.txt project(VERSION)); a CLI test checks
 // that the two agree.
@@ -358,6 +360,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--json", sweep_args.json, "write the result table as JSON to this file (- for stdout)");
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "no progress on stderr");
 
+  ParetoCommand& pareto = add_pareto_command(app);
+  TuneCommand& tune = add_tune_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --help-all, --version
@@ -371,6 +376,8 @@ int main(int argc, char** argv) {
     if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
     if (sweep->parsed()) return run_sweep(file, sweep_args);
+    if (pareto_parsed(pareto)) return run_pareto_command(pareto);
+    if (tune_parsed(tune)) return run_tune_command(tune);
     if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json, analyze_out);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;

@@ -5,5 +5,7 @@ add_library(adrc_studies STATIC ${ADRC_STUDIES_SOURCES})
 add_library(adrc::studies ALIAS adrc_studies)
 target_include_directories(adrc_studies PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(adrc_studies PUBLIC adrc::io nlohmann_json::nlohmann_json PRIVATE fmt::fmt Threads::Threads)
+find_package(NLopt REQUIRED)  # Debian libnlopt-dev: adrc tune's DIRECT-L, COBYLA, BOBYQA
+target_link_libraries(adrc_studies PUBLIC adrc::io nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt Threads::Threads NLopt::nlopt)
 target_compile_options(adrc_studies PRIVATE ${ADRC_WARNINGS})

@@ -242,6 +242,24 @@ void ResultTable::set(std::size_t row, std::size_t col, std::string v) {
   c.texts.at(row) = std::move(v);
 }
 
+ResultTable ResultTable::select(const std::vector<std::size_t>& rows) const {
+  ResultTable t;
+  t.meta = meta;
+  t.cols_.reserve(cols_.size());
+  for (const Column& c : cols_) {
+    Column out{c.name, c.kind, {}, {}};
+    for (std::size_t r : rows) {
+      if (c.kind == Column::Kind::number)
+        out.numbers.push_back(c.numbers.at(r));
+      else
+        out.texts.push_back(c.texts.at(r));
+    }
+    t.cols_.push_back(std::move(out));
+  }
+  t.rows_ = rows.size();
+  return t;
+}
+
 void ResultTable::append(const ResultTable& other) {
   if (other.cols_.size() != cols_.size())
     throw TableError("tables of " + std::to_string(cols_.size()) + " and " + std::to_string(other.cols_.size()) +

@@ -10,9 +10,13 @@ endif()
 set(ADRC_CLI_CHECKS
   CaseStudyText IwpText CaseStudyJson IwpJson
   MissingFile BadScenario BadDesignJson Usage Help Version
-  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt)
+  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Tune TuneErrors)
 foreach(check IN LISTS ADRC_CLI_CHECKS)
   add_test(NAME Cli.${check}
     COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
       $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${check} ${PROJECT_VERSION})
 endforeach()
+
+# adrc pareto (pareto_cli_test.py: a small sweep, the front recomputed in Python, bad input)
+add_test(NAME Cli.Pareto
+  COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/pareto_cli_test.py $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include "adrc/io/scenario.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "studies_test_util.hpp"
 
 namespace adrc::studies {
 namespace {
@@ -43,15 +44,7 @@ io::SweepSpec spec_of(std::initializer_list<const char*> varies, bool zip = fals
   return s;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
-}
+using test::error_of;
 
 const std::string kGamma = "compensator.Gamma[g].value[1][1]";
 

@@ -60,6 +60,8 @@ class ResultTable {
   std::size_t add_row();
   void set(std::size_t row, std::size_t col, double v);
   void set(std::size_t row, std::size_t col, std::string v);
+  // The same columns and meta with the given rows, in that order ({}: none).
+  ResultTable select(const std::vector<std::size_t>& rows) const;
   // Appends the rows of another table with the same columns (a TableError
   // naming the first difference otherwise).
   void append(const ResultTable& other);

@@ -1,0 +1,329 @@
+#include "adrc/studies/tune.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <system_error>
+
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/studies/constraints.hpp"
+#include "adrc/studies/sweep.hpp"
+
+namespace adrc::studies {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+bool whole_number(std::string_view s, double& v) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+const char* result_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::FAILURE: return "FAILURE";
+    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+    default: return "UNKNOWN";
+  }
+}
+
+// One evaluation: the row of the point, and what the optimizer sees.
+struct Evaluation {
+  std::size_t row = 0;           // in the history
+  bool ok = false;               // status "ok" and a finite objective
+  double f = kInf;               // the objective, negated when maximizing; +inf if not ok
+  std::vector<double> g;         // the constraints' violations (<= 0 holds)
+  bool feasible() const {
+    return ok && std::all_of(g.begin(), g.end(), [](double v) { return v <= 0; });
+  }
+  double total_violation() const {
+    double s = 0;
+    for (double v : g) s += std::max(v, 0.0);
+    return s;
+  }
+};
+
+class Problem {
+ public:
+  Problem(std::string_view text, const std::string& source, const TuneOptions& o)
+      : text_(text), source_(source), o_(o) {
+    if (o.variables.empty())
+      throw io::ScenarioError(source + ": tune needs a free parameter: give at least one --vary KEY=LO..HI");
+    for (std::size_t i = 0; i < o.variables.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (o.variables[i].key == o.variables[j].key)
+          throw io::ScenarioError("--vary \"" + o.variables[i].key + "\" is given twice");
+    sweep_.case_name = o.case_name;
+    sweep_.disturbance = o.disturbance;
+    sweep_.jobs = 1;
+    // The centre of the box: checks the keys, the case and disturbance, the
+    // row count, the objective and the constraints' columns before anything else runs.
+    std::vector<double> centre;
+    for (const TuneVariable& v : o.variables) centre.push_back(v.log ? 0.5 * (std::log10(v.lo) + std::log10(v.hi))
+                                                                        : 0.5 * (v.lo + v.hi));
+    const ResultTable first = run(values(centre));
+    if (first.rows() != 1)
+      throw io::ScenarioError(source + ": tune needs one row per point, got " + std::to_string(first.rows()) +
+                              " (one per Gamma case and disturbance case): choose them with --case and --disturbance");
+    const Column* obj = lookup_column(first, o.objective);
+    if (!obj || obj->kind != Column::Kind::number)
+      throw TableError("objective \"" + o.objective + "\": no such numeric column; the numeric columns are: " +
+                       column_list(first, Column::Kind::number));
+    objective_ = obj->name;
+    if (!trim(o.constraints).empty()) {
+      constraints_ = parse_constraints(o.constraints, "--subject-to");
+      check_columns(constraints_, first);
+    }
+    history_ = first.select({});
+    record(centre, first);
+  }
+
+  std::size_t dimension() const { return o_.variables.size(); }
+  const Constraints& constraints() const { return constraints_; }
+  const std::string& objective() const { return objective_; }
+  const ResultTable& history() const { return history_; }
+  const std::vector<Evaluation>& evaluations() const { return evals_; }
+
+  // The search coordinates: log10 for log variables.
+  std::vector<double> lower() const {
+    std::vector<double> v;
+    for (const TuneVariable& t : o_.variables) v.push_back(t.log ? std::log10(t.lo) : t.lo);
+    return v;
+  }
+  std::vector<double> upper() const {
+    std::vector<double> v;
+    for (const TuneVariable& t : o_.variables) v.push_back(t.log ? std::log10(t.hi) : t.hi);
+    return v;
+  }
+  std::vector<double> values(const std::vector<double>& s) const {
+    std::vector<double> x(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const TuneVariable& t = o_.variables[i];
+      x[i] = t.log ? std::pow(10.0, s[i]) : s[i];
+      x[i] = std::clamp(x[i], t.lo, t.hi);  // pow's round-off at the ends of the box
+    }
+    return x;
+  }
+
+  // The evaluation at search point s (cached).
+  const Evaluation& at(const std::vector<double>& s) {
+    const auto it = cache_.find(s);
+    if (it != cache_.end()) return evals_[it->second];
+    record(s, run(values(s)));
+    return evals_.back();
+  }
+
+ private:
+  ResultTable run(const std::vector<double>& x) const {
+    io::SweepSpec spec;
+    for (std::size_t i = 0; i < x.size(); ++i) spec.axes.push_back({o_.variables[i].key, {x[i]}, ""});
+    return run_sweep(text_, source_, spec, sweep_);
+  }
+
+  void record(const std::vector<double>& s, const ResultTable& r) {
+    Evaluation e;
+    e.row = history_.rows();
+    history_.append(r);
+    const Lookup value = [&r](const std::string& name) {
+      const Column* c = lookup_column(r, name);
+      Value v;
+      if (!c) return v;
+      v.is_text = c->kind == Column::Kind::text;
+      if (v.is_text)
+        v.text = c->texts[0];
+      else
+        v.number = c->numbers[0];
+      return v;
+    };
+    const double f = r.at(objective_).numbers[0];
+    e.ok = r.at("status").texts[0] == "ok" && !std::isnan(f);
+    if (e.ok) e.f = o_.maximize ? -f : f;
+    for (const Comparison& c : constraints_.items) e.g.push_back(e.ok ? violation(c, value) : kInf);
+    cache_.emplace(s, evals_.size());
+    evals_.push_back(std::move(e));
+  }
+
+  std::string_view text_;
+  std::string source_;
+  const TuneOptions& o_;
+  SweepOptions sweep_;
+  std::string objective_;
+  Constraints constraints_;
+  ResultTable history_;
+  std::vector<Evaluation> evals_;
+  std::map<std::vector<double>, std::size_t> cache_;
+};
+
+struct Callback {
+  Problem* p;
+  std::size_t constraint = 0;
+};
+
+double objective_cb(unsigned n, const double* s, double*, void* data) {
+  const Evaluation& e = static_cast<Callback*>(data)->p->at(std::vector<double>(s, s + n));
+  return e.ok ? e.f : HUGE_VAL;  // HUGE_VAL: undefined for ORIG_DIRECT
+}
+
+double constraint_cb(unsigned n, const double* s, double*, void* data) {
+  const Callback* c = static_cast<Callback*>(data);
+  const Evaluation& e = c->p->at(std::vector<double>(s, s + n));
+  return e.ok ? e.g[c->constraint] : HUGE_VAL;
+}
+
+// Runs one phase; the result code (an NLopt failure is a stop, not an error:
+// the evaluations so far stand).
+nlopt::result optimize(nlopt::opt& opt, Problem& p, std::vector<double> start) {
+  std::vector<Callback> data(p.constraints().items.size() + 1, Callback{&p, 0});
+  opt.set_min_objective(objective_cb, &data[0]);
+  for (std::size_t i = 0; i < p.constraints().items.size(); ++i) {
+    data[i + 1].constraint = i;
+    opt.add_inequality_constraint(constraint_cb, &data[i + 1], 0.0);
+  }
+  double f = 0;
+  try {
+    return opt.optimize(start, f);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    throw;  // a callback threw: rethrown by NLopt's wrapper itself
+  } catch (const std::invalid_argument&) {
+    return nlopt::INVALID_ARGS;
+  } catch (const std::runtime_error&) {
+    return nlopt::FAILURE;
+  }
+}
+
+// The best feasible evaluation, or the ok one closest to feasibility, or none.
+const Evaluation* best(const std::vector<Evaluation>& evals, std::size_t from, std::size_t to) {
+  const Evaluation* b = nullptr;
+  for (std::size_t i = from; i < to; ++i) {
+    const Evaluation& e = evals[i];
+    if (!e.ok) continue;
+    if (!b) {
+      b = &e;
+      continue;
+    }
+    const bool ef = e.feasible(), bf = b->feasible();
+    if (ef != bf) {
+      if (ef) b = &e;
+    } else if (ef ? e.f < b->f : e.total_violation() < b->total_violation()) {
+      b = &e;
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+TuneVariable parse_tune_variable(std::string_view arg) {
+  const std::string where = "--vary \"" + std::string(arg) + "\": ";
+  const std::size_t eq = arg.rfind('=');
+  if (eq == std::string_view::npos)
+    throw io::ScenarioError(where + "expected KEY=LO..HI or KEY=LO..HI:log, found no '='");
+  TuneVariable v;
+  v.key = std::string(trim(arg.substr(0, eq)));
+  std::string_view range = trim(arg.substr(eq + 1));
+  for (std::string_view suffix : {":log", ",log"})
+    if (range.size() > suffix.size() && range.substr(range.size() - suffix.size()) == suffix) {
+      v.log = true;
+      range = trim(range.substr(0, range.size() - suffix.size()));
+    }
+  const std::size_t dots = range.find("..");
+  if (v.key.empty()) throw io::ScenarioError(where + "no KEY before '='");
+  if (dots == std::string_view::npos)
+    throw io::ScenarioError(where + "expected a range LO..HI (tune searches a box), found \"" + std::string(range) + "\"");
+  const std::string_view lo = range.substr(0, dots), hi = range.substr(dots + 2);
+  if (!whole_number(lo, v.lo) || !std::isfinite(v.lo))
+    throw io::ScenarioError(where + "LO \"" + std::string(trim(lo)) + "\" is not a finite number");
+  if (!whole_number(hi, v.hi) || !std::isfinite(v.hi))
+    throw io::ScenarioError(where + "HI \"" + std::string(trim(hi)) + "\" is not a finite number (a \":N\" count is a sweep's, not tune's)");
+  if (!(v.lo < v.hi)) throw io::ScenarioError(where + "empty box: LO = " + number_text(v.lo) + ", HI = " + number_text(v.hi) + ", expected LO < HI");
+  if (v.log && !(v.lo > 0))
+    throw io::ScenarioError(where + "a log range needs LO > 0, got LO = " + number_text(v.lo));
+  return v;
+}
+
+TuneResult tune(std::string_view text, const std::string& source, const TuneOptions& o) {
+  Problem p(text, source, o);
+  const std::size_t n = p.dimension();
+  const std::vector<double> lb = p.lower(), ub = p.upper();
+  TuneResult r;
+  r.objective_column = p.objective();
+  // global: DIRECT-L from the box (its first point is the centre, cached)
+  nlopt::opt global(nlopt::GN_ORIG_DIRECT_L, static_cast<unsigned>(n));
+  global.set_lower_bounds(lb);
+  global.set_upper_bounds(ub);
+  const std::size_t ng = o.global_evaluations ? o.global_evaluations : std::max<std::size_t>(60, 40 * n);
+  global.set_maxeval(static_cast<int>(ng));
+  std::vector<double> centre(n);
+  for (std::size_t i = 0; i < n; ++i) centre[i] = 0.5 * (lb[i] + ub[i]);
+  r.global_stop = result_name(optimize(global, p, centre));
+  const std::size_t after_global = p.evaluations().size();
+  r.global_evaluations = after_global;
+  // local: from the best point so far
+  if (const Evaluation* start = best(p.evaluations(), 0, after_global)) {
+    std::vector<double> s;
+    const std::size_t row = start->row;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = p.history().at(o.variables[i].key).numbers[row];
+      s.push_back(o.variables[i].log ? std::log10(x) : x);
+      s.back() = std::clamp(s.back(), lb[i], ub[i]);
+    }
+    nlopt::opt local(p.constraints().empty() ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, static_cast<unsigned>(n));
+    local.set_lower_bounds(lb);
+    local.set_upper_bounds(ub);
+    local.set_maxeval(static_cast<int>(o.local_evaluations ? o.local_evaluations : std::max<std::size_t>(40, 30 * n)));
+    local.set_xtol_rel(o.xtol_rel);
+    std::vector<double> step(n);
+    for (std::size_t i = 0; i < n; ++i) step[i] = (ub[i] - lb[i]) / 20;
+    local.set_initial_step(step);
+    r.local_stop = result_name(optimize(local, p, s));
+  } else {
+    r.local_stop = "not run: no point of the global phase was ok";
+  }
+  const auto& evals = p.evaluations();
+  r.evaluations = evals.size();
+  r.local_evaluations = r.evaluations - r.global_evaluations;
+  for (const Evaluation& e : evals) {
+    if (!e.ok) ++r.failed_evaluations;
+    else if (!e.feasible()) ++r.infeasible_evaluations;
+  }
+  r.history = p.history();
+  const Evaluation* b = best(evals, 0, evals.size());
+  r.feasible = b && b->feasible();
+  if (b) {
+    r.row = r.history.select({b->row});
+    io::SweepPoint point;
+    for (const TuneVariable& v : o.variables) {
+      r.x.push_back(r.history.at(v.key).numbers[b->row]);
+      point.emplace_back(v.key, r.x.back());
+    }
+    r.objective = o.maximize ? -b->f : b->f;
+    r.tuned_toml = io::set_numeric(text, point, source);
+  }
+  return r;
+}
+
+}  // namespace adrc::studies
