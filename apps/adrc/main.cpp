@@ -33,6 +33,7 @@
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
 #include "adrc/report/traces.hpp"
+#include "adrc/studies/shard.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "pareto_command.hpp"
 #include "tune_command.hpp"
@@ -165,7 +166,7 @@ int run_analyze(const std::string& file, const std::string& case_name, bool json
 // nothing is written.
 struct SweepArgs {
   std::vector<std::string> vary;
-  std::string combine = "product", csv, json;
+  std::string combine = "product", csv, json, shard;
   bool no_analysis = false, no_simulation = false, quiet = false;
   adrc::studies::SweepOptions opt;
 };
@@ -206,6 +207,11 @@ int run_sweep(const std::string& file, SweepArgs& a) {
     return error("--combine \"" + a.combine + "\": expected \"product\" or \"zip\"", kBadInput);
   if (!a.vary.empty()) spec.combine = a.combine == "zip" ? adrc::io::SweepSpec::Combine::zip
                                                           : adrc::io::SweepSpec::Combine::product;
+  if (!a.shard.empty()) {
+    const auto [first, last] = adrc::studies::shard_range(adrc::io::point_count(spec), adrc::studies::parse_shard(a.shard));
+    a.opt.first = first;
+    a.opt.last = last;
+  }
   a.opt.analysis = !a.no_analysis;
   a.opt.simulation = !a.no_simulation;
   if (!a.quiet) a.opt.progress = sweep_progress();
@@ -245,6 +251,31 @@ int run_sweep(const std::string& file, SweepArgs& a) {
   std::cout << out << std::flush;
   if (!std::cout) return error("cannot write to stdout", kUnexpected);
   return all_failed ? error("every row of the sweep failed (reasons above)", kAllFailed) : 0;
+}
+
+// `merge FILES... [--csv F] [--json F] [--points N]`: the tables of a sweep's
+// shards as one (studies/shard.hpp); byte for byte the unsharded table.
+int run_merge(const std::vector<std::string>& files, const std::string& csv, const std::string& json_out,
+              std::size_t points) {
+  std::vector<adrc::studies::ResultTable> tables;
+  for (const std::string& f : files) tables.push_back(adrc::studies::read_table(adrc::io::read_text_file(f, "result table"), f));
+  const adrc::studies::ResultTable t = adrc::studies::merge_tables(tables, files, points);
+  std::string out;
+  for (const auto& [path, js] : {std::pair{csv, false}, std::pair{json_out, true}}) {
+    if (path.empty()) continue;
+    const std::string body = js ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
+    if (path == "-")
+      out += body;
+    else
+      adrc::io::write_text_file(path, body);
+  }
+  if (csv != "-" && json_out != "-") {
+    out += "merged " + std::to_string(files.size()) + " tables: " + std::to_string(t.rows()) + " rows\n";
+    for (const std::string* p : {&csv, &json_out})
+      if (!p->empty()) out += "wrote " + *p + "\n";
+  }
+  std::cout << out << std::flush;
+  return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
 
 // `plants [--json]`: the builtin plants of the registry (docs/scenarios.md holds the same text).
@@ -359,6 +390,20 @@ int main(int argc, char** argv) {
   sweep->add_option("--csv", sweep_args.csv, "write the result table as CSV to this file (- for stdout)");
   sweep->add_option("--json", sweep_args.json, "write the result table as JSON to this file (- for stdout)");
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "no progress on stderr");
+  sweep->add_option("--shard", sweep_args.shard,
+                    "K/N: run only shard K (from 0) of N, points [K P / N, (K + 1) P / N); `adrc merge` joins the "
+                    "shards' tables (docs/scaling.md)");
+
+  std::vector<std::string> merge_files;
+  std::string merge_csv, merge_json;
+  std::size_t merge_points = 0;
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Join the result tables of a sweep's shards (adrc sweep --shard K/N) into the table of the whole sweep");
+  merge->add_option("FILES", merge_files, "the shards' tables (CSV or JSON, any order)")->required();
+  merge->add_option("--csv", merge_csv, "write the merged table as CSV to this file (- for stdout)");
+  merge->add_option("--json", merge_json, "write the merged table as JSON to this file (- for stdout)");
+  merge->add_option("--points", merge_points,
+                    "the sweep's number of points, to check that no shard is missing (JSON tables carry it)");
 
   ParetoCommand& pareto = add_pareto_command(app);
   TuneCommand& tune = add_tune_command(app);
@@ -376,6 +421,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return run_run(file, csv_dir, run_out, run_json);
     if (plants->parsed()) return run_plants(plants_json);
     if (sweep->parsed()) return run_sweep(file, sweep_args);
+    if (merge->parsed()) return run_merge(merge_files, merge_csv, merge_json, merge_points);
     if (pareto_parsed(pareto)) return run_pareto_command(pareto);
     if (tune_parsed(tune)) return run_tune_command(tune);
     if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json, analyze_out);

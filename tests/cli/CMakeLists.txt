@@ -10,11 +10,12 @@ endif()
 set(ADRC_CLI_CHECKS
   CaseStudyText IwpText CaseStudyJson IwpJson
   MissingFile BadScenario BadDesignJson Usage Help Version
-  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Tune TuneErrors)
+  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Shards GnuParallel Tune TuneErrors)
 foreach(check IN LISTS ADRC_CLI_CHECKS)
   add_test(NAME Cli.${check}
     COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
       $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} ${check} ${PROJECT_VERSION})
+  set_tests_properties(Cli.${check} PROPERTIES SKIP_RETURN_CODE 77)  # a missing optional tool
 endforeach()
 
 # adrc pareto (pareto_cli_test.py: a small sweep, the front recomputed in Python, bad input)
