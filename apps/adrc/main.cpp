@@ -171,6 +171,21 @@ struct SweepArgs {
   adrc::studies::SweepOptions opt;
 };
 
+// Writes the table as CSV and/or JSON, atomically; a path "-" is returned
+// instead, for stdout.
+std::string write_table(const adrc::studies::ResultTable& t, const std::string& csv, const std::string& json) {
+  std::string out;
+  for (const auto& [path, as_json] : {std::pair{csv, false}, std::pair{json, true}}) {
+    if (path.empty()) continue;
+    const std::string body = as_json ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
+    if (path == "-")
+      out += body;
+    else
+      adrc::io::write_text_file(path, body);
+  }
+  return out;
+}
+
 std::atomic<bool> g_cancel{false};
 extern "C" void on_signal(int) { g_cancel.store(true); }
 
@@ -224,15 +239,7 @@ int run_sweep(const std::string& file, SweepArgs& a) {
   } catch (const adrc::studies::SweepCancelled& e) {
     return error(std::string(e.what()) + "; no result written", kInterrupted);
   }
-  std::string out;
-  for (const auto& [path, json] : {std::pair{a.csv, false}, std::pair{a.json, true}}) {
-    if (path.empty()) continue;
-    const std::string body = json ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
-    if (path == "-")
-      out += body;
-    else
-      adrc::io::write_text_file(path, body);
-  }
+  std::string out = write_table(t, a.csv, a.json);
   const auto fails = adrc::studies::failures(t);
   std::size_t failed = 0;
   for (const auto& f : fails) failed += f.rows;
@@ -260,15 +267,7 @@ int run_merge(const std::vector<std::string>& files, const std::string& csv, con
   std::vector<adrc::studies::ResultTable> tables;
   for (const std::string& f : files) tables.push_back(adrc::studies::read_table(adrc::io::read_text_file(f, "result table"), f));
   const adrc::studies::ResultTable t = adrc::studies::merge_tables(tables, files, points);
-  std::string out;
-  for (const auto& [path, js] : {std::pair{csv, false}, std::pair{json_out, true}}) {
-    if (path.empty()) continue;
-    const std::string body = js ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
-    if (path == "-")
-      out += body;
-    else
-      adrc::io::write_text_file(path, body);
-  }
+  std::string out = write_table(t, csv, json_out);
   if (csv != "-" && json_out != "-") {
     out += "merged " + std::to_string(files.size()) + " tables: " + std::to_string(t.rows()) + " rows\n";
     for (const std::string* p : {&csv, &json_out})
