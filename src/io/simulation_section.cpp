@@ -149,13 +149,22 @@ void parse_simulation(Context& c, const toml::node& node) {
   const toml::table& t = in.table(node, path);
   in.check_keys(t, path,
                 {"T", "h", "integrator", "rtol", "atol", "controller", "one_sample_delay", "x0", "xhat0",
-                 "record_every", "settle_relative", "settle_absolute", "divergence_bound", "plant", "disturbance",
+                 "record_every", "settle_relative", "settle_absolute", "divergence_bound", "max_steps", "plant", "disturbance",
                  "output_noise", "state_noise", "reference"});
   SimulationSpec sp;
   sim::SimOptions& o = sp.options;
   o.T = in.positive(in.required(t, "T", path, "the end time in s, > 0"), path + " T");
   o.h = in.positive(in.required(t, "h", path, "the integration step in s, > 0"), path + " h");
   if (o.h > o.T) in.fail(path + " h", t.get("h"), "expected h <= T = " + number_text(o.T) + ", got " + number_text(o.h));
+  if (const toml::node* v = t.get("max_steps")) {
+    o.max_steps = in.positive(*v, path + " max_steps");
+    if (o.max_steps < 1) in.fail(path + " max_steps", v, "expected a step count >= 1, got " + number_text(o.max_steps));
+  }
+  if (std::ceil(o.T / o.h) > o.max_steps)
+    in.fail(path + " T", t.get("T"),
+            "T = " + number_text(o.T) + " s at h = " + number_text(o.h) + " s is " + number_text(std::ceil(o.T / o.h)) +
+                " steps, more than max_steps = " + number_text(o.max_steps) +
+                " (raise max_steps, or h, if the run is meant to be that long)");
   if (const toml::node* v = t.get("integrator"))
     o.integrator = in.enumeration<sim::Integrator>(*v, path + " integrator",
                                                    {{"rk4", sim::Integrator::rk4}, {"dopri5", sim::Integrator::dopri5}});

@@ -441,6 +441,13 @@ TEST(ScenarioErrors, SimulationTableIsChecked) {
   };
   EXPECT_THAT(with("T = 1.0", "T = -1.0"), AllOf(HasSubstr("[simulation] T"), HasSubstr("> 0"), HasSubstr("-1")));
   EXPECT_THAT(with("h = 1e-3", "h = 2.0"), AllOf(HasSubstr("[simulation] h"), HasSubstr("h <= T")));
+  // A run that cannot finish is refused before it starts, naming T, h and the steps.
+  EXPECT_THAT(with("T = 1.0", "T = 1e300"),
+              AllOf(HasSubstr("[simulation] T"), HasSubstr("T = 1e+300 s at h = 0.001 s is 1e+303 steps"),
+                    HasSubstr("more than max_steps = 100000000"), HasSubstr("line")));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nmax_steps = 999"),
+              AllOf(HasSubstr("1000 steps, more than max_steps = 999")));
+  EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nmax_steps = 0.5"), HasSubstr("[simulation] max_steps"));
   EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nintegrator = \"euler\""),
               AllOf(HasSubstr("[simulation] integrator"), HasSubstr("\"rk4\", \"dopri5\""), HasSubstr("\"euler\"")));
   EXPECT_THAT(with("h = 1e-3", "h = 1e-3\nx0 = [1.0]"),

@@ -218,6 +218,26 @@ TEST(SimErrors, StepMustBePositive) {
   }
 }
 
+// T / h beyond max_steps is refused before anything runs (T = 1e300 would
+// otherwise take longer than the universe); the steps of a periodic noise
+// signal count too.
+TEST(SimErrors, ARunBeyondMaxStepsIsRefusedUpFront) {
+  const FirstOrder p;
+  const design::Design d = design::design(p.spec());
+  sim::SimOptions o;
+  o.h = 1e-3;
+  o.T = 1e300;
+  std::string msg = sim_error([&] { sim::simulate_lti(p.model(), d, o); });
+  EXPECT_NE(msg.find("T = 1e+300 s at h = 0.001 s is 1e+303 grid steps, more than max_steps = 100000000"),
+            std::string::npos) << msg;
+  o.T = 1.0;
+  o.max_steps = 999;
+  msg = sim_error([&] { sim::simulate_lti(p.model(), d, o); });
+  EXPECT_NE(msg.find("is 1000 grid steps"), std::string::npos) << msg;
+  o.max_steps = 1000;
+  EXPECT_NO_THROW(sim::simulate_lti(p.model(), d, o));
+}
+
 TEST(SimErrors, PulseNarrowerThanTheStep) {
   const FirstOrder p;
   const design::Design d = design::design(p.spec());

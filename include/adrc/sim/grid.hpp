@@ -25,6 +25,14 @@ struct GridPoint {
   bool breakpoint = false;  // t is a breakpoint (or T)
 };
 
+// An upper bound on the number of grid steps over [0, T]: the regular
+// points, the breakpoints, and the points of each period (noise samples).
+inline double grid_steps(double h, double T, std::size_t breakpoints, const std::vector<double>& periods) {
+  double n = std::ceil(T / h) + static_cast<double>(breakpoints);
+  for (double p : periods) n += std::ceil(T / p);
+  return n;
+}
+
 class Grid {
  public:
   // breakpoints: any order, duplicates and points outside (0, T) are fine.

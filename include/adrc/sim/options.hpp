@@ -59,6 +59,10 @@ struct SimOptions {
   // A plant or ESO state with |value| > divergence_bound, or non-finite, ends
   // the run with SimError naming the time.
   double divergence_bound = 1e6;
+  // The most grid steps a run may take (T / h, plus the steps that periodic
+  // signals add); more is refused up front, naming T, h and the count, rather
+  // than run for hours (1e8 RK4 steps of the case study take about 5 s).
+  double max_steps = 1e8;
 };
 
 struct Result {

@@ -102,6 +102,11 @@ class Simulator {
           ", the plant measures " + std::to_string(NM) + " states");
 
     in_ = Inputs(o, sampled_);
+    const double steps = grid_steps(o.h, o.T, in_.breakpoints.size(), in_.periods);
+    if (!(steps <= o.max_steps))
+      bad("T = " + detail::num(o.T) + " s at h = " + detail::num(o.h) + " s is " + detail::num(steps) +
+          " grid steps, more than max_steps = " + detail::num(o.max_steps) +
+          " (raise [simulation] max_steps, or h, if the run is meant to be that long)");
     track_ = Track(o, d, in_.breakpoints);
     in_.smooth_signals = in_.smooth_signals && track_.smooth;
   }
