@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -128,12 +129,18 @@ class Problem {
   }
 
   // The evaluation at search point s (cached).
+  // The evaluation at search point s (cached). A new point beyond the
+  // phase's budget throws BudgetSpent: DIRECT checks its budget only between
+  // its iterations, and one iteration can divide many boxes.
   const Evaluation& at(const std::vector<double>& s) {
     const auto it = cache_.find(s);
     if (it != cache_.end()) return evals_[it->second];
+    if (evals_.size() >= budget_) throw BudgetSpent{};
     record(s, run(values(s)));
     return evals_.back();
   }
+  struct BudgetSpent {};
+  void set_budget(std::size_t total_evaluations) { budget_ = total_evaluations; }
 
  private:
   ResultTable run(const std::vector<double>& x) const {
@@ -174,45 +181,64 @@ class Problem {
   ResultTable history_;
   std::vector<Evaluation> evals_;
   std::map<std::vector<double>, std::size_t> cache_;
+  std::size_t budget_ = static_cast<std::size_t>(-1);
 };
 
 struct Callback {
   Problem* p;
-  std::size_t constraint = 0;
+  std::size_t constraint = 0;  // objective: unused
+  bool objective = true;
+  bool* budget_spent = nullptr;
+  std::exception_ptr* error = nullptr;
 };
 
-double objective_cb(unsigned n, const double* s, double*, void* data) {
-  const Evaluation& e = static_cast<Callback*>(data)->p->at(std::vector<double>(s, s + n));
-  return e.ok ? e.f : HUGE_VAL;  // HUGE_VAL: undefined for ORIG_DIRECT
+// NLopt calls back through C; an exception becomes a forced stop here, and
+// optimize() tells a spent budget from an error afterwards.
+double callback(unsigned n, const double* s, double*, void* data) {
+  Callback* c = static_cast<Callback*>(data);
+  try {
+    const Evaluation& e = c->p->at(std::vector<double>(s, s + n));
+    if (!e.ok) return HUGE_VAL;  // undefined for ORIG_DIRECT
+    return c->objective ? e.f : e.g[c->constraint];
+  } catch (const Problem::BudgetSpent&) {
+    *c->budget_spent = true;
+  } catch (...) {
+    *c->error = std::current_exception();
+  }
+  throw nlopt::forced_stop();
 }
 
-double constraint_cb(unsigned n, const double* s, double*, void* data) {
-  const Callback* c = static_cast<Callback*>(data);
-  const Evaluation& e = c->p->at(std::vector<double>(s, s + n));
-  return e.ok ? e.g[c->constraint] : HUGE_VAL;
-}
-
-// Runs one phase; the result code (an NLopt failure is a stop, not an error:
-// the evaluations so far stand).
-nlopt::result optimize(nlopt::opt& opt, Problem& p, std::vector<double> start) {
-  std::vector<Callback> data(p.constraints().items.size() + 1, Callback{&p, 0});
-  opt.set_min_objective(objective_cb, &data[0]);
+// Runs one phase with at most `budget` new evaluations; the result code (an
+// NLopt failure is a stop, not an error: the evaluations so far stand). An
+// exception of an evaluation is rethrown.
+nlopt::result optimize(nlopt::opt& opt, Problem& p, std::vector<double> start, std::size_t budget) {
+  bool budget_spent = false;
+  std::exception_ptr error;
+  std::vector<Callback> data(p.constraints().items.size() + 1, Callback{&p, 0, true, &budget_spent, &error});
+  opt.set_min_objective(callback, &data[0]);
   for (std::size_t i = 0; i < p.constraints().items.size(); ++i) {
     data[i + 1].constraint = i;
-    opt.add_inequality_constraint(constraint_cb, &data[i + 1], 0.0);
+    data[i + 1].objective = false;
+    opt.add_inequality_constraint(callback, &data[i + 1], 0.0);
   }
+  opt.set_maxeval(static_cast<int>(budget));
+  p.set_budget(p.evaluations().size() + budget);
   double f = 0;
+  nlopt::result r = nlopt::FAILURE;
   try {
-    return opt.optimize(start, f);
+    r = opt.optimize(start, f);
   } catch (const nlopt::roundoff_limited&) {
-    return nlopt::ROUNDOFF_LIMITED;
+    r = nlopt::ROUNDOFF_LIMITED;
   } catch (const nlopt::forced_stop&) {
-    throw;  // a callback threw: rethrown by NLopt's wrapper itself
+    r = nlopt::FORCED_STOP;
   } catch (const std::invalid_argument&) {
-    return nlopt::INVALID_ARGS;
+    r = nlopt::INVALID_ARGS;
   } catch (const std::runtime_error&) {
-    return nlopt::FAILURE;
+    r = nlopt::FAILURE;
   }
+  p.set_budget(static_cast<std::size_t>(-1));
+  if (error) std::rethrow_exception(error);
+  return budget_spent ? nlopt::MAXEVAL_REACHED : r;
 }
 
 // The best feasible evaluation, or the ok one closest to feasibility, or none.
@@ -276,10 +302,10 @@ TuneResult tune(std::string_view text, const std::string& source, const TuneOpti
   global.set_lower_bounds(lb);
   global.set_upper_bounds(ub);
   const std::size_t ng = o.global_evaluations ? o.global_evaluations : std::max<std::size_t>(60, 40 * n);
-  global.set_maxeval(static_cast<int>(ng));
   std::vector<double> centre(n);
   for (std::size_t i = 0; i < n; ++i) centre[i] = 0.5 * (lb[i] + ub[i]);
-  r.global_stop = result_name(optimize(global, p, centre));
+  // the centre, run by the Problem's checks, counts towards the global budget
+  r.global_stop = result_name(optimize(global, p, centre, ng > 1 ? ng - 1 : 1));
   const std::size_t after_global = p.evaluations().size();
   r.global_evaluations = after_global;
   // local: from the best point so far
@@ -294,12 +320,12 @@ TuneResult tune(std::string_view text, const std::string& source, const TuneOpti
     nlopt::opt local(p.constraints().empty() ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, static_cast<unsigned>(n));
     local.set_lower_bounds(lb);
     local.set_upper_bounds(ub);
-    local.set_maxeval(static_cast<int>(o.local_evaluations ? o.local_evaluations : std::max<std::size_t>(40, 30 * n)));
     local.set_xtol_rel(o.xtol_rel);
     std::vector<double> step(n);
     for (std::size_t i = 0; i < n; ++i) step[i] = (ub[i] - lb[i]) / 20;
     local.set_initial_step(step);
-    r.local_stop = result_name(optimize(local, p, s));
+    r.local_stop = result_name(
+        optimize(local, p, s, o.local_evaluations ? o.local_evaluations : std::max<std::size_t>(40, 30 * n)));
   } else {
     r.local_stop = "not run: no point of the global phase was ok";
   }

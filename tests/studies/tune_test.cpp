@@ -155,6 +155,32 @@ TEST(Tune, MaximizeWithoutConstraintsUsesBobyqa) {
   EXPECT_GT(r.objective, 1.1);
 }
 
+// Each phase's budget is a hard limit, even when nothing is feasible (DIRECT
+// checks its own budget only between iterations); the result is then the ok
+// point closest to feasibility, flagged infeasible.
+TEST(Tune, TheBudgetHoldsWhenNothingIsFeasible) {
+  const std::string text = shipped("paper_case_study.toml", 1e-3, 1.0);
+  TuneOptions o;
+  o.variables = {parse_tune_variable("compensator.Gamma[diag(1,10)].value[1][1]=0..100")};
+  o.objective = "iae";
+  o.constraints = "disk_margin >= 100";
+  o.case_name = "diag(1,10)";
+  o.disturbance = "pulse";
+  o.global_evaluations = 10;
+  o.local_evaluations = 5;
+  const TuneResult r = tune(text, "cs.toml", o);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_LE(r.global_evaluations, 10u);
+  EXPECT_LE(r.local_evaluations, 5u);
+  EXPECT_EQ(r.evaluations, r.history.rows());
+  ASSERT_EQ(r.x.size(), 1u);
+  // The closest to disk_margin >= 100 is the largest margin seen (to the
+  // round-off of the violation 100 - margin, ~1.4e-14).
+  double best = 0;
+  for (double v : r.history.at("disk_margin").numbers) best = std::max(best, v);
+  EXPECT_NEAR(r.row.at("disk_margin").numbers[0], best, 1e-13);
+}
+
 TEST(Tune, BadInputIsRefusedBeforeAnythingRuns) {
   const std::string text = shipped("paper_case_study.toml", 1e-3, 1.0);
   TuneOptions o;

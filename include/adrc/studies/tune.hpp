@@ -13,8 +13,9 @@
 //           with the constraints, or NLOPT_LN_BOBYQA without them.
 // Log-scaled variables are optimized in log10. g_i is the comparison's
 // violation (constraints.hpp). Evaluations are cached, so a point is never
-// run twice; the count reported is of distinct runs. The result is the best
-// feasible point seen in either phase, deterministic (both methods are).
+// run twice; the count reported is of distinct runs, and each phase's budget
+// is a hard limit on them. The result is the best feasible point seen in
+// either phase, deterministic (both methods are).
 #pragma once
 
 #include <cstddef>
@@ -49,7 +50,10 @@ struct TuneOptions {
 
 struct TuneResult {
   bool feasible = false;        // some evaluated point is ok and satisfies the constraints
-  std::vector<double> x;        // the best feasible point (values, not log10)
+  // The best feasible point (values, not log10); when none is feasible, the
+  // ok point closest to feasibility (least total violation); empty if no
+  // point was ok. objective, row and tuned_toml are those of this point.
+  std::vector<double> x;
   std::string objective_column; // the objective's column, as the table names it
   double objective = 0;         // its objective (as the column holds it)
   ResultTable row;              // its row of the sweep table
