@@ -10,6 +10,7 @@
 #include "adrc/io/text_file.hpp"
 #include "adrc/report/pareto_figure.hpp"
 #include "adrc/studies/pareto.hpp"
+#include "adrc/studies/pareto_report.hpp"
 
 namespace {
 
@@ -17,7 +18,6 @@ using adrc::studies::Column;
 using adrc::studies::ParetoResult;
 using adrc::studies::Rejection;
 using adrc::studies::ResultTable;
-using json = nlohmann::ordered_json;
 
 std::string cell(const Column& c, std::size_t row) {
   return c.kind == Column::Kind::text ? c.texts[row] : fmt::format("{:g}", c.numbers[row]);
@@ -79,24 +79,6 @@ adrc::report::ParetoPlot plot(const ResultTable& t, const ParetoResult& r, const
   for (const auto& x : r.rejected)
     if (x.reason == Rejection::subject_to) p.infeasible.push_back(point(x.row, false));
   return p;
-}
-
-// The table's rows (same columns and meta).
-ResultTable select_rows(const ResultTable& t, const std::vector<std::size_t>& rows) {
-  ResultTable s;
-  for (const Column& c : t.all()) s.add_column(c.name, c.kind);
-  for (const std::size_t row : rows) {
-    const std::size_t i = s.add_row();
-    for (std::size_t c = 0; c < t.columns(); ++c) {
-      const Column& col = t.column(c);
-      if (col.kind == Column::Kind::text)
-        s.set(i, c, col.texts[row]);
-      else
-        s.set(i, c, col.numbers[row]);
-    }
-  }
-  s.meta = t.meta;
-  return s;
 }
 
 // The columns of the front table: point, the parameters, case, disturbance, the objectives.
@@ -165,40 +147,6 @@ std::string text_report(const ResultTable& t, const ParetoResult& r, const Paret
   return s;
 }
 
-json json_report(const ResultTable& t, const ParetoResult& r, const ParetoCommand& c) {
-  json j;
-  j["source"] = c.results;
-  if (t.meta.contains("scenario")) j["scenario"] = t.meta["scenario"];
-  json objectives = json::array();
-  for (const auto& o : r.objectives)
-    objectives.push_back({{"column", o.column}, {"sense", o.maximize ? "maximize" : "minimize"}});
-  j["objectives"] = objectives;
-  j["where"] = r.where.empty() ? json(nullptr) : json(r.where.expr);
-  j["subject_to"] = r.subject_to.empty() ? json(nullptr) : json(r.subject_to.expr);
-  j["rows"] = r.rows;
-  j["candidates"] = r.candidates.size();
-  j["dominated"] = r.dominated.size();
-  json rejected = {{"total", r.rejected.size()},
-                   {"not_ok", r.count(Rejection::status)},
-                   {"where", r.count(Rejection::where)},
-                   {"subject_to", r.count(Rejection::subject_to)},
-                   {"objective_missing", r.count(Rejection::objective)}};
-  for (const auto& [why, key] : {std::pair{Rejection::where, "where_by_comparison"},
-                                 std::pair{Rejection::subject_to, "subject_to_by_comparison"}}) {
-    const auto& cs = why == Rejection::where ? r.where : r.subject_to;
-    const auto by = r.count_by_comparison(why);
-    json list = json::array();
-    for (std::size_t k = 0; k < by.size(); ++k) list.push_back({{"comparison", cs.items[k].source}, {"rows", by[k]}});
-    rejected[key] = list;
-  }
-  j["rejected"] = rejected;
-  j["knee"] = r.knee;
-  j["front_rows"] = r.front;
-  j["front"] = adrc::studies::to_json(select_rows(t, r.front))["rows"];
-  if (!c.out.empty()) j["figure"] = c.out;
-  return j;
-}
-
 }  // namespace
 
 ParetoCommand& add_pareto_command(CLI::App& app) {
@@ -235,7 +183,7 @@ int run_pareto_command(ParetoCommand& c) {
   const ParetoResult r = adrc::studies::pareto_front(t, std::move(opt));
   if (r.front.empty()) throw adrc::studies::TableError(c.results + ": no candidate row: " + r.rejection_summary());
   if (!c.out.empty()) adrc::report::write_pareto_figure(c.out, plot(t, r, c));
-  const std::string out = c.json ? json_report(t, r, c).dump(2) + "\n" : text_report(t, r, c);
+  const std::string out = c.json ? adrc::studies::pareto_json(t, r, c.results, c.out).dump(2) + "\n" : text_report(t, r, c);
   std::cout << out << std::flush;
   if (!std::cout) throw std::runtime_error("cannot write to stdout");
   return 0;

@@ -8,15 +8,7 @@
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/text_file.hpp"
 #include "adrc/studies/constraints.hpp"
-
-namespace {
-
-using adrc::studies::Column;
-using json = nlohmann::ordered_json;
-
-json number(double v) { return std::isfinite(v) ? json(v) : std::isnan(v) ? json(nullptr) : json(v > 0 ? "inf" : "-inf"); }
-
-}  // namespace
+#include "adrc/studies/tune_report.hpp"
 
 TuneCommand& add_tune_command(CLI::App& app) {
   static std::list<TuneCommand> commands;  // stable addresses for CLI11's bindings
@@ -63,32 +55,10 @@ int run_tune_command(TuneCommand& c) {
     adrc::io::write_text_file(c.history, js ? st::to_json(r.history).dump(2) + "\n" : st::to_csv(r.history));
   }
   if (r.feasible && !c.out.empty()) adrc::io::write_text_file(c.out, r.tuned_toml);
-  const std::string method = o.constraints.empty() ? "BOBYQA" : "COBYLA";
+  const std::string method = st::tune_local_method(o);
   std::string out;
   if (c.json) {
-    json j;
-    j["scenario"] = r.history.meta.value("scenario", "");
-    j["objective"] = r.objective_column;
-    j["sense"] = o.maximize ? "maximize" : "minimize";
-    j["subject_to"] = o.constraints;
-    j["feasible"] = r.feasible;
-    json vars = json::array();
-    for (std::size_t i = 0; i < o.variables.size(); ++i) {
-      const st::TuneVariable& v = o.variables[i];
-      vars.push_back({{"key", v.key}, {"lo", v.lo}, {"hi", v.hi}, {"log", v.log},
-                      {"value", r.x.empty() ? json(nullptr) : json(r.x[i])}});
-    }
-    j["variables"] = vars;
-    j["value"] = r.x.empty() ? json(nullptr) : number(r.objective);
-    json row = json::object();
-    if (r.row.rows() == 1)
-      for (const Column& col : r.row.all()) row[col.name] = col.kind == Column::Kind::text ? json(col.texts[0]) : number(col.numbers[0]);
-    j["row"] = row;
-    j["evaluations"] = {{"total", r.evaluations}, {"global", r.global_evaluations}, {"local", r.local_evaluations},
-                        {"failed", r.failed_evaluations}, {"infeasible", r.infeasible_evaluations}};
-    j["stop"] = {{"global", "DIRECT-L: " + r.global_stop}, {"local", method + ": " + r.local_stop}};
-    if (r.feasible && !c.out.empty()) j["wrote"] = c.out;
-    out = j.dump(2) + "\n";
+    out = st::tune_json(o, r, r.feasible ? c.out : "").dump(2) + "\n";
   } else {
     out += fmt::format("{}: {} {} over {} parameter{}{}\n", r.history.meta.value("scenario", c.file),
                        o.maximize ? "maximize" : "minimize", r.objective_column, o.variables.size(),

@@ -34,6 +34,8 @@ from . import _adrc
 from . import _arrays
 from ._result import Result, ScenarioRun
 from ._sweep import SweepResult, sweep, read_table
+from ._pareto import ParetoResult, pareto
+from ._tune import TuneResult, tune
 from ._analysis import (StateSpace, StabilityMargins, LoopAnalysis, LoopSystems, CaseAnalysis,
                         freqresp, hinfnorm, h2norm, poles, frequency_grid, margins, analyze)
 
@@ -72,6 +74,7 @@ __all__ = [
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
     "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
     "sweep", "SweepResult", "read_table", "TableError",
+    "pareto", "ParetoResult", "tune", "TuneResult",
 ]
 
 

@@ -20,10 +20,12 @@ class SweepResult:
     an object array of str, in the table's order (``names``). ``meta`` is
     the table's meta object (scenario, source, axes, combine, points).
     ``t["iae"]`` is ``t.columns["iae"]``; ``len(t)`` the number of rows.
+    ``source`` is the file :func:`read_table` read it from (else ``None``).
     """
 
-    def __init__(self, table):
+    def __init__(self, table, source=None):
         self._table = table
+        self.source = source
         self.names = list(table.names)
         self.columns = {}
         for n in self.names:
@@ -62,33 +64,47 @@ class SweepResult:
 
     def to_csv(self, path=None):
         """The CSV text of ``adrc sweep --csv``; written atomically to ``path`` if given."""
-        return self._write(self._table.to_csv(), path)
+        return _write_text(self._table.to_csv(), path)
 
     def to_json(self, path=None):
         """The JSON text of ``adrc sweep --json``; written atomically to ``path`` if given."""
-        return self._write(self._table.to_json(), path)
+        return _write_text(self._table.to_json(), path)
 
-    @staticmethod
-    def _write(text, path):
-        if path is None:
-            return text
-        path = _os.fspath(path)
-        tmp = f"{path}.tmp-{_os.getpid()}"
-        try:
-            with open(tmp, "w", newline="") as f:
-                f.write(text)
-            _os.replace(tmp, path)
-        finally:
-            if _os.path.exists(tmp):
-                _os.remove(tmp)
+    def select(self, rows):
+        """The same columns and meta with only these rows (indices, in this order)."""
+        return SweepResult(self._table.select([int(r) for r in rows]), self.source)
+
+
+def _write_text(text, path):
+    """Write text to path atomically (a temporary file, then rename); return text. No path: only return it."""
+    if path is None:
         return text
+    path = _os.fspath(path)
+    tmp = f"{path}.tmp-{_os.getpid()}"
+    try:
+        with open(tmp, "w", newline="") as f:
+            f.write(text)
+        _os.replace(tmp, path)
+    finally:
+        if _os.path.exists(tmp):
+            _os.remove(tmp)
+    return text
+
+
+def _scenario_text(scenario, source):
+    """(text, source) of a scenario given as a file path or as TOML text (a str holding a newline)."""
+    if isinstance(scenario, str) and "\n" in scenario:
+        return scenario, source or "<string>"
+    path = _os.fspath(scenario)
+    with open(path, newline="") as f:
+        return f.read(), source or path
 
 
 def read_table(path):
     """A result table from a CSV or JSON file of ``adrc sweep`` (numbers read back bit for bit)."""
     path = _os.fspath(path)
     with open(path, newline="") as f:
-        return SweepResult(_adrc.read_table(f.read(), path))
+        return SweepResult(_adrc.read_table(f.read(), path), path)
 
 
 def _axes(vary):
@@ -144,13 +160,7 @@ def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None
     KeyboardInterrupt
         Ctrl-C stops the sweep.
     """
-    if isinstance(scenario, str) and "\n" in scenario:
-        text, src = scenario, source or "<string>"
-    else:
-        path = _os.fspath(scenario)
-        with open(path, newline="") as f:
-            text = f.read()
-        src = source or path
+    text, src = _scenario_text(scenario, source)
     axes = _axes(vary) if vary else []
     if int(jobs) < 0:
         raise ValueError(f"jobs = {jobs}: expected >= 0 (0: all cores)")

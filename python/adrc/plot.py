@@ -1,9 +1,11 @@
 """matplotlib figures of simulation results, in the style of the paper's
 Figs. 1, 2 and 5: the output error over time, one line per Gamma case, with
-the control input below; and a Bode plot of a loop analysis (``bode``).
+the control input below; a Bode plot of a loop analysis (``bode``); and a
+Pareto front (``pareto``).
 
-Every function returns a ``matplotlib.figure.Figure`` and never calls
-``plt.show()``; save with ``fig.savefig("out.png")``.
+Every function returns a ``matplotlib.figure.Figure`` (``pareto``: its Axes,
+to draw into a given one) and never calls ``plt.show()``; save with
+``fig.savefig("out.png")``.
 """
 
 import numpy as np
@@ -174,3 +176,56 @@ def bode(analysis, *, w=None, channel=0, title=None, figsize=(7, 6)):
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle(title if title is not None else "adrc: loop at the plant input")
     return fig
+
+
+def pareto(result, ax=None, *, title=None, figsize=(6.5, 5)):
+    """A Pareto front (:func:`adrc.pareto`): every candidate in grey, the front
+    as a line through its points, the knee marked.
+
+    Parameters
+    ----------
+    result : adrc.ParetoResult
+    ax : matplotlib.axes.Axes, optional
+        Draw here (a 3-D Axes for 3 objectives); default a new Figure's.
+    title : str, optional
+        Default: the scenario, and how many candidates are on the front.
+    figsize : (float, float)
+        Of the new Figure.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        Its collections, in order: the candidates, the front's points, the
+        knee. Axis labels: the objectives' columns (", maximized" appended
+        to a maximized one). 3 objectives: a 3-D scatter, the front without
+        a line.
+    """
+    if not hasattr(result, "front") or not hasattr(result, "objectives"):
+        raise TypeError(f"pareto: expected an adrc.ParetoResult, got {type(result).__name__}")
+    k = len(result.columns)
+    if ax is None:
+        from matplotlib.figure import Figure
+        fig = Figure(figsize=figsize, layout="constrained")
+        ax = fig.add_subplot(projection="3d" if k == 3 else None)
+    elif k == 3 and getattr(ax, "name", "") != "3d":
+        raise ValueError("pareto: 3 objectives need a 3-D Axes (projection='3d')")
+    cand, front = result.values("candidates"), result.values("front")
+    knee = front[result.knee_index]
+    ax.scatter(*cand.T, s=12, color="0.7", label=f"candidates ({len(cand)})")
+    if k == 2:
+        ax.plot(front[:, 0], front[:, 1], color="C0", lw=1.2, zorder=2)
+    ax.scatter(*front.T, s=24, color="C0", zorder=3, label=f"front ({len(front)})")
+    ax.scatter(*([v] for v in knee), s=160, marker="*", color="C3", zorder=4, label=f"knee (row {result.knee})")
+    labels = [c + (", maximized" if s == "maximize" else "") for c, s in result.objectives]
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    if k == 3:
+        ax.set_zlabel(labels[2])
+    else:
+        ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    if title is None:
+        name = result.table.meta.get("scenario", "")
+        title = f"{name + ': ' if name else ''}Pareto front, {len(front)} of {len(cand)} candidates"
+    ax.set_title(title)
+    return ax

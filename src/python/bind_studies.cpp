@@ -1,16 +1,23 @@
-// Bindings of the studies layer: the result table (studies/result_table.hpp)
-// and `adrc sweep` (studies/sweep.hpp). The Python layer
-// (python/adrc/_sweep.py) builds the SweepResult, numpy columns and pandas.
+// Bindings of the studies layer: the result table (studies/result_table.hpp),
+// `adrc sweep` (studies/sweep.hpp), `adrc pareto` (studies/pareto.hpp) and
+// `adrc tune` (studies/tune.hpp). The Python layer (python/adrc/_sweep.py,
+// _pareto.py, _tune.py) builds the SweepResult, ParetoResult and TuneResult,
+// numpy columns and pandas.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <thread>
 #include <tuple>
 #include <vector>
 
+#include "adrc/studies/pareto.hpp"
+#include "adrc/studies/pareto_report.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "adrc/studies/tune.hpp"
+#include "adrc/studies/tune_report.hpp"
 #include "bindings.hpp"
 
 namespace adrc::python {
@@ -71,6 +78,59 @@ ResultTable sweep(const std::string& text, const std::string& source,
   }
 }
 
+// The front of t as `adrc pareto` computes it: "json" (pareto_report.hpp's
+// object, as text: the objectives, the front, the knee, the counts) and the
+// rows it lists only as counts. An empty front is the CLI's TableError. The
+// GIL is released while it computes.
+py::dict pareto(const ResultTable& t, const std::string& minimize, const std::optional<std::string>& where,
+                const std::optional<std::string>& subject_to, const std::string& source) {
+  studies::ParetoOptions opt;
+  opt.objectives = studies::parse_objectives(minimize, "minimize");
+  if (where) opt.where = studies::parse_constraints(*where, "where");
+  if (subject_to) opt.subject_to = studies::parse_constraints(*subject_to, "subject_to");
+  studies::ParetoResult r;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    r = studies::pareto_front(t, std::move(opt));
+    if (!r.front.empty()) json = studies::pareto_json(t, r, source).dump();
+  }
+  if (r.front.empty()) throw studies::TableError(source + ": no candidate row: " + r.rejection_summary());
+  py::list rejected;
+  for (const auto& x : r.rejected) {
+    const auto& c = x.reason == studies::Rejection::where ? r.where : r.subject_to;
+    const bool by_comparison = x.reason == studies::Rejection::where || x.reason == studies::Rejection::subject_to;
+    rejected.append(py::make_tuple(x.row, studies::rejection_text(x.reason),
+                                   by_comparison ? py::cast(c.items.at(x.comparison).source) : py::none()));
+  }
+  return py::dict(py::arg("json") = json, py::arg("candidates") = r.candidates, py::arg("dominated") = r.dominated,
+                  py::arg("rejected") = rejected);
+}
+
+// `adrc tune`: vary holds "KEY=LO..HI[:log]" (parse_tune_variable). "json"
+// (tune_report.hpp's object, as text), and what it does not hold: the best
+// row and the history as ResultTables, the tuned TOML, the objective (JSON
+// spells infinities as text). The GIL is released while it runs (no Ctrl-C:
+// tune has no cancel hook).
+py::dict tune(const std::string& text, const std::string& source, const std::vector<std::string>& vary,
+              const std::string& objective, bool maximize, const std::string& constraints,
+              const std::string& case_name, const std::string& disturbance, std::size_t global_evaluations,
+              std::size_t local_evaluations) {
+  std::vector<studies::TuneVariable> variables;
+  for (const std::string& v : vary) variables.push_back(studies::parse_tune_variable(v));
+  const studies::TuneOptions o{std::move(variables), objective,   maximize,           constraints,
+                               case_name,            disturbance, global_evaluations, local_evaluations};
+  studies::TuneResult r;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    r = studies::tune(text, source, o);
+    json = studies::tune_json(o, r).dump();
+  }
+  return py::dict(py::arg("json") = json, py::arg("objective") = r.objective, py::arg("row") = std::move(r.row),
+                  py::arg("tuned_toml") = r.tuned_toml, py::arg("history") = std::move(r.history));
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -86,6 +146,7 @@ void bind_studies(py::module_& m) {
       .def("column", [](const ResultTable& t, const std::string& name) { return column_values(t.at(name)); })
       .def("is_text", [](const ResultTable& t, const std::string& name) { return t.at(name).kind == Column::Kind::text; })
       .def_property_readonly("meta", [](const ResultTable& t) { return t.meta.dump(); })
+      .def("select", &ResultTable::select, py::arg("rows"))
       .def("to_csv", &studies::to_csv)
       .def("to_json", [](const ResultTable& t) { return studies::to_json(t).dump(2) + "\n"; })
       .def("failures", [](const ResultTable& t) {
@@ -101,6 +162,11 @@ void bind_studies(py::module_& m) {
   m.def("sweep", &sweep, py::arg("text"), py::arg("source"), py::arg("axes"), py::arg("combine"),
         py::arg("case_name"), py::arg("disturbance"), py::arg("analysis"), py::arg("simulation"), py::arg("jobs"),
         py::arg("first"), py::arg("last"));
+  m.def("pareto", &pareto, py::arg("table"), py::arg("minimize"), py::arg("where"), py::arg("subject_to"),
+        py::arg("source"));
+  m.def("tune", &tune, py::arg("text"), py::arg("source"), py::arg("vary"), py::arg("objective"),
+        py::arg("maximize"), py::arg("constraints"), py::arg("case_name"), py::arg("disturbance"),
+        py::arg("global_evaluations"), py::arg("local_evaluations"));
 }
 
 }  // namespace adrc::python
