@@ -28,6 +28,10 @@
 #include "adrc/design/error.hpp"
 
 namespace adrc::io {
+namespace detail {
+// [uncertainty] (uncertainty_spec.cpp): validated, not stored.
+void parse_uncertainty(Context& c, const toml::node& node);
+}  // namespace detail
 namespace {
 
 using design::ComplexVector;
@@ -229,6 +233,7 @@ constexpr Section kSections[] = {
     {"simulation", false, detail::parse_simulation},
     {"reference", false, detail::parse_reference},
     {"sweep", false, detail::parse_sweep},
+    {"uncertainty", false, detail::parse_uncertainty},
 };
 
 }  // namespace

@@ -6,11 +6,9 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <stdexcept>
 
 #include "adrc/io/scenario.hpp"
@@ -114,24 +112,6 @@ std::vector<double> spec_values(std::string_view spec) {
   return range_values(lo, hi, count(parts[1]), parts.size() == 3);
 }
 
-// The first axis whose key names no number of the document, or a number an
-// earlier axis varies: its index and the message.
-std::optional<std::pair<std::size_t, std::string>> key_problem(const std::vector<SweepAxis>& axes,
-                                                               const std::vector<detail::PathEntry>& index) {
-  std::vector<const toml::node*> leaves;
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    std::string why;
-    const toml::node* n = detail::find_numeric(index, axes[k].key, why);
-    if (!n) return std::pair{k, why};
-    const auto j = static_cast<std::size_t>(std::find(leaves.begin(), leaves.end(), n) - leaves.begin());
-    if (j < leaves.size())
-      return std::pair{k, "path \"" + axes[k].key + "\" is varied twice: by axis " + std::to_string(j) + " (\"" +
-                              axes[j].key + "\") and axis " + std::to_string(k)};
-    leaves.push_back(n);
-  }
-  return std::nullopt;
-}
-
 // [sweep] of root, its errors at the line of the offending key.
 SweepSpec read_sweep(const detail::Reader& in, const toml::node& node, const toml::table& root) {
   using detail::describe;
@@ -184,7 +164,7 @@ SweepSpec read_sweep(const detail::Reader& in, const toml::node& node, const tom
     spec.axes.push_back(std::move(axis));
     keys.push_back(&key);
   }
-  if (const auto problem = key_problem(spec.axes, detail::path_index(root)))
+  if (const auto problem = detail::key_problem(spec.axes, detail::path_index(root), "axis", "varied"))
     in.fail("[[sweep.vary]][" + std::to_string(problem->first) + "] key", keys[problem->first], problem->second);
   try {
     point_count(spec);
@@ -242,7 +222,7 @@ SweepSpec parse_sweep_table(std::string_view toml_text, const std::string& sourc
 
 void check_keys(const SweepSpec& spec, std::string_view toml_text, const std::string& source) {
   const toml::table root = detail::parse_document(toml_text, source);
-  if (const auto problem = key_problem(spec.axes, detail::path_index(root)))
+  if (const auto problem = detail::key_problem(spec.axes, detail::path_index(root), "axis", "varied"))
     throw ScenarioError(source + ": " + problem->second);
 }
 
