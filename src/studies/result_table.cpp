@@ -12,14 +12,6 @@ namespace {
 using json = nlohmann::ordered_json;
 constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 
-// A whole field as a double (from_chars: "inf", "-inf", exponents; a leading '+' too).
-bool parse_number(std::string_view s, double& v) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && !std::isnan(v);
-}
-
 std::string csv_field(const std::string& s, bool force_quotes = false) {
   if (!force_quotes && s.find_first_of(",\"\r\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -195,6 +187,13 @@ ResultTable read_json(std::string_view text, const std::string& source) {
 }
 
 }  // namespace
+
+bool parse_number(std::string_view s, double& v) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && !std::isnan(v);
+}
 
 std::string number_text(double v) {
   if (std::isnan(v)) return "";

@@ -40,6 +40,11 @@ struct Layout {
   std::size_t col_case = 0, col_disturbance = 0, col_status = 0, col_reason = 0, col_loop = 0, col_metric = 0;
 };
 
+// The columns of a metric: one per output, per input of the true plant, or one.
+std::size_t channels(const sim::MetricInfo& m, const Layout& l) {
+  return m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
+}
+
 Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const SweepOptions& o) {
   Layout l;
   l.analysis = o.analysis;
@@ -94,8 +99,7 @@ Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const Sweep
     l.outputs = truth.outputs.size();
     l.true_inputs = truth.inputs.size();
     for (const sim::MetricInfo& m : sim::kMetrics) {
-      const std::size_t n =
-          m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
+      const std::size_t n = channels(m, l);
       for (std::size_t i = 0; i < n; ++i) t.add_column(indexed(std::string(m.name), i, n), Kind::number);
     }
     t.add_column("steps", Kind::number);
@@ -123,9 +127,7 @@ void fill_loop(ResultTable& t, std::size_t row, const Layout& l, const design::L
 void fill_metrics(ResultTable& t, std::size_t row, const Layout& l, const sim::Metrics& m) {
   std::size_t c = l.col_metric;
   for (std::size_t k = 0; k < sim::kMetricCount; ++k) {
-    const sim::MetricInfo& info = sim::kMetrics[k];
-    const std::size_t n =
-        info.of == sim::MetricOf::output ? l.outputs : info.of == sim::MetricOf::input ? l.true_inputs : 1;
+    const std::size_t n = channels(sim::kMetrics[k], l);
     for (std::size_t i = 0; i < n; ++i, ++c)
       if (i < m.value[k].size()) t.set(row, c, m.value[k][i]);
   }
@@ -141,15 +143,19 @@ std::string unstable_reason(const design::LoopAnalysis& a) {
   return buf;
 }
 
-// The rows of one point, appended to t.
-void run_point(ResultTable& t, std::string_view base, const std::string& source, const io::SweepSpec& spec,
-               std::size_t index, const Layout& l) {
+std::size_t rows_per_point(const Layout& l) {
+  return l.cases.size() * (l.simulation ? l.disturbances.size() : 1);
+}
+
+// The rows of one point, written into t's rows [row0, row0 + rows_per_point):
+// each point has its own rows, so the threads write disjoint cells.
+void run_point(ResultTable& t, std::size_t row0, std::string_view base, const std::string& source,
+               const io::SweepSpec& spec, std::size_t index, const Layout& l) {
   const io::SweepPoint point = io::sweep_point(spec, index);
-  // Rows first, so that every failure below still leaves them, with the parameters.
+  // The parameters first, so that every failure below still leaves them.
   const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
-  const std::size_t row0 = t.rows();
   for (std::size_t r = 0; r < l.cases.size() * nd; ++r) {
-    const std::size_t row = t.add_row();
+    const std::size_t row = row0 + r;
     t.set(row, 0, static_cast<double>(index));
     for (std::size_t a = 0; a < l.axes; ++a) t.set(row, 1 + a, point[a].second);
     t.set(row, l.col_case, l.case_names[r / nd]);
@@ -222,8 +228,9 @@ ResultTable run_sweep(std::string_view text, const std::string& source, const io
   if (first > last)
     throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
                             ") is empty");
-  const std::size_t total = last - first;
-  std::vector<ResultTable> parts(total, layout.empty);
+  const std::size_t total = last - first, per_point = rows_per_point(layout);
+  ResultTable t = layout.empty;
+  for (std::size_t r = 0; r < total * per_point; ++r) t.add_row();
   std::vector<std::exception_ptr> errors(total);
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
@@ -232,7 +239,7 @@ ResultTable run_sweep(std::string_view text, const std::string& source, const io
   const auto worker = [&] {
     for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
       try {
-        run_point(parts[i], text, source, spec, first + i, layout);
+        run_point(t, i * per_point, text, source, spec, first + i, layout);
       } catch (...) {  // not a failure of the point (those are rows): e.g. out of memory
         errors[i] = std::current_exception();
       }
@@ -245,15 +252,13 @@ ResultTable run_sweep(std::string_view text, const std::string& source, const io
   const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t jobs = std::min(std::max<std::size_t>(total, 1), o.jobs ? o.jobs : hw);
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < jobs; ++t) pool.emplace_back(worker);
+  for (std::size_t k = 1; k < jobs; ++k) pool.emplace_back(worker);
   worker();
-  for (std::thread& t : pool) t.join();
+  for (std::thread& th : pool) th.join();
   if (cancelled()) throw SweepCancelled("the sweep was interrupted after " + std::to_string(done) + " of " +
                                         std::to_string(total) + " points");
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-  ResultTable t = layout.empty;
-  for (const ResultTable& p : parts) t.append(p);
   nlohmann::ordered_json axes = nlohmann::ordered_json::array();
   for (const io::SweepAxis& a : spec.axes)
     axes.push_back({{"key", a.key}, {"spec", a.spec}, {"values", a.values.size()}});

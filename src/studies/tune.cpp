@@ -3,12 +3,10 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
-#include <charconv>
-#include <exception>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
-#include <system_error>
 
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/scenario_paths.hpp"
@@ -24,13 +22,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return s;
-}
-
-bool whole_number(std::string_view s, double& v) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
 const char* result_name(nlopt::result r) {
@@ -52,6 +43,7 @@ const char* result_name(nlopt::result r) {
 
 // One evaluation: the row of the point, and what the optimizer sees.
 struct Evaluation {
+  std::vector<double> search;    // the search point (log10 for log variables)
   std::size_t row = 0;           // in the history
   bool ok = false;               // status "ok" and a finite objective
   double f = kInf;               // the objective, negated when maximizing; +inf if not ok
@@ -81,10 +73,7 @@ class Problem {
     sweep_.jobs = 1;
     // The centre of the box: checks the keys, the case and disturbance, the
     // row count, the objective and the constraints' columns before anything else runs.
-    std::vector<double> centre;
-    for (const TuneVariable& v : o.variables) centre.push_back(v.log ? 0.5 * (std::log10(v.lo) + std::log10(v.hi))
-                                                                        : 0.5 * (v.lo + v.hi));
-    const ResultTable first = run(values(centre));
+    const ResultTable first = run(values(centre()));
     if (first.rows() != 1)
       throw io::ScenarioError(source + ": tune needs one row per point, got " + std::to_string(first.rows()) +
                               " (one per Gamma case and disturbance case): choose them with --case and --disturbance");
@@ -98,7 +87,7 @@ class Problem {
       check_columns(constraints_, first);
     }
     history_ = first.select({});
-    record(centre, first);
+    record(centre(), first);
   }
 
   std::size_t dimension() const { return o_.variables.size(); }
@@ -118,6 +107,12 @@ class Problem {
     for (const TuneVariable& t : o_.variables) v.push_back(t.log ? std::log10(t.hi) : t.hi);
     return v;
   }
+  std::vector<double> centre() const {
+    std::vector<double> c = lower();
+    const std::vector<double> u = upper();
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = 0.5 * (c[i] + u[i]);
+    return c;
+  }
   std::vector<double> values(const std::vector<double>& s) const {
     std::vector<double> x(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -128,7 +123,6 @@ class Problem {
     return x;
   }
 
-  // The evaluation at search point s (cached).
   // The evaluation at search point s (cached). A new point beyond the
   // phase's budget throws BudgetSpent: DIRECT checks its budget only between
   // its iterations, and one iteration can divide many boxes.
@@ -151,19 +145,10 @@ class Problem {
 
   void record(const std::vector<double>& s, const ResultTable& r) {
     Evaluation e;
+    e.search = s;
     e.row = history_.rows();
     history_.append(r);
-    const Lookup value = [&r](const std::string& name) {
-      const Column* c = lookup_column(r, name);
-      Value v;
-      if (!c) return v;
-      v.is_text = c->kind == Column::Kind::text;
-      if (v.is_text)
-        v.text = c->texts[0];
-      else
-        v.number = c->numbers[0];
-      return v;
-    };
+    const Lookup value = row_lookup(r, 0);  // the constraints' columns are resolved (check_columns)
     const double f = r.at(objective_).numbers[0];
     e.ok = r.at("status").texts[0] == "ok" && !std::isnan(f);
     if (e.ok) e.f = o_.maximize ? -f : f;
@@ -242,9 +227,10 @@ nlopt::result optimize(nlopt::opt& opt, Problem& p, std::vector<double> start, s
 }
 
 // The best feasible evaluation, or the ok one closest to feasibility, or none.
-const Evaluation* best(const std::vector<Evaluation>& evals, std::size_t from, std::size_t to) {
+// Among the first `count` evaluations.
+const Evaluation* best(const std::vector<Evaluation>& evals, std::size_t count) {
   const Evaluation* b = nullptr;
-  for (std::size_t i = from; i < to; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const Evaluation& e = evals[i];
     if (!e.ok) continue;
     if (!b) {
@@ -281,9 +267,9 @@ TuneVariable parse_tune_variable(std::string_view arg) {
   if (dots == std::string_view::npos)
     throw io::ScenarioError(where + "expected a range LO..HI (tune searches a box), found \"" + std::string(range) + "\"");
   const std::string_view lo = range.substr(0, dots), hi = range.substr(dots + 2);
-  if (!whole_number(lo, v.lo) || !std::isfinite(v.lo))
+  if (!parse_number(trim(lo), v.lo) || !std::isfinite(v.lo))
     throw io::ScenarioError(where + "LO \"" + std::string(trim(lo)) + "\" is not a finite number");
-  if (!whole_number(hi, v.hi) || !std::isfinite(v.hi))
+  if (!parse_number(trim(hi), v.hi) || !std::isfinite(v.hi))
     throw io::ScenarioError(where + "HI \"" + std::string(trim(hi)) + "\" is not a finite number (a \":N\" count is a sweep's, not tune's)");
   if (!(v.lo < v.hi)) throw io::ScenarioError(where + "empty box: LO = " + number_text(v.lo) + ", HI = " + number_text(v.hi) + ", expected LO < HI");
   if (v.log && !(v.lo > 0))
@@ -302,21 +288,13 @@ TuneResult tune(std::string_view text, const std::string& source, const TuneOpti
   global.set_lower_bounds(lb);
   global.set_upper_bounds(ub);
   const std::size_t ng = o.global_evaluations ? o.global_evaluations : std::max<std::size_t>(60, 40 * n);
-  std::vector<double> centre(n);
-  for (std::size_t i = 0; i < n; ++i) centre[i] = 0.5 * (lb[i] + ub[i]);
   // the centre, run by the Problem's checks, counts towards the global budget
-  r.global_stop = result_name(optimize(global, p, centre, ng > 1 ? ng - 1 : 1));
+  r.global_stop = result_name(optimize(global, p, p.centre(), ng > 1 ? ng - 1 : 1));
   const std::size_t after_global = p.evaluations().size();
   r.global_evaluations = after_global;
   // local: from the best point so far
-  if (const Evaluation* start = best(p.evaluations(), 0, after_global)) {
-    std::vector<double> s;
-    const std::size_t row = start->row;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = p.history().at(o.variables[i].key).numbers[row];
-      s.push_back(o.variables[i].log ? std::log10(x) : x);
-      s.back() = std::clamp(s.back(), lb[i], ub[i]);
-    }
+  if (const Evaluation* start = best(p.evaluations(), after_global)) {
+    const std::vector<double> s = start->search;  // copied: evaluations may grow
     nlopt::opt local(p.constraints().empty() ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, static_cast<unsigned>(n));
     local.set_lower_bounds(lb);
     local.set_upper_bounds(ub);
@@ -337,15 +315,13 @@ TuneResult tune(std::string_view text, const std::string& source, const TuneOpti
     else if (!e.feasible()) ++r.infeasible_evaluations;
   }
   r.history = p.history();
-  const Evaluation* b = best(evals, 0, evals.size());
+  const Evaluation* b = best(evals, evals.size());
   r.feasible = b && b->feasible();
   if (b) {
     r.row = r.history.select({b->row});
+    r.x = p.values(b->search);
     io::SweepPoint point;
-    for (const TuneVariable& v : o.variables) {
-      r.x.push_back(r.history.at(v.key).numbers[b->row]);
-      point.emplace_back(v.key, r.x.back());
-    }
+    for (std::size_t i = 0; i < n; ++i) point.emplace_back(o.variables[i].key, r.x[i]);
     r.objective = o.maximize ? -b->f : b->f;
     r.tuned_toml = io::set_numeric(text, point, source);
   }

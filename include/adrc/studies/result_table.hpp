@@ -83,6 +83,10 @@ nlohmann::ordered_json to_json(const ResultTable& t);
 // are TableErrors naming the source, the line (CSV) and what was expected.
 ResultTable read_table(std::string_view text, const std::string& source = "<string>");
 
+// A whole text as a number, as the readers take it: std::from_chars (exponents,
+// "inf", "-inf"), a leading '+' allowed, "nan" and trailing characters refused.
+bool parse_number(std::string_view s, double& v);
+
 // The shortest text that reads back as v bit for bit ("inf", "-inf"; "" for NaN).
 std::string number_text(double v);
 
