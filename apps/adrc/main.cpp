@@ -35,7 +35,9 @@
 #include "adrc/report/traces.hpp"
 #include "adrc/studies/shard.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "cli_common.hpp"
 #include "pareto_command.hpp"
+#include "robust_command.hpp"
 #include "tune_command.hpp"
 
 // The project version (CMakeLists.txt project(VERSION)); a CLI test checks
@@ -44,16 +46,12 @@
 
 namespace {
 
-constexpr int kBadInput = 2;
-constexpr int kUnexpected = 1;
-constexpr int kAllFailed = 3;
-constexpr int kInterrupted = 130;
-
-int error(const std::string& message, int code) {
-  std::cout.flush();
-  std::cerr << "adrc: error: " << message << "\n";
-  return code;
-}
+using cli::error;
+using cli::kAllFailed;
+using cli::kBadInput;
+using cli::kInterrupted;
+using cli::kUnexpected;
+using cli::write_table;
 
 // `design --emit-header OUT.h [--case NAME]`: one Gamma case as a C++14 header for the core.
 struct EmitArgs {
@@ -171,44 +169,6 @@ struct SweepArgs {
   adrc::studies::SweepOptions opt;
 };
 
-// Writes the table as CSV and/or JSON, atomically; a path "-" is returned
-// instead, for stdout.
-std::string write_table(const adrc::studies::ResultTable& t, const std::string& csv, const std::string& json) {
-  std::string out;
-  for (const auto& [path, as_json] : {std::pair{csv, false}, std::pair{json, true}}) {
-    if (path.empty()) continue;
-    const std::string body = as_json ? adrc::studies::to_json(t).dump(2) + "\n" : adrc::studies::to_csv(t);
-    if (path == "-")
-      out += body;
-    else
-      adrc::io::write_text_file(path, body);
-  }
-  return out;
-}
-
-std::atomic<bool> g_cancel{false};
-extern "C" void on_signal(int) { g_cancel.store(true); }
-
-// "1200/5000 points, 640 points/s, ETA 5.9 s", at most once a second (and at the end).
-std::function<void(std::size_t, std::size_t)> sweep_progress() {
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto last = start;
-  return [start, last](std::size_t done, std::size_t total) mutable {
-    const auto now = clock::now();
-    if (done != total && now - last < std::chrono::seconds(1)) return;
-    last = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
-    char buf[160];
-    if (done == total)
-      std::snprintf(buf, sizeof buf, "adrc: sweep: %zu points in %.3g s (%.4g points/s)\n", total, elapsed, rate);
-    else
-      std::snprintf(buf, sizeof buf, "adrc: sweep: %zu/%zu points, %.4g points/s, ETA %.3g s\n", done, total, rate,
-                    rate > 0 ? static_cast<double>(total - done) / rate : 0.0);
-    std::cerr << buf << std::flush;
-  };
-}
 
 int run_sweep(const std::string& file, SweepArgs& a) {
   const std::string text = adrc::io::read_text_file(file);
@@ -229,10 +189,9 @@ int run_sweep(const std::string& file, SweepArgs& a) {
   }
   a.opt.analysis = !a.no_analysis;
   a.opt.simulation = !a.no_simulation;
-  if (!a.quiet) a.opt.progress = sweep_progress();
-  a.opt.cancel = &g_cancel;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  if (!a.quiet) a.opt.progress = cli::progress("sweep", "points");
+  a.opt.cancel = &cli::cancel_flag();
+  cli::watch_signals();
   adrc::studies::ResultTable t;
   try {
     t = adrc::studies::run_sweep(text, file, spec, a.opt);
@@ -406,6 +365,7 @@ int main(int argc, char** argv) {
 
   ParetoCommand& pareto = add_pareto_command(app);
   TuneCommand& tune = add_tune_command(app);
+  RobustCommand& robust = add_robust_command(app);
 
   try {
     app.parse(argc, argv);
@@ -423,6 +383,7 @@ int main(int argc, char** argv) {
     if (merge->parsed()) return run_merge(merge_files, merge_csv, merge_json, merge_points);
     if (pareto_parsed(pareto)) return run_pareto_command(pareto);
     if (tune_parsed(tune)) return run_tune_command(tune);
+    if (robust_parsed(robust)) return run_robust_command(robust);
     if (analyze->parsed()) return run_analyze(file, analyze_case, analyze_json, analyze_out);
     if (reproduce->parsed()) {
       repro.figures = !no_figures;

@@ -313,7 +313,7 @@ json to_json(const ResultTable& t) {
         row[c.name] = c.texts[r];
       } else {
         const double v = c.numbers[r];
-        row[c.name] = std::isnan(v) ? json(nullptr) : std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : json(v);
+        row[c.name] = json_number(v);
       }
     }
     rows.push_back(std::move(row));
@@ -326,6 +326,11 @@ ResultTable read_table(std::string_view text, const std::string& source) {
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string_view::npos && text[first] == '{') return read_json(text, source);
   return read_csv(text, source);
+}
+
+nlohmann::ordered_json json_number(double v) {
+  using json = nlohmann::ordered_json;
+  return std::isnan(v) ? json(nullptr) : std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : json(v);
 }
 
 }  // namespace adrc::studies

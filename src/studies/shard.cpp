@@ -30,9 +30,10 @@ Range range_of(const ResultTable& t, std::size_t i, const std::string& source) {
     r.known = true;
     return r;
   }
-  const Column* p = t.find("point");
-  if (!p || p->kind != Column::Kind::number)
-    throw TableError(source + ": no \"point\" column: not a sweep's table");
+  // a sweep's "point", or a Monte Carlo's "sample" (robust.hpp)
+  const Column* p = t.columns() ? &t.column(0) : nullptr;
+  if (!p || (p->name != "point" && p->name != "sample") || p->kind != Column::Kind::number)
+    throw TableError(source + ": no \"point\" or \"sample\" column first: not a table of adrc sweep or adrc robust");
   if (t.rows() == 0) return r;
   double lo = p->numbers.front(), hi = p->numbers.front();
   for (double v : p->numbers) {

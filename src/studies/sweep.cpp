@@ -11,6 +11,7 @@
 #include "adrc/io/loop_report.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/scenario_paths.hpp"
+#include "adrc/io/true_model.hpp"
 #include "adrc/sim/error.hpp"
 #include "adrc/sim/simulate.hpp"
 
@@ -36,7 +37,7 @@ struct Layout {
   std::vector<std::size_t> cases, disturbances;  // indices into the scenario's lists
   std::vector<std::string> case_names, disturbance_names;  // theirs (a point cannot change a name)
   std::size_t axes = 0, inputs = 0, outputs = 0, true_inputs = 0;
-  bool analysis = false, simulation = false;
+  bool analysis = false, simulation = false, fixed = false;
   std::size_t col_case = 0, col_disturbance = 0, col_status = 0, col_reason = 0, col_loop = 0, col_metric = 0;
 };
 
@@ -45,7 +46,7 @@ std::size_t channels(const sim::MetricInfo& m, const Layout& l) {
   return m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
 }
 
-Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const SweepOptions& o) {
+Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions& o) {
   Layout l;
   l.analysis = o.analysis;
   l.simulation = o.simulation && s.simulation.has_value();
@@ -72,11 +73,12 @@ Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const Sweep
   }
   for (std::size_t c : l.cases) l.case_names.push_back(s.cases[c].name);
   for (std::size_t k : l.disturbances) l.disturbance_names.push_back(s.simulation->disturbances[k].name);
-  l.axes = spec.axes.size();
+  l.axes = ps.keys.size();
+  l.fixed = !ps.designs.empty();
   l.inputs = static_cast<std::size_t>(s.spec.plant.Bu.cols());
   ResultTable& t = l.empty;
-  t.add_column("point", Kind::number);
-  for (const io::SweepAxis& a : spec.axes) t.add_column(a.key, Kind::number);
+  t.add_column(ps.index, Kind::number);
+  for (const std::string& k : ps.keys) t.add_column(k, Kind::number);
   l.col_case = t.columns();
   t.add_column("case", Kind::text);
   l.col_disturbance = t.columns();
@@ -87,7 +89,9 @@ Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const Sweep
   t.add_column("reason", Kind::text);
   l.col_loop = t.columns();
   if (l.analysis) {
-    for (const char* c : {"stable", "slowest_rate", "spectral_radius"}) t.add_column(c, Kind::number);
+    t.add_column("stable", Kind::number);
+    if (l.fixed) t.add_column("stable_continuous", Kind::number);
+    for (const char* c : {"slowest_rate", "spectral_radius"}) t.add_column(c, Kind::number);
     for (std::size_t j = 0; j < l.inputs; ++j)
       for (const char* c : kMarginColumns) t.add_column(indexed(c, j, l.inputs), Kind::number);
     t.add_column("disk_margin", Kind::number);
@@ -109,9 +113,12 @@ Layout make_layout(const io::Scenario& s, const io::SweepSpec& spec, const Sweep
   return l;
 }
 
-void fill_loop(ResultTable& t, std::size_t row, const Layout& l, const design::LoopAnalysis& a) {
+// stable_continuous: the continuous-time loop's verdict (fixed designs only).
+void fill_loop(ResultTable& t, std::size_t row, const Layout& l, const design::LoopAnalysis& a,
+               bool stable_continuous) {
   std::size_t c = l.col_loop;
   t.set(row, c++, a.stable ? 1.0 : 0.0);
+  if (l.fixed) t.set(row, c++, stable_continuous ? 1.0 : 0.0);
   t.set(row, c++, a.slowest_rate);
   t.set(row, c++, a.sampled ? a.spectral_radius : std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < l.inputs; ++j) {
@@ -150,8 +157,8 @@ std::size_t rows_per_point(const Layout& l) {
 // The rows of one point, written into t's rows [row0, row0 + rows_per_point):
 // each point has its own rows, so the threads write disjoint cells.
 void run_point(ResultTable& t, std::size_t row0, std::string_view base, const std::string& source,
-               const io::SweepSpec& spec, std::size_t index, const Layout& l) {
-  const io::SweepPoint point = io::sweep_point(spec, index);
+               const PointSet& ps, std::size_t index, const Layout& l) {
+  const io::SweepPoint point = ps.at(index);
   // The parameters first, so that every failure below still leaves them.
   const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
   for (std::size_t r = 0; r < l.cases.size() * nd; ++r) {
@@ -175,24 +182,30 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
     fail(row0, l.cases.size() * nd, "invalid", e.what());
     return;
   }
+  design::PlantModel truth;  // fixed designs: the point's true plant, linear (once per point)
   for (std::size_t ci = 0; ci < l.cases.size(); ++ci) {
-    const io::GammaCase& gc = s.cases.at(l.cases[ci]);
     const std::size_t first = row0 + ci * nd;
-    design::Design d;
-    try {
-      d = io::design_case(s, gc);
-    } catch (const std::exception& e) {
-      fail(first, nd, "design", e.what());
-      continue;
+    design::Design designed;
+    if (!l.fixed) {
+      try {
+        designed = io::design_case(s, s.cases.at(l.cases[ci]));
+      } catch (const std::exception& e) {
+        fail(first, nd, "design", e.what());
+        continue;
+      }
     }
+    const design::Design& d = l.fixed ? ps.designs[l.cases[ci]] : designed;
     const bool sampled =
         d.eso.has_value() && !(s.simulation && s.simulation->options.mode == sim::ControllerMode::continuous);
     bool stable = true;
     std::string why_unstable;
     if (l.analysis) {
       try {
-        const design::LoopAnalysis a = design::analyze_loop(s.spec.plant, d, io::loop_options(s, d, sampled));
-        for (std::size_t k = 0; k < nd; ++k) fill_loop(t, first + k, l, a);
+        const design::PlantModel& plant = l.fixed ? truth : s.spec.plant;
+        if (l.fixed && truth.A.size() == 0) truth = io::true_model(s);
+        const design::LoopAnalysis a = design::analyze_loop(plant, d, io::loop_options(s, d, sampled));
+        const bool continuous = !l.fixed || !sampled ? a.stable : design::is_stable(design::loop_systems(plant, d, {}).closed);
+        for (std::size_t k = 0; k < nd; ++k) fill_loop(t, first + k, l, a, continuous);
         stable = a.stable;
         if (!stable) why_unstable = unstable_reason(a);
       } catch (const std::exception& e) {
@@ -218,12 +231,15 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
 
 }  // namespace
 
-ResultTable run_sweep(std::string_view text, const std::string& source, const io::SweepSpec& spec,
-                      const SweepOptions& o) {
-  const io::Scenario base = io::parse_scenario(text, source);
-  const std::size_t n = io::point_count(spec);
-  io::check_keys(spec, text, source);
-  const Layout layout = make_layout(base, spec, o);
+namespace {
+
+ResultTable run_parsed(std::string_view text, const std::string& source, const io::Scenario& base,
+                       const PointSet& ps, const SweepOptions& o) {
+  const std::size_t n = ps.count;
+  if (!ps.designs.empty() && ps.designs.size() != base.cases.size())
+    throw std::invalid_argument("run_points: " + std::to_string(ps.designs.size()) + " designs for " +
+                                std::to_string(base.cases.size()) + " Gamma cases");
+  const Layout layout = make_layout(base, ps, o);
   const std::size_t first = std::min(o.first, n), last = std::min(o.last, n);
   if (first > last)
     throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
@@ -239,7 +255,7 @@ ResultTable run_sweep(std::string_view text, const std::string& source, const io
   const auto worker = [&] {
     for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
       try {
-        run_point(t, i * per_point, text, source, spec, first + i, layout);
+        run_point(t, i * per_point, text, source, ps, first + i, layout);
       } catch (...) {  // not a failure of the point (those are rows): e.g. out of memory
         errors[i] = std::current_exception();
       }
@@ -255,19 +271,39 @@ ResultTable run_sweep(std::string_view text, const std::string& source, const io
   for (std::size_t k = 1; k < jobs; ++k) pool.emplace_back(worker);
   worker();
   for (std::thread& th : pool) th.join();
-  if (cancelled()) throw SweepCancelled("the sweep was interrupted after " + std::to_string(done) + " of " +
-                                        std::to_string(total) + " points");
+  if (cancelled())
+    throw SweepCancelled("interrupted after " + std::to_string(done) + " of " + std::to_string(total) + " " +
+                         (ps.index == "sample" ? "samples" : "points"));
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
-  for (const io::SweepAxis& a : spec.axes)
-    axes.push_back({{"key", a.key}, {"spec", a.spec}, {"values", a.values.size()}});
-  t.meta["axes"] = axes;
-  t.meta["combine"] = spec.combine == io::SweepSpec::Combine::zip ? "zip" : "product";
+  for (auto it = ps.meta.begin(); it != ps.meta.end(); ++it) t.meta[it.key()] = it.value();
   t.meta["points"] = n;
   t.meta["first"] = first;
   t.meta["last"] = last;
   return t;
+}
+
+}  // namespace
+
+ResultTable run_points(std::string_view text, const std::string& source, const PointSet& ps,
+                       const SweepOptions& o) {
+  return run_parsed(text, source, io::parse_scenario(text, source), ps, o);
+}
+
+ResultTable run_sweep(std::string_view text, const std::string& source, const io::SweepSpec& spec,
+                      const SweepOptions& o) {
+  const io::Scenario base = io::parse_scenario(text, source);
+  PointSet ps;
+  ps.count = io::point_count(spec);
+  io::check_keys(spec, text, source);
+  for (const io::SweepAxis& a : spec.axes) ps.keys.push_back(a.key);
+  ps.at = [&spec](std::size_t i) { return io::sweep_point(spec, i); };
+  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  for (const io::SweepAxis& a : spec.axes)
+    axes.push_back({{"key", a.key}, {"spec", a.spec}, {"values", a.values.size()}});
+  ps.meta["axes"] = axes;
+  ps.meta["combine"] = spec.combine == io::SweepSpec::Combine::zip ? "zip" : "product";
+  return run_parsed(text, source, base, ps, o);
 }
 
 std::vector<FailureCount> failures(const ResultTable& t) {

@@ -90,4 +90,7 @@ bool parse_number(std::string_view s, double& v);
 // The shortest text that reads back as v bit for bit ("inf", "-inf"; "" for NaN).
 std::string number_text(double v);
 
+// v as the table's JSON holds it: a number, null for NaN, "inf" / "-inf".
+nlohmann::ordered_json json_number(double v);
+
 }  // namespace adrc::studies

@@ -42,6 +42,7 @@
 #include <string_view>
 #include <vector>
 
+#include "adrc/design/design.hpp"
 #include "adrc/io/sweep_spec.hpp"
 #include "adrc/studies/result_table.hpp"
 
@@ -70,6 +71,29 @@ class SweepCancelled : public std::runtime_error {
 // scenario's name and source, the axes, the combination and the point range.
 ResultTable run_sweep(std::string_view scenario_text, const std::string& source, const io::SweepSpec& spec,
                       const SweepOptions& options = {});
+
+// The points of a study (a sweep's grid, a Monte Carlo's samples): run_sweep
+// and run_robust (robust.hpp) are run_points over theirs.
+struct PointSet {
+  std::string index = "point";    // the first column's name
+  std::vector<std::string> keys;  // the paths every point sets, in order: the next columns
+  std::size_t count = 0;
+  std::function<io::SweepPoint(std::size_t)> at;  // point i < count: a pure function of i
+  nlohmann::ordered_json meta;    // added to the table's meta (after first and last)
+  // Empty: each point's scenario is designed. Else the controller is fixed:
+  // designs[c] is the design of the base scenario's case c (for every case),
+  // and a point changes only the true plant and the run. The loop analysed is
+  // then the controller on the point's true plant (io/true_model.hpp), and the
+  // column stable_continuous (after stable) holds the verdict on the
+  // continuous-time loop when the analysed loop is sampled.
+  std::vector<design::Design> designs;
+};
+
+// The rows of every point in [options.first, options.last) of the set. The
+// base scenario is parsed first and the options checked against it (errors
+// are ScenarioErrors; nothing runs).
+ResultTable run_points(std::string_view scenario_text, const std::string& source, const PointSet& points,
+                       const SweepOptions& options = {});
 
 // How many rows failed, by status, in the table's order of first appearance,
 // with the first reason of each ("ok" is not listed).

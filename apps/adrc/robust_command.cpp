@@ -1,0 +1,105 @@
+#include "robust_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <list>
+
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/text_file.hpp"
+#include "adrc/studies/robust_report.hpp"
+#include "adrc/studies/shard.hpp"
+#include "cli_common.hpp"
+
+RobustCommand& add_robust_command(CLI::App& app) {
+  static std::list<RobustCommand> commands;  // stable addresses for CLI11's bindings
+  RobustCommand& c = commands.emplace_back();
+  c.app = app.add_subcommand(
+      "robust",
+      "Monte Carlo over plant uncertainty ([uncertainty]): each Gamma case's controller, designed for the nominal "
+      "plant, analysed and simulated on every sampled plant; statistics, probabilities of instability, divergence "
+      "and saturation (docs/robustness.md)");
+  c.app->add_option("FILE", c.file, "scenario file with an [uncertainty] table (TOML, see docs/scenarios.md)")
+      ->required();
+  c.app->add_option("--samples", c.samples, "the number of samples (default: the file's)")
+      ->check(CLI::Range(std::size_t{1}, adrc::io::kMaxSweepPoints));
+  c.app->add_option("--method", c.method, "random, lhs or sobol (default: the file's)");
+  c.seed_option = c.app->add_option("--seed", c.seed, "the seed (default: the file's)");
+  c.app->add_option("--case", c.options.case_name, "only this Gamma case");
+  c.app->add_option("--disturbance", c.options.disturbance, "only this disturbance case");
+  c.app->add_flag("--no-analysis", c.no_analysis, "skip the loop analysis (margins, peaks, noise gains)");
+  c.app->add_flag("--no-simulation", c.no_simulation, "skip the simulation (time-domain metrics)");
+  c.app->add_option("--jobs,-j", c.options.jobs, "threads (default: all cores)");
+  c.app->add_option("--shard", c.shard,
+                    "K/N: run only shard K (from 0) of N of the samples; join the --table files with adrc merge "
+                    "and report on them with --from");
+  c.app->add_option("--csv", c.csv, "write the samples' table as CSV to this file (- for stdout)");
+  c.app->add_option("--table", c.table, "write the samples' table as JSON to this file (- for stdout)");
+  c.app->add_option("--from", c.from,
+                    "report on this table (CSV or JSON, e.g. merged shards) instead of running the samples");
+  c.app->add_option("--metrics", c.metrics,
+                    "the columns of the text report, e.g. \"iae, max_abs_u, disk_margin\" (default: IAE, peak "
+                    "error, effort, saturation, margins, Ms)");
+  c.app->add_flag("--json", c.json, "print the report as one JSON object instead of text");
+  c.app->add_flag("--quiet,-q", c.quiet, "no progress on stderr");
+  return c;
+}
+
+bool robust_parsed(const RobustCommand& c) { return c.app->parsed(); }
+
+int run_robust_command(RobustCommand& c) {
+  namespace st = adrc::studies;
+  const std::string text = adrc::io::read_text_file(c.file, "scenario");
+  st::ResultTable t;
+  if (!c.from.empty()) {
+    t = st::read_table(adrc::io::read_text_file(c.from, "result table"), c.from);
+  } else {
+    st::RobustOverrides ov;
+    ov.samples = c.samples;
+    ov.method = c.method;
+    ov.seed_given = c.seed_option->count() > 0;
+    ov.seed = c.seed;
+    const adrc::io::UncertaintySpec spec = st::robust_spec(text, c.file, ov);
+    if (!c.shard.empty()) {
+      const auto [first, last] = st::shard_range(spec.samples, st::parse_shard(c.shard));
+      c.options.first = first;
+      c.options.last = last;
+    }
+    c.options.analysis = !c.no_analysis;
+    c.options.simulation = !c.no_simulation;
+    if (!c.quiet) c.options.progress = cli::progress("robust", "samples");
+    c.options.cancel = &cli::cancel_flag();
+    cli::watch_signals();
+    try {
+      t = st::run_robust(text, c.file, spec, c.options);
+    } catch (const st::SweepCancelled& e) {
+      return cli::error(std::string(e.what()) + "; no result written", cli::kInterrupted);
+    }
+  }
+  const st::RobustSummary s = st::summarize(t);
+  const std::vector<std::string> columns =
+      c.metrics.empty() ? st::default_robust_columns(t) : st::robust_columns(t, c.metrics);
+  std::string out = cli::write_table(t, c.csv, c.table);
+  const bool table_on_stdout = c.csv == "-" || c.table == "-";
+  std::string report = c.json ? st::robust_json(t, s).dump(2) + "\n" : st::robust_text(t, s, columns);
+  if (!c.json)
+    for (const std::string* p : {&c.csv, &c.table})
+      if (!p->empty() && *p != "-") report += "wrote " + *p + "\n";
+  if (table_on_stdout)
+    std::cerr << report;
+  else
+    out += report;
+  std::cout << out << std::flush;
+  if (!std::cout) return cli::error("cannot write to stdout", cli::kUnexpected);
+  // An unstable or diverged sample is a result; a sample nothing was computed for is not.
+  std::size_t failed = 0;
+  std::string why;
+  for (const auto& f : st::failures(t))
+    if (f.status == "invalid" || f.status == "design" || f.status == "analysis") {
+      failed += f.rows;
+      why += fmt::format("; {}: {} rows, e.g. {}", f.status, f.rows, f.first_reason);
+    }
+  if (t.rows() > 0 && failed == t.rows())
+    return cli::error("no sample of the Monte Carlo could be evaluated" + why, cli::kAllFailed);
+  return 0;
+}

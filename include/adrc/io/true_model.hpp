@@ -1,0 +1,22 @@
+// The linear model of a scenario's true plant ([simulation.plant]), for the
+// loop analysis of a fixed controller on a perturbed plant (`adrc robust`,
+// studies/robust.hpp). It is derived as [plant] derives the design model
+// (docs/scenarios.md): the linearization of the truth's dynamics
+// (sim/linearize_plant.hpp) at the design's operating point
+// ([plant.operating_point]; 0 for an analytic or matrix design model), never
+// a builtin's analytic design model, which holds nominal values (the case
+// study's b0, not its b). B_f is the design model's: the channels the ESO's
+// extended state stands for.
+// Without [simulation], the design model itself.
+#pragma once
+
+#include "adrc/design/augment.hpp"
+#include "adrc/io/scenario.hpp"
+
+namespace adrc::io {
+
+// A ScenarioError, naming the source, for a truth whose n, m or r differ from
+// the design model's, or whose linearization is unreliable there.
+design::PlantModel true_model(const Scenario& s);
+
+}  // namespace adrc::io

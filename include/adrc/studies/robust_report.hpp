@@ -1,0 +1,43 @@
+// The reports of `adrc robust` (docs/robustness.md): the text on stdout and
+// the JSON of --json, shared by the CLI (apps/adrc/robust_command.cpp) and
+// the Python binding (adrc.robust's RobustResult.to_dict()).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "adrc/studies/robust.hpp"
+
+namespace adrc::studies {
+
+// The columns the text report and the figures show by default: those of
+// iae, peak_abs_e, max_abs_u, int_u2, saturated_fraction, disk_margin,
+// gain_margin, phase_margin, delay_margin and Ms that the table has (every
+// channel), in the table's order.
+std::vector<std::string> default_robust_columns(const ResultTable& t);
+
+// The columns named in a list ("iae, Ms", constraints.hpp lookup_column: exact,
+// then case-insensitive; a base name like "iae" names all its channels); a
+// TableError naming an unknown or text column and listing the numeric ones.
+std::vector<std::string> robust_columns(const ResultTable& t, const std::string& list);
+
+// {"scenario", "source", "samples", "first", "last", "method", "seed",
+// "uncertainty" (the parameters as the table's meta has them), "cases": [{
+// "case", "disturbance", "samples", "invalid", "analysed", "p_unstable",
+// "p_unstable_continuous", "simulated", "p_diverged", "p_saturated",
+// "columns": {name: {"n", "mean", "p5", "p50", "p95", "worst",
+// "worst_sample", "rank_correlation": {key: rho}, "most_influential"}}}]}.
+// NaN is null, +-inf "inf"/"-inf" (as the result table's JSON).
+nlohmann::ordered_json robust_json(const ResultTable& t, const RobustSummary& s);
+
+// The text: the run, then per (case, disturbance) the probabilities and a
+// table of the given columns (mean, p5, p50, p95, worst, its sample, the most
+// influential parameter and its rank correlation).
+std::string robust_text(const ResultTable& t, const RobustSummary& s, const std::vector<std::string>& columns);
+
+// The parameter with the largest |rank correlation| ("" if every one is NaN).
+std::string most_influential(const RobustSummary& s, const ColumnStats& c, double* rho = nullptr);
+
+}  // namespace adrc::studies

@@ -1,0 +1,46 @@
+#include "adrc/io/true_model.hpp"
+
+#include <string>
+
+#include "adrc/sim/linearize_plant.hpp"
+
+namespace adrc::io {
+namespace {
+
+std::string dims(const design::PlantModel& p) {
+  return "n = " + std::to_string(p.A.rows()) + ", m = " + std::to_string(p.Bu.cols()) +
+         ", r = " + std::to_string(p.C.rows());
+}
+
+design::Vector at(const design::Vector& v, unsigned size) {
+  return v.size() == static_cast<Eigen::Index>(size) ? v : design::Vector::Zero(size);
+}
+
+}  // namespace
+
+design::PlantModel true_model(const Scenario& s) {
+  const design::PlantModel& model = s.spec.plant;
+  if (!s.simulation) return model;
+  const sim::PlantSpec& truth = s.simulation->plant;
+  const sim::PlantInfo& info = truth.plant();
+  const bool op = s.model.kind == ModelOrigin::Kind::linearized;
+  design::Linearization lin;
+  const std::string what = "the true plant \"" + info.name + "\"";
+  try {
+    lin = sim::linearize_plant(truth, at(op ? s.model.x : design::Vector(), info.n()),
+                               at(op ? s.model.u : design::Vector(), info.m()),
+                               at(op ? s.model.d : design::Vector(), info.p()));
+  } catch (const std::exception& e) {
+    throw ScenarioError(s.source + ": cannot linearize " + what + ": " + e.what());
+  }
+  if (const std::string why = sim::linearization_refusal(lin, what); !why.empty())
+    throw ScenarioError(s.source + ": " + why);
+  const design::PlantModel p =
+      sim::linearized_model(lin, lin.A.rows() == model.Bf.rows() ? model.Bf : design::Matrix());
+  if (p.A.rows() != model.A.rows() || p.Bu.cols() != model.Bu.cols() || p.C.rows() != model.C.rows())
+    throw ScenarioError(s.source + ": the true plant's linear model has " + dims(p) + ", the design model " +
+                        dims(model) + ": the loop analysis needs the same");
+  return p;
+}
+
+}  // namespace adrc::io

@@ -1,0 +1,287 @@
+#include "adrc/studies/robust.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <type_traits>
+#include <variant>
+
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/studies/sampler.hpp"
+
+namespace adrc::studies {
+namespace {
+
+using Kind = Column::Kind;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The sections that make the controller: a sample may not change them.
+constexpr const char* kControllerSections[] = {"lq", "observer", "compensator", "limits", "sampling"};
+
+std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
+
+void check_plant_keys(const io::UncertaintySpec& spec, std::string_view text, const std::string& source) {
+  const std::vector<std::string> paths = io::numeric_paths(text, source);
+  for (const io::UncertainParameter& p : spec.parameters) {
+    const std::string sec = section_of(p.key);
+    for (const char* c : kControllerSections)
+      if (sec == c)
+        throw io::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" is in [" + sec +
+                                "], a setting of the controller, which adrc robust designs once from the "
+                                "nominal scenario; sample the plant or [simulation], and vary the controller "
+                                "with adrc sweep");
+    const std::string prefix = "plant.parameters.";
+    if (p.key.rfind(prefix, 0) == 0) {
+      const std::string shadow = "simulation.plant." + p.key.substr(prefix.size());
+      if (std::find(paths.begin(), paths.end(), shadow) != paths.end())
+        throw io::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" does not reach the true plant: " +
+                                "[simulation.plant] sets it; sample \"" + shadow + "\" instead");
+    }
+  }
+}
+
+nlohmann::ordered_json distribution_json(const io::Distribution& d) {
+  nlohmann::ordered_json j;
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, io::Uniform>) j["uniform"] = {x.lo, x.hi};
+        if constexpr (std::is_same_v<T, io::Relative>) j["relative"] = x.r;
+        if constexpr (std::is_same_v<T, io::LogUniform>) j["loguniform"] = {x.lo, x.hi};
+        if constexpr (std::is_same_v<T, io::Discrete>) j["values"] = x.values;
+        if constexpr (std::is_same_v<T, io::Normal>) {
+          nlohmann::ordered_json n = {{"mean", x.mean}, {"std", x.std}};
+          if (std::isfinite(x.min)) n["min"] = x.min;
+          if (std::isfinite(x.max)) n["max"] = x.max;
+          j["normal"] = n;
+        }
+      },
+      d);
+  return j;
+}
+
+const char* method_name(io::UncertaintySpec::Method m) {
+  switch (m) {
+    case io::UncertaintySpec::Method::lhs: return "lhs";
+    case io::UncertaintySpec::Method::sobol: return "sobol";
+    default: return "random";
+  }
+}
+
+// numpy.percentile's "linear": x[(n-1) p] interpolated; an infinite end wins.
+double percentile(const std::vector<double>& sorted, double p) {
+  const double at = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t k = static_cast<std::size_t>(std::floor(at));
+  const double f = at - static_cast<double>(k);
+  const double a = sorted[k];
+  if (f == 0 || k + 1 >= sorted.size()) return a;
+  const double b = sorted[k + 1];
+  if (a == b || std::isinf(a)) return a == b || a < 0 ? a : b;
+  if (std::isinf(b)) return b;
+  return a + (b - a) * f;
+}
+
+// Average ranks (1-based), ties sharing their mean rank.
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double mean = 0.5 * static_cast<double>(i + j) + 1;
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = mean;
+    i = j + 1;
+  }
+  return r;
+}
+
+// Pearson's correlation of two rank vectors; NaN when either is constant.
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
+}
+
+ColumnStats stats(const Column& c, const std::vector<std::size_t>& rows, const Column& index,
+                  const std::vector<const Column*>& params) {
+  ColumnStats s;
+  s.column = c.name;
+  std::vector<std::size_t> known;
+  for (std::size_t r : rows)
+    if (!std::isnan(c.numbers[r])) known.push_back(r);
+  s.n = known.size();
+  if (known.empty()) {
+    s.mean = s.p5 = s.p50 = s.p95 = s.worst = kNaN;
+    s.rank_correlation.assign(params.size(), kNaN);
+    return s;
+  }
+  std::vector<double> v;
+  for (std::size_t r : known) v.push_back(c.numbers[r]);
+  // Neumaier's sum: the mean of 1e7 samples keeps its digits
+  double sum = 0, comp = 0;
+  for (double x : v) {
+    const double t = sum + x;
+    comp += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
+    sum = t;
+  }
+  s.mean = std::isfinite(sum) ? (sum + comp) / static_cast<double>(v.size()) : sum;
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  s.p5 = percentile(sorted, 0.05);
+  s.p50 = percentile(sorted, 0.50);
+  s.p95 = percentile(sorted, 0.95);
+  const Sense sense = sense_of(c.name);
+  if (sense != Sense::none) {
+    std::size_t w = 0;
+    const auto key = [&](double x) { return sense == Sense::higher ? -x : sense == Sense::magnitude ? std::abs(x) : x; };
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if (key(v[i]) > key(v[w])) w = i;
+    s.worst = v[w];
+    s.worst_sample = index.numbers[known[w]];
+  } else {
+    s.worst = kNaN;
+  }
+  const std::vector<double> rv = ranks(v);
+  for (const Column* p : params) {
+    std::vector<double> pv;
+    for (std::size_t r : known) pv.push_back(p->numbers[r]);
+    s.rank_correlation.push_back(correlation(ranks(pv), rv));
+  }
+  return s;
+}
+
+}  // namespace
+
+io::UncertaintySpec robust_spec(std::string_view text, const std::string& source, const RobustOverrides& o) {
+  io::UncertaintySpec spec = io::parse_uncertainty_table(text, source);
+  if (spec.parameters.empty())
+    throw io::ScenarioError(source + ": no [uncertainty] table: adrc robust needs [[uncertainty.parameter]] "
+                                     "entries (docs/robustness.md)");
+  if (o.samples) spec.samples = o.samples;
+  if (!o.method.empty()) {
+    if (o.method == "random") spec.method = io::UncertaintySpec::Method::random;
+    else if (o.method == "lhs") spec.method = io::UncertaintySpec::Method::lhs;
+    else if (o.method == "sobol") spec.method = io::UncertaintySpec::Method::sobol;
+    else throw io::ScenarioError("--method \"" + o.method + "\": expected \"random\", \"lhs\" or \"sobol\"");
+  }
+  if (o.seed_given) spec.seed = o.seed;
+  return spec;
+}
+
+ResultTable run_robust(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+                       const SweepOptions& o) {
+  const io::Scenario base = io::parse_scenario(text, source);
+  const auto sampler = std::make_shared<const Sampler>(spec, text, source);
+  check_plant_keys(spec, text, source);
+  PointSet ps;
+  ps.index = "sample";
+  for (const io::UncertainParameter& p : spec.parameters) ps.keys.push_back(p.key);
+  ps.count = sampler->size();
+  ps.at = [sampler](std::size_t i) { return sampler->point(i); };
+  ps.designs = io::design_all(base);
+  nlohmann::ordered_json params = nlohmann::ordered_json::array();
+  for (const io::UncertainParameter& p : spec.parameters) {
+    nlohmann::ordered_json j = {{"key", p.key}};
+    j.update(distribution_json(p.distribution));
+    params.push_back(j);
+  }
+  ps.meta["uncertainty"] = params;
+  ps.meta["method"] = method_name(spec.method);
+  ps.meta["seed"] = spec.seed;
+  return run_points(text, source, ps, o);
+}
+
+Sense sense_of(const std::string& column) {
+  const std::string base = column.substr(0, column.find('['));
+  for (const char* c : {"stable", "stable_continuous", "gain_margin", "phase_margin", "delay_margin", "disk_margin",
+                        "settled"})
+    if (base == c) return Sense::higher;
+  for (const char* c : {"gm_frequency", "pm_frequency", "bandwidth", "settle_band", "steps"})
+    if (base == c) return Sense::none;
+  if (base == "steady_state_error") return Sense::magnitude;
+  return Sense::lower;
+}
+
+RobustSummary summarize(const ResultTable& t) {
+  const Column* index = t.find("sample");
+  const Column* status = t.find("status");
+  const Column* cs = t.find("case");
+  const Column* ds = t.find("disturbance");
+  if (!index || index->kind != Kind::number || !status || status->kind != Kind::text || !cs || !ds ||
+      t.column(0).name != "sample")
+    throw TableError("not a table of adrc robust: it needs the columns sample, case, disturbance and status");
+  RobustSummary out;
+  std::vector<const Column*> params;
+  std::size_t c = 1;
+  for (; c < t.columns() && t.column(c).name != "case"; ++c) {
+    out.parameters.push_back(t.column(c).name);
+    params.push_back(&t.column(c));
+  }
+  std::vector<const Column*> numeric;
+  for (std::size_t k = c; k < t.columns(); ++k)
+    if (t.column(k).kind == Kind::number) numeric.push_back(&t.column(k));
+  const auto text = [](const Column* col, std::size_t r) {
+    return col->kind == Kind::text ? col->texts[r] : std::string();
+  };
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string cn = text(cs, r), dn = text(ds, r);
+    auto it = std::find_if(out.groups.begin(), out.groups.end(),
+                           [&](const RobustGroup& g) { return g.case_name == cn && g.disturbance == dn; });
+    if (it == out.groups.end()) {
+      RobustGroup grp;
+      grp.case_name = cn;
+      grp.disturbance = dn;
+      out.groups.push_back(std::move(grp));
+      members.emplace_back();
+      it = out.groups.end() - 1;
+    }
+    members[static_cast<std::size_t>(it - out.groups.begin())].push_back(r);
+  }
+  const Column* stable = t.find("stable");
+  const Column* stable_c = t.find("stable_continuous");
+  const Column* steps = t.find("steps");
+  const Column* sat = t.find("saturated_fraction");
+  const Column* radius = t.find("spectral_radius");
+  for (std::size_t g = 0; g < out.groups.size(); ++g) {
+    RobustGroup& grp = out.groups[g];
+    std::size_t unstable = 0, unstable_c = 0, diverged = 0, saturated = 0;
+    for (std::size_t r : members[g]) {
+      const std::string& st = status->texts[r];
+      ++grp.samples;
+      if (st == "invalid") ++grp.invalid;
+      if (stable && !std::isnan(stable->numbers[r])) {
+        ++grp.analysed;
+        if (radius && !std::isnan(radius->numbers[r])) grp.sampled = true;
+        if (stable->numbers[r] == 0) ++unstable;
+        const double sc = stable_c ? stable_c->numbers[r] : stable->numbers[r];
+        if (sc == 0) ++unstable_c;
+      }
+      if (steps && (st == "ok" || st == "unstable" || st == "simulation")) {
+        ++grp.simulated;
+        if (std::isnan(steps->numbers[r])) ++diverged;
+        else if (sat && sat->numbers[r] > 0) ++saturated;
+      }
+    }
+    const auto frac = [](std::size_t a, std::size_t b) { return b ? static_cast<double>(a) / b : kNaN; };
+    grp.p_unstable = frac(unstable, grp.analysed);
+    grp.p_unstable_continuous = frac(unstable_c, grp.analysed);
+    grp.p_diverged = frac(diverged, grp.simulated);
+    grp.p_saturated = frac(saturated, grp.simulated);
+    for (const Column* col : numeric) grp.columns.push_back(stats(*col, members[g], *index, params));
+  }
+  return out;
+}
+
+}  // namespace adrc::studies

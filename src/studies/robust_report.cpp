@@ -1,0 +1,164 @@
+#include "adrc/studies/robust_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "adrc/studies/constraints.hpp"
+#include "adrc/studies/pareto.hpp"
+
+namespace adrc::studies {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr const char* kDefaultColumns[] = {"iae",         "peak_abs_e",   "max_abs_u",    "int_u2",
+                                           "saturated_fraction", "disk_margin", "gain_margin", "phase_margin",
+                                           "delay_margin", "Ms"};
+
+std::string base_name(const std::string& c) { return c.substr(0, c.find('[')); }
+
+const ColumnStats* find_stats(const RobustGroup& g, const std::string& column) {
+  for (const ColumnStats& c : g.columns)
+    if (c.column == column) return &c;
+  return nullptr;
+}
+
+std::string num(double v) { return std::isnan(v) ? "-" : fmt::format("{:.4g}", v); }
+
+std::string probability(double p) { return std::isnan(p) ? "-" : fmt::format("{:.4g}", p); }
+
+}  // namespace
+
+std::vector<std::string> default_robust_columns(const ResultTable& t) {
+  std::vector<std::string> out;
+  for (const Column& c : t.all())
+    if (c.kind == Column::Kind::number)
+      for (const char* d : kDefaultColumns)
+        if (base_name(c.name) == d) out.push_back(c.name);
+  return out;
+}
+
+std::vector<std::string> robust_columns(const ResultTable& t, const std::string& list) {
+  std::vector<std::string> out;
+  for (const std::string& name : split_column_list(list)) {
+    std::vector<std::string> channels;
+    for (const Column& c : t.all())
+      if (c.kind == Column::Kind::number && c.name != name && base_name(c.name) == name) channels.push_back(c.name);
+    if (!channels.empty() && !t.find(name)) {
+      out.insert(out.end(), channels.begin(), channels.end());
+      continue;
+    }
+    const Column* c = lookup_column(t, name);
+    if (!c || c->kind != Column::Kind::number)
+      throw TableError("--metrics: \"" + name + "\" is not a numeric column of the table; the numeric columns are " +
+                       column_list(t, Column::Kind::number));
+    out.push_back(c->name);
+  }
+  return out;
+}
+
+std::string most_influential(const RobustSummary& s, const ColumnStats& c, double* rho) {
+  std::string best;
+  double r = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < c.rank_correlation.size() && k < s.parameters.size(); ++k) {
+    const double v = c.rank_correlation[k];
+    if (!std::isnan(v) && (std::isnan(r) || std::abs(v) > std::abs(r))) {
+      r = v;
+      best = s.parameters[k];
+    }
+  }
+  if (rho) *rho = r;
+  return best;
+}
+
+json robust_json(const ResultTable& t, const RobustSummary& s) {
+  json j;
+  const json& m = t.meta;
+  for (const char* k : {"scenario", "source"}) j[k] = m.contains(k) ? m[k] : json(nullptr);
+  j["samples"] = m.contains("points") ? m["points"] : json(nullptr);
+  for (const char* k : {"first", "last", "method", "seed", "uncertainty"}) j[k] = m.contains(k) ? m[k] : json(nullptr);
+  json cases = json::array();
+  for (const RobustGroup& g : s.groups) {
+    json c = {{"case", g.case_name},          {"disturbance", g.disturbance},
+              {"samples", g.samples},         {"invalid", g.invalid},
+              {"analysed", g.analysed},       {"sampled", g.sampled},
+              {"p_unstable", json_number(g.p_unstable)},
+              {"p_unstable_continuous", json_number(g.p_unstable_continuous)},
+              {"simulated", g.simulated},     {"p_diverged", json_number(g.p_diverged)},
+              {"p_saturated", json_number(g.p_saturated)}};
+    json cols = json::object();
+    for (const ColumnStats& st : g.columns) {
+      json rc = json::object();
+      for (std::size_t k = 0; k < st.rank_correlation.size() && k < s.parameters.size(); ++k)
+        rc[s.parameters[k]] = json_number(st.rank_correlation[k]);
+      const std::string inf = most_influential(s, st);
+      cols[st.column] = {{"n", st.n},
+                         {"mean", json_number(st.mean)},
+                         {"p5", json_number(st.p5)},
+                         {"p50", json_number(st.p50)},
+                         {"p95", json_number(st.p95)},
+                         {"worst", json_number(st.worst)},
+                         {"worst_sample", st.worst_sample < 0 ? json(nullptr) : json(st.worst_sample)},
+                         {"rank_correlation", rc},
+                         {"most_influential", inf.empty() ? json(nullptr) : json(inf)}};
+    }
+    c["columns"] = cols;
+    cases.push_back(std::move(c));
+  }
+  j["cases"] = cases;
+  return j;
+}
+
+std::string robust_text(const ResultTable& t, const RobustSummary& s, const std::vector<std::string>& columns) {
+  const json& m = t.meta;
+  const auto meta = [&](const char* k) { return m.contains(k) ? m[k].dump() : std::string("?"); };
+  std::string out = fmt::format("{}: {} samples", m.contains("scenario") ? m["scenario"].get<std::string>() : "?",
+                                meta("points"));
+  if (m.contains("method")) out += fmt::format(" ({}, seed {})", m["method"].get<std::string>(), meta("seed"));
+  if (m.contains("first") && m.contains("last") && m.contains("points") && m["last"] != m["points"])
+    out += fmt::format(", of which [{}, {}) here", meta("first"), meta("last"));
+  out += fmt::format(", {} uncertain parameter{}\n", s.parameters.size(), s.parameters.size() == 1 ? "" : "s");
+  if (m.contains("uncertainty"))
+    for (const json& p : m["uncertainty"]) {
+      json d = p;
+      d.erase("key");
+      out += fmt::format("  {}: {}\n", p["key"].get<std::string>(), d.dump());
+    }
+  std::size_t width = 6;
+  for (const std::string& c : columns) width = std::max(width, c.size());
+  for (const RobustGroup& g : s.groups) {
+    out += fmt::format("\ncase \"{}\"", g.case_name);
+    if (!g.disturbance.empty()) out += fmt::format(", disturbance \"{}\"", g.disturbance);
+    out += fmt::format(": {} samples", g.samples);
+    if (g.invalid) out += fmt::format(", {} refused (invalid)", g.invalid);
+    out += "\n";
+    if (g.analysed) {
+      out += fmt::format("  P(unstable) = {} of {} analysed", probability(g.p_unstable), g.analysed);
+      if (g.sampled) out += fmt::format(" (the sampled loop; the continuous-time loop: {})",
+                                        probability(g.p_unstable_continuous));
+      out += "\n";
+    }
+    if (g.simulated)
+      out += fmt::format("  P(diverged) = {}, P(saturated) = {} of {} runs\n", probability(g.p_diverged),
+                         probability(g.p_saturated), g.simulated);
+    std::string head = fmt::format("  {:<{}}  {:>10} {:>10} {:>10} {:>10} {:>10} {:>7}  {}\n", "column", width,
+                                   "mean", "p5", "p50", "p95", "worst", "sample", "most influential (rank corr.)");
+    std::string body;
+    for (const std::string& c : columns) {
+      const ColumnStats* st = find_stats(g, c);
+      if (!st || st->n == 0) continue;
+      double rho = 0;
+      const std::string inf = most_influential(s, *st, &rho);
+      body += fmt::format("  {:<{}}  {:>10} {:>10} {:>10} {:>10} {:>10} {:>7}  {}\n", c, width, num(st->mean),
+                          num(st->p5), num(st->p50), num(st->p95), num(st->worst),
+                          st->worst_sample < 0 ? "-" : fmt::format("{}", st->worst_sample),
+                          inf.empty() ? "-" : fmt::format("{} ({:+.2f})", inf, rho));
+    }
+    if (!body.empty()) out += head + body;
+  }
+  return out;
+}
+
+}  // namespace adrc::studies
