@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <list>
+#include <optional>
 
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/text_file.hpp"
@@ -40,6 +41,13 @@ RobustCommand& add_robust_command(CLI::App& app) {
   c.app->add_option("--metrics", c.metrics,
                     "the columns of the text report, e.g. \"iae, max_abs_u, disk_margin\" (default: IAE, peak "
                     "error, effort, saturation, margins, Ms)");
+  c.app->add_option("--worst-case", c.worst,
+                    "then search the uncertainty box for the plant that makes this column worst (NLopt DIRECT-L, "
+                    "then BOBYQA from the worse of its best and the worst sample), for one --case and --disturbance");
+  c.app->add_option("--global-evals", c.global_evals,
+                    "--worst-case: evaluations of the global phase (default: 40 per parameter, at least 60)");
+  c.app->add_option("--local-evals", c.local_evals,
+                    "--worst-case: evaluations of the local phase (default: 30 per parameter, at least 40)");
   c.app->add_flag("--json", c.json, "print the report as one JSON object instead of text");
   c.app->add_flag("--quiet,-q", c.quiet, "no progress on stderr");
   return c;
@@ -50,16 +58,16 @@ bool robust_parsed(const RobustCommand& c) { return c.app->parsed(); }
 int run_robust_command(RobustCommand& c) {
   namespace st = adrc::studies;
   const std::string text = adrc::io::read_text_file(c.file, "scenario");
+  st::RobustOverrides ov;
+  ov.samples = c.samples;
+  ov.method = c.method;
+  ov.seed_given = c.seed_option->count() > 0;
+  ov.seed = c.seed;
+  const adrc::io::UncertaintySpec spec = st::robust_spec(text, c.file, ov);
   st::ResultTable t;
   if (!c.from.empty()) {
     t = st::read_table(adrc::io::read_text_file(c.from, "result table"), c.from);
   } else {
-    st::RobustOverrides ov;
-    ov.samples = c.samples;
-    ov.method = c.method;
-    ov.seed_given = c.seed_option->count() > 0;
-    ov.seed = c.seed;
-    const adrc::io::UncertaintySpec spec = st::robust_spec(text, c.file, ov);
     if (!c.shard.empty()) {
       const auto [first, last] = st::shard_range(spec.samples, st::parse_shard(c.shard));
       c.options.first = first;
@@ -81,7 +89,27 @@ int run_robust_command(RobustCommand& c) {
       c.metrics.empty() ? st::default_robust_columns(t) : st::robust_columns(t, c.metrics);
   std::string out = cli::write_table(t, c.csv, c.table);
   const bool table_on_stdout = c.csv == "-" || c.table == "-";
-  std::string report = c.json ? st::robust_json(t, s).dump(2) + "\n" : st::robust_text(t, s, columns);
+  std::optional<st::WorstCaseResult> worst;
+  if (!c.worst.empty()) {
+    st::WorstCaseOptions wo;
+    wo.column = c.worst;
+    wo.case_name = c.options.case_name;
+    wo.disturbance = c.options.disturbance;
+    wo.analysis = !c.no_analysis;
+    wo.simulation = !c.no_simulation;
+    wo.global_evaluations = c.global_evals;
+    wo.local_evaluations = c.local_evals;
+    worst = st::worst_case(text, c.file, spec, wo, &t);
+  }
+  std::string report;
+  if (c.json) {
+    nlohmann::ordered_json j = st::robust_json(t, s);
+    if (worst) j["worst_case"] = st::worst_case_json(*worst, spec);
+    report = j.dump(2) + "\n";
+  } else {
+    report = st::robust_text(t, s, columns);
+    if (worst) report += st::worst_case_text(*worst, spec);
+  }
   if (!c.json)
     for (const std::string* p : {&c.csv, &c.table})
       if (!p->empty() && *p != "-") report += "wrote " + *p + "\n";

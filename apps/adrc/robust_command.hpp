@@ -1,6 +1,7 @@
 // `adrc robust FILE [--samples N] [--method M] [--seed S] [--case C]
 // [--disturbance D] [--no-analysis] [--no-simulation] [-j N] [--shard K/N]
-// [--csv F] [--table F] [--from TABLE] [--metrics LIST] [--json] [-q]`:
+// [--csv F] [--table F] [--from TABLE] [--metrics LIST] [--worst-case COLUMN
+// [--global-evals N] [--local-evals N]] [--json] [-q]`:
 // a Monte Carlo of the scenario's controllers over its [uncertainty]
 // (studies/robust.hpp, docs/robustness.md).
 #pragma once
@@ -13,7 +14,8 @@
 
 struct RobustCommand {
   CLI::App* app = nullptr;
-  std::string file, csv, table, from, metrics, shard, method;
+  std::string file, csv, table, from, metrics, shard, method, worst;
+  std::size_t global_evals = 0, local_evals = 0;
   std::size_t samples = 0;
   std::uint64_t seed = 0;
   CLI::Option* seed_option = nullptr;

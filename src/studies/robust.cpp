@@ -179,8 +179,7 @@ io::UncertaintySpec robust_spec(std::string_view text, const std::string& source
   return spec;
 }
 
-ResultTable run_robust(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
-                       const SweepOptions& o) {
+PointSet robust_points(std::string_view text, const std::string& source, const io::UncertaintySpec& spec) {
   const io::Scenario base = io::parse_scenario(text, source);
   const auto sampler = std::make_shared<const Sampler>(spec, text, source);
   check_plant_keys(spec, text, source);
@@ -199,7 +198,12 @@ ResultTable run_robust(std::string_view text, const std::string& source, const i
   ps.meta["uncertainty"] = params;
   ps.meta["method"] = method_name(spec.method);
   ps.meta["seed"] = spec.seed;
-  return run_points(text, source, ps, o);
+  return ps;
+}
+
+ResultTable run_robust(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+                       const SweepOptions& o) {
+  return run_points(text, source, robust_points(text, source, spec), o);
 }
 
 Sense sense_of(const std::string& column) {

@@ -161,4 +161,56 @@ std::string robust_text(const ResultTable& t, const RobustSummary& s, const std:
   return out;
 }
 
+namespace {
+
+const char* sense_name(Sense s) {
+  return s == Sense::higher ? "smallest" : s == Sense::magnitude ? "largest |value|" : "largest";
+}
+
+}  // namespace
+
+json worst_case_json(const WorstCaseResult& w, const io::UncertaintySpec& spec) {
+  json params = json::object();
+  for (std::size_t d = 0; d < w.x.size() && d < spec.parameters.size(); ++d)
+    params[spec.parameters[d].key] = json_number(w.x[d]);
+  json unit = json::array();
+  for (double u : w.unit) unit.push_back(json_number(u));
+  json j = {{"column", w.column}, {"case", w.case_name},   {"disturbance", w.disturbance},
+            {"sense", sense_name(w.sense)}, {"status", w.status}, {"reason", w.reason},
+            {"value", json_number(w.value)}, {"parameters", params}, {"unit", unit}};
+  j["monte_carlo"] = w.mc_sample < 0 ? json(nullptr)
+                                     : json{{"sample", w.mc_sample},
+                                            {"worst", json_number(w.mc_worst)},
+                                            {"worse_by", json_number(w.worse_by)},
+                                            {"worse_by_relative", json_number(w.worse_by_relative)}};
+  j["evaluations"] = {{"total", w.evaluations},
+                      {"global", w.global_evaluations},
+                      {"local", w.local_evaluations},
+                      {"failed", w.failed_evaluations}};
+  j["stop"] = {{"global", w.global_stop}, {"local", w.local_stop}};
+  return j;
+}
+
+std::string worst_case_text(const WorstCaseResult& w, const io::UncertaintySpec& spec) {
+  std::string out = fmt::format("\nworst case of {} ({}), case \"{}\"", w.column, sense_name(w.sense), w.case_name);
+  if (!w.disturbance.empty()) out += fmt::format(", disturbance \"{}\"", w.disturbance);
+  out += ":\n";
+  if (w.status == "failed") return out + "  every evaluated point failed\n";
+  for (std::size_t d = 0; d < w.x.size() && d < spec.parameters.size(); ++d)
+    out += fmt::format("  {} = {:.8g}\n", spec.parameters[d].key, w.x[d]);
+  if (w.status == "unstable" || w.status == "simulation")
+    out += fmt::format("  the loop breaks there ({}): {}\n", w.status, w.reason);
+  else
+    out += fmt::format("  {} = {:.6g}\n", w.column, w.value);
+  if (w.mc_sample >= 0) {
+    out += fmt::format("  the Monte Carlo's worst: {:.6g} at sample {}; the search's is worse by {:.4g}", w.mc_worst,
+                       w.mc_sample, w.worse_by);
+    if (std::isfinite(w.worse_by_relative)) out += fmt::format(" ({:+.3g}%)", 100 * w.worse_by_relative);
+    out += "\n";
+  }
+  out += fmt::format("  evaluations: {} (global DIRECT-L {}: {}; local BOBYQA {}: {}); {} failed\n", w.evaluations,
+                     w.global_evaluations, w.global_stop, w.local_evaluations, w.local_stop, w.failed_evaluations);
+  return out;
+}
+
 }  // namespace adrc::studies

@@ -41,6 +41,10 @@ struct RobustOverrides {
 io::UncertaintySpec robust_spec(std::string_view scenario_text, const std::string& source,
                                 const RobustOverrides& overrides = {});
 
+// The samples of the spec as run_points takes them: the checks below, the
+// designs of every case, the table's meta (uncertainty, method, seed).
+PointSet robust_points(std::string_view scenario_text, const std::string& source, const io::UncertaintySpec& spec);
+
 // The samples [options.first, options.last) of the spec. Errors before
 // anything runs: the scenario's, the spec's (a ScenarioError naming the
 // parameter), a sampled key of the controller, a design that fails.

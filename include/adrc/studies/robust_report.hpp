@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adrc/studies/robust.hpp"
+#include "adrc/studies/worst_case.hpp"
 
 namespace adrc::studies {
 
@@ -39,5 +40,12 @@ std::string robust_text(const ResultTable& t, const RobustSummary& s, const std:
 
 // The parameter with the largest |rank correlation| ("" if every one is NaN).
 std::string most_influential(const RobustSummary& s, const ColumnStats& c, double* rho = nullptr);
+
+// {"column", "case", "disturbance", "sense", "status", "reason", "value",
+// "parameters": {key: value}, "unit": [u...], "monte_carlo": {"sample",
+// "worst", "worse_by", "worse_by_relative"} (null without a table),
+// "evaluations": {total, global, local, failed}, "stop": {global, local}}.
+nlohmann::ordered_json worst_case_json(const WorstCaseResult& w, const io::UncertaintySpec& spec);
+std::string worst_case_text(const WorstCaseResult& w, const io::UncertaintySpec& spec);
 
 }  // namespace adrc::studies

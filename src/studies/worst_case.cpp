@@ -1,0 +1,312 @@
+#include "adrc/studies/worst_case.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/studies/constraints.hpp"
+#include "adrc/studies/sampler.hpp"
+
+namespace adrc::studies {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kSigmas = 3;  // an untruncated normal side is searched to mean +- 3 std
+
+const char* nlopt_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+    default: return "FAILURE";
+  }
+}
+
+// The unit-cube interval of one parameter: [0, 1] but for a normal's
+// untruncated side, cut at mean -+ 3 std (in the truncated CDF).
+std::pair<double, double> unit_bounds(const io::Distribution& dist) {
+  const auto* n = std::get_if<io::Normal>(&dist);
+  if (!n) return {0.0, 1.0};
+  const double lo = std::max(n->min, n->mean - kSigmas * n->std), hi = std::min(n->max, n->mean + kSigmas * n->std);
+  const double mass = io::normal_mass(*n);
+  io::Normal below = *n, above = *n;
+  below.max = lo;
+  above.min = hi;
+  return {lo > n->min ? io::normal_mass(below) / mass : 0.0, hi < n->max ? 1 - io::normal_mass(above) / mass : 1.0};
+}
+
+// How bad a value is: larger is worse.
+double badness(Sense s, double v) { return s == Sense::higher ? -v : s == Sense::magnitude ? std::abs(v) : v; }
+
+struct Evaluation {
+  std::vector<double> unit;
+  double bad = kNaN;  // NaN: undefined (the point failed); +inf: the loop broke
+  std::size_t row = 0;
+};
+
+class Search {
+ public:
+  Search(std::string_view text, const std::string& source, const io::UncertaintySpec& spec, const PointSet& ps,
+         SweepOptions so)
+      : text_(text), source_(source), spec_(spec), ps_(ps), so_(std::move(so)) {
+    for (const io::UncertainParameter& p : spec.parameters)
+      nominals_.push_back(std::holds_alternative<io::Relative>(p.distribution)
+                              ? io::numeric_value(text, p.key, source)
+                              : 0.0);
+  }
+
+  std::vector<double> values(const std::vector<double>& u) const {
+    std::vector<double> x;
+    for (std::size_t d = 0; d < u.size(); ++d)
+      x.push_back(inverse_cdf(spec_.parameters[d].distribution, u[d], nominals_[d]));
+    return x;
+  }
+
+  // One row: the point's scenario under the fixed controllers.
+  ResultTable run(const std::vector<double>& u) const {
+    const std::vector<double> x = values(u);
+    io::SweepPoint point;
+    for (std::size_t d = 0; d < x.size(); ++d) point.emplace_back(spec_.parameters[d].key, x[d]);
+    PointSet one = ps_;
+    one.count = 1;
+    one.at = [point](std::size_t) { return point; };
+    return run_points(text_, source_, one, so_);
+  }
+
+  void set_column(const std::string& column, Sense sense) {
+    column_ = column;
+    sense_ = sense;
+  }
+
+  const Evaluation& at(const std::vector<double>& u) {
+    const auto it = cache_.find(u);
+    if (it != cache_.end()) return evals_[it->second];
+    if (evals_.size() >= budget_) throw BudgetSpent{};
+    const ResultTable r = run(u);
+    Evaluation e;
+    e.unit = u;
+    e.row = history_.rows();
+    if (history_.columns() == 0)
+      history_ = r;
+    else
+      history_.append(r);
+    const std::string& status = r.at("status").texts.at(0);
+    const double v = r.at(column_).numbers.at(0);
+    if (status == "unstable" || status == "simulation") {
+      e.bad = kInf;
+    } else if (status == "ok" && !std::isnan(v)) {
+      e.bad = badness(sense_, v);
+    } else {
+      ++failed_;
+    }
+    cache_.emplace(u, evals_.size());
+    evals_.push_back(std::move(e));
+    if (evals_.back().bad == kInf) throw Broken{};
+    return evals_.back();
+  }
+
+  struct BudgetSpent {};
+  struct Broken {};
+  void set_budget(std::size_t b) { budget_ = b; }
+  const std::vector<Evaluation>& evaluations() const { return evals_; }
+  const ResultTable& history() const { return history_; }
+  std::size_t failed() const { return failed_; }
+
+  // The worst evaluation so far (by bad; the first on a tie), or null.
+  const Evaluation* worst() const {
+    const Evaluation* w = nullptr;
+    for (const Evaluation& e : evals_)
+      if (!std::isnan(e.bad) && (!w || e.bad > w->bad)) w = &e;
+    return w;
+  }
+
+ private:
+  std::string_view text_;
+  std::string source_;
+  const io::UncertaintySpec& spec_;
+  const PointSet& ps_;
+  SweepOptions so_;
+  std::vector<double> nominals_;
+  std::string column_;
+  Sense sense_ = Sense::lower;
+  std::map<std::vector<double>, std::size_t> cache_;
+  std::vector<Evaluation> evals_;
+  ResultTable history_;
+  std::size_t budget_ = static_cast<std::size_t>(-1), failed_ = 0;
+};
+
+struct Stop {
+  bool budget = false, broken = false;
+  std::exception_ptr error;
+};
+
+struct CallbackData {
+  Search* search;
+  Stop* stop;
+};
+
+// NLopt minimizes -bad; an undefined point is HUGE_VAL (DIRECT leaves it).
+double objective(unsigned n, const double* u, double*, void* data) {
+  auto* c = static_cast<CallbackData*>(data);
+  try {
+    const Evaluation& e = c->search->at(std::vector<double>(u, u + n));
+    return std::isnan(e.bad) ? HUGE_VAL : -e.bad;
+  } catch (const Search::BudgetSpent&) {
+    c->stop->budget = true;
+  } catch (const Search::Broken&) {
+    c->stop->broken = true;
+  } catch (...) {
+    c->stop->error = std::current_exception();
+  }
+  throw nlopt::forced_stop();
+}
+
+// One phase, at most `budget` new evaluations; its result code.
+std::string phase(nlopt::algorithm a, Search& s, const std::vector<double>& lo, const std::vector<double>& hi,
+                  std::vector<double> start, std::size_t budget, bool& broken) {
+  if (broken) return "SKIPPED";
+  nlopt::opt opt(a, static_cast<unsigned>(lo.size()));
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  Stop stop;
+  CallbackData data{&s, &stop};
+  opt.set_min_objective(objective, &data);
+  opt.set_maxeval(static_cast<int>(budget));
+  opt.set_xtol_rel(1e-4);
+  s.set_budget(s.evaluations().size() + budget);
+  double f = 0;
+  nlopt::result r = nlopt::FAILURE;
+  try {
+    r = opt.optimize(start, f);
+  } catch (const nlopt::roundoff_limited&) {
+    r = nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    r = nlopt::FORCED_STOP;
+  } catch (const std::exception&) {
+    r = nlopt::FAILURE;
+  }
+  s.set_budget(static_cast<std::size_t>(-1));
+  if (stop.error) std::rethrow_exception(stop.error);
+  broken = stop.broken;
+  if (stop.broken) return "UNSTABLE_FOUND";
+  return stop.budget ? "MAXEVAL_REACHED" : nlopt_name(r);
+}
+
+// The only name of a list, or the one asked for; an error otherwise.
+std::string one_of(const std::vector<std::string>& names, const std::string& asked, const char* what,
+                   const char* option) {
+  if (!asked.empty()) return asked;
+  if (names.size() == 1) return names[0];
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+  throw io::ScenarioError(std::string("--worst-case: the scenario has ") + std::to_string(names.size()) + " " + what +
+                          "s (" + list + "): choose one with " + option);
+}
+
+}  // namespace
+
+WorstCaseResult worst_case(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+                           const WorstCaseOptions& o, const ResultTable* mc) {
+  const io::Scenario base = io::parse_scenario(text, source);
+  const PointSet ps = robust_points(text, source, spec);
+  std::vector<std::string> cases, disturbances;
+  for (const io::GammaCase& c : base.cases) cases.push_back(c.name);
+  if (base.simulation && o.simulation)
+    for (const io::DisturbanceCase& d : base.simulation->disturbances) disturbances.push_back(d.name);
+  SweepOptions so;
+  so.case_name = one_of(cases, o.case_name, "Gamma case", "--case");
+  so.disturbance = disturbances.empty() ? o.disturbance : one_of(disturbances, o.disturbance, "disturbance case",
+                                                                 "--disturbance");
+  so.analysis = o.analysis;
+  so.simulation = o.simulation;
+  so.jobs = 1;
+  Search search(text, source, spec, ps, so);
+  const std::size_t dims = spec.parameters.size();
+  std::vector<double> lo, hi, centre;
+  for (const io::UncertainParameter& p : spec.parameters) {
+    const auto [a, b] = unit_bounds(p.distribution);
+    lo.push_back(a);
+    hi.push_back(b);
+    centre.push_back(0.5 * (a + b));
+  }
+  // The column, from the centre's row (which also checks the case and disturbance).
+  const ResultTable probe = search.run(centre);
+  const Column* col = lookup_column(probe, o.column);
+  if (!col || col->kind != Column::Kind::number)
+    throw TableError("--worst-case: \"" + o.column + "\" is not a numeric column of the robust table; they are " +
+                     column_list(probe, Column::Kind::number));
+  WorstCaseResult r;
+  r.column = col->name;
+  r.sense = sense_of(r.column);
+  if (r.sense == Sense::none)
+    throw TableError("--worst-case: \"" + r.column + "\" has no worse direction (a frequency, a band or a count)");
+  r.case_name = so.case_name;
+  r.disturbance = so.disturbance;
+  search.set_column(r.column, r.sense);
+
+  // The Monte Carlo's worst sample of this column, case and disturbance.
+  std::vector<double> mc_unit;
+  if (mc) {
+    const RobustSummary sum = summarize(*mc);
+    for (const RobustGroup& g : sum.groups)
+      if (g.case_name == r.case_name && g.disturbance == r.disturbance)
+        for (const ColumnStats& c : g.columns)
+          if (c.column == r.column && c.worst_sample >= 0) {
+            r.mc_sample = c.worst_sample;
+            r.mc_worst = c.worst;
+            mc_unit = Sampler(spec, text, source).unit(static_cast<std::size_t>(c.worst_sample));
+          }
+  }
+  const std::size_t g_budget = o.global_evaluations ? o.global_evaluations : std::max<std::size_t>(60, 40 * dims);
+  const std::size_t l_budget = o.local_evaluations ? o.local_evaluations : std::max<std::size_t>(40, 30 * dims);
+  bool broken = false;
+  const std::size_t before_global = search.evaluations().size();
+  r.global_stop = phase(nlopt::GN_ORIG_DIRECT_L, search, lo, hi, centre, g_budget, broken);
+  r.global_evaluations = search.evaluations().size() - before_global;
+  std::vector<double> start = centre;
+  if (const Evaluation* w = search.worst()) start = w->unit;
+  if (!mc_unit.empty()) {
+    try {  // cached if DIRECT saw it; counted in neither phase's budget
+      const Evaluation& m = search.at(mc_unit);
+      if (!std::isnan(m.bad) && (!search.worst() || m.bad >= search.worst()->bad)) start = mc_unit;
+    } catch (const Search::Broken&) {
+      broken = true;
+    }
+  }
+  const std::size_t before_local = search.evaluations().size();
+  r.local_stop = phase(nlopt::LN_BOBYQA, search, lo, hi, start, l_budget, broken);
+  r.local_evaluations = search.evaluations().size() - before_local;
+  r.evaluations = search.evaluations().size();
+  r.failed_evaluations = search.failed();
+  const Evaluation* w = search.worst();
+  if (!w) {
+    r.value = kNaN;
+    r.status = "failed";
+    r.reason = "every evaluated point failed";
+    return r;
+  }
+  r.unit = w->unit;
+  r.x = search.values(w->unit);
+  r.row = search.history().select({w->row});
+  r.value = r.row.at(r.column).numbers[0];
+  r.status = r.row.at("status").texts[0];
+  r.reason = r.row.at("reason").texts[0];
+  if (r.mc_sample >= 0) {
+    r.worse_by = w->bad == kInf ? kInf : w->bad - badness(r.sense, r.mc_worst);
+    r.worse_by_relative = r.mc_worst != 0 ? r.worse_by / std::abs(r.mc_worst) : kNaN;
+  }
+  return r;
+}
+
+}  // namespace adrc::studies
