@@ -1,0 +1,375 @@
+// adrc robust (studies/robust.hpp, worst_case.hpp): the statistics against
+// hand-computed values, the Monte Carlo's properties against independent
+// facts (monotone metrics, a sign flip, saturation against the unsaturated
+// runs), the true plant's linear model against the plant's equations, and
+// sharding and threads against the whole run.
+#include "adrc/studies/robust.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/io/true_model.hpp"
+#include "adrc/studies/robust_report.hpp"
+#include "adrc/studies/shard.hpp"
+#include "adrc/studies/worst_case.hpp"
+#include "studies_test_util.hpp"
+
+namespace adrc::studies {
+namespace {
+
+using ::testing::HasSubstr;
+using test::error_of;
+using Kind = Column::Kind;
+
+// The case study at a coarse step and a short horizon (the properties below do
+// not depend on accuracy), with an [uncertainty] table appended.
+std::string case_study(const std::string& uncertainty, double T = 2.0) {
+  std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_case_study.toml");
+  std::stringstream s;
+  s << f.rdbuf();
+  return io::set_numeric(s.str(), {{"simulation.h", 1e-3}, {"simulation.T", T}}, "cs.toml") + "\n" + uncertainty;
+}
+
+const char* kGain = R"(
+[uncertainty]
+samples = 24
+method = "lhs"
+seed = 3
+[[uncertainty.parameter]]
+key = "simulation.plant.b"
+uniform = [8.0, 13.0]
+)";
+
+SweepOptions one(const char* c, const char* d) {
+  SweepOptions o;
+  o.case_name = c;
+  o.disturbance = d;
+  return o;
+}
+
+const ColumnStats& stats_of(const RobustGroup& g, const std::string& column) {
+  for (const ColumnStats& c : g.columns)
+    if (c.column == column) return c;
+  throw std::runtime_error("no column " + column);
+}
+
+// A robust table by hand: sample, one parameter, case, disturbance, status, reason, value columns.
+ResultTable hand_table(const std::vector<double>& p, const std::vector<double>& iae, const std::vector<double>& dm) {
+  ResultTable t;
+  t.add_column("sample", Kind::number);
+  t.add_column("k", Kind::number);
+  for (const char* c : {"case", "disturbance", "status", "reason"}) t.add_column(c, Kind::text);
+  t.add_column("iae", Kind::number);
+  t.add_column("disk_margin", Kind::number);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t r = t.add_row();
+    t.set(r, 0, static_cast<double>(i));
+    t.set(r, 1, p[i]);
+    t.set(r, 2, std::string("g"));
+    t.set(r, 3, std::string("d"));
+    t.set(r, 4, std::string("ok"));
+    t.set(r, 6, iae[i]);
+    t.set(r, 7, dm[i]);
+  }
+  return t;
+}
+
+TEST(Robust, StatisticsMatchHandComputedValues) {
+  // values 1..10 (shuffled): numpy.percentile gives p5 = 1.45, p50 = 5.5, p95 = 9.55
+  const std::vector<double> v = {4, 9, 1, 10, 3, 7, 2, 8, 6, 5};
+  std::vector<double> dm, p;
+  for (double x : v) {
+    dm.push_back(1 / x);
+    p.push_back(-x);  // rank correlation -1 with iae, +1 with the margin
+  }
+  const RobustSummary s = summarize(hand_table(p, v, dm));
+  ASSERT_EQ(s.groups.size(), 1u);
+  ASSERT_EQ(s.parameters, std::vector<std::string>{"k"});
+  const ColumnStats& iae = stats_of(s.groups[0], "iae");
+  EXPECT_EQ(iae.n, 10u);
+  EXPECT_DOUBLE_EQ(iae.mean, 5.5);
+  EXPECT_DOUBLE_EQ(iae.p5, 1.45);  // (n-1) p = 0.45 between 1 and 2
+  EXPECT_DOUBLE_EQ(iae.p50, 5.5);
+  EXPECT_DOUBLE_EQ(iae.p95, 9.55);
+  EXPECT_EQ(iae.worst, 10);       // the largest IAE
+  EXPECT_EQ(iae.worst_sample, 3);  // v[3] = 10
+  EXPECT_DOUBLE_EQ(iae.rank_correlation[0], -1);
+  const ColumnStats& m = stats_of(s.groups[0], "disk_margin");
+  EXPECT_EQ(m.worst, 0.1);  // the smallest margin, 1/10
+  EXPECT_EQ(m.worst_sample, 3);
+  EXPECT_DOUBLE_EQ(m.rank_correlation[0], 1);
+}
+
+TEST(Robust, SpearmanWithTiesAndMissingValues) {
+  // Ranks of x = {1, 2, 2, 3}: {1, 2.5, 2.5, 4}; of y = {1, 3, 2, 4}: {1, 3, 2, 4};
+  // Pearson of the ranks: sxy = 4.5, sxx = 4.5, syy = 5 -> 4.5 / sqrt(22.5) = 0.9486832980505138.
+  // A fifth row with a missing value is left out of both.
+  const double nan = std::nan("");
+  const RobustSummary s = summarize(hand_table({1, 2, 2, 3, 100}, {1, 3, 2, 4, nan}, {1, 1, 1, 1, 1}));
+  const ColumnStats& iae = stats_of(s.groups[0], "iae");
+  EXPECT_EQ(iae.n, 4u);
+  EXPECT_NEAR(iae.rank_correlation[0], 0.9486832980505138, 1e-15);  // a few roundings of small sums
+  EXPECT_TRUE(std::isnan(stats_of(s.groups[0], "disk_margin").rank_correlation[0]));  // constant: undefined
+  EXPECT_EQ(most_influential(s, stats_of(s.groups[0], "disk_margin")), "");
+}
+
+TEST(Robust, InfinityIsKeptAndTiesTakeTheFirstSample) {
+  const double inf = INFINITY;
+  const RobustSummary s = summarize(hand_table({1, 2, 3, 4}, {5, inf, 1, inf}, {2, 0.5, 0.5, 3}));
+  const ColumnStats& iae = stats_of(s.groups[0], "iae");
+  EXPECT_EQ(iae.mean, inf);
+  EXPECT_EQ(iae.p95, inf);
+  EXPECT_EQ(iae.p5, 1 + 0.15 * 4);  // (n-1) p = 0.15 between the sorted 1 and 5
+  EXPECT_EQ(iae.worst, inf);
+  EXPECT_EQ(iae.worst_sample, 1);
+  EXPECT_EQ(stats_of(s.groups[0], "disk_margin").worst_sample, 1);
+}
+
+TEST(Robust, SenseOfColumns) {
+  EXPECT_EQ(sense_of("iae[1]"), Sense::lower);
+  EXPECT_EQ(sense_of("disk_margin"), Sense::higher);
+  EXPECT_EQ(sense_of("gain_margin[0]"), Sense::higher);
+  EXPECT_EQ(sense_of("gm_frequency"), Sense::none);
+  EXPECT_EQ(sense_of("steady_state_error"), Sense::magnitude);
+  EXPECT_EQ(sense_of("Ms"), Sense::lower);
+}
+
+TEST(Robust, TrueModelIsTheLinearizedTruth) {
+  // Eq. (15): x1' = x2, x2' = f(x) + b u + d, linearized at 0; the design model
+  // (eq. 16-17) has the nominal b0 = 10, the truth b = 10.5.
+  const io::Scenario s = io::parse_scenario(case_study(""), "cs.toml");
+  const design::PlantModel p = io::true_model(s);
+  EXPECT_NEAR(p.Bu(1, 0), 10.5, 1e-8);  // the linearization's step rule: ~1e-10
+  EXPECT_NEAR(p.Bu(0, 0), 0, 1e-8);
+  EXPECT_NEAR(s.spec.plant.Bu(1, 0), 10, 0);
+  EXPECT_TRUE(p.Bf.isApprox(s.spec.plant.Bf));
+  // A matrix plant's truth is its own [simulation.plant] A
+  const std::string lti = R"(
+name = "lti"
+[plant]
+A = [[0.0, 1.0], [0.0, 0.0]]
+B_u = [[0.0], [2.0]]
+B_f = [[0.0], [1.0]]
+C = [[1.0, 0.0]]
+[lq]
+Q = [[1.0, 0.0], [0.0, 1.0]]
+R = [[1.0]]
+[observer]
+poles = [-20.0, -20.0, -20.0]
+[compensator]
+[[compensator.Gamma]]
+name = "conventional"
+value = [[0.0, 0.0], [0.0, 0.0]]
+[simulation]
+T = 1.0
+h = 1e-3
+[simulation.plant]
+A = [[0.0, 1.0], [-3.0, -0.5]]
+B_u = [[0.0], [2.5]]
+[[simulation.disturbance]]
+name = "none"
+terms = []
+)";
+  const design::PlantModel q = io::true_model(io::parse_scenario(lti, "lti.toml"));
+  design::Matrix A(2, 2), B(2, 1);
+  A << 0, 1, -3, -0.5;
+  B << 0, 2.5;
+  EXPECT_LT((q.A - A).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((q.Bu - B).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
+  const std::string text = case_study(kGain);
+  const io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  SweepOptions o = one("diag(1,10)", "sin");
+  const ResultTable t = run_robust(text, "cs.toml", spec, o);
+  ASSERT_EQ(t.rows(), 24u);
+  EXPECT_EQ(t.column(0).name, "sample");
+  EXPECT_EQ(t.column(1).name, "simulation.plant.b");
+  ASSERT_NE(t.find("stable_continuous"), nullptr);
+  // The disturbance's effect on e falls as the true gain b rises (the same
+  // controller, more authority): the worst IAE is the sample of least b, the
+  // worst disk margin... the sample of largest b (the loop gain grows).
+  const RobustSummary s = summarize(t);
+  const Column& b = t.at("simulation.plant.b");
+  const auto arg = [&](bool max) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < b.numbers.size(); ++i)
+      if (max ? b.numbers[i] > b.numbers[k] : b.numbers[i] < b.numbers[k]) k = i;
+    return static_cast<double>(k);
+  };
+  EXPECT_EQ(stats_of(s.groups[0], "iae").worst_sample, arg(false));
+  EXPECT_EQ(stats_of(s.groups[0], "disk_margin").worst_sample, arg(true));
+  EXPECT_DOUBLE_EQ(stats_of(s.groups[0], "iae").rank_correlation[0], -1);
+  EXPECT_EQ(s.groups[0].p_unstable, 0);
+  EXPECT_EQ(s.groups[0].p_diverged, 0);
+  // Shards, merged, are the whole table byte for byte; so are two threads.
+  std::vector<ResultTable> parts;
+  for (std::size_t k = 0; k < 3; ++k) {
+    SweepOptions p = o;
+    std::tie(p.first, p.last) = shard_range(24, {k, 3});
+    p.jobs = 2;
+    parts.push_back(run_robust(text, "cs.toml", spec, p));
+  }
+  std::swap(parts[0], parts[2]);  // any order
+  EXPECT_EQ(to_json(merge_tables(parts, {"c", "b", "a"})).dump(), to_json(t).dump());
+  EXPECT_EQ(to_csv(merge_tables(parts, {"c", "b", "a"})), to_csv(t));
+}
+
+TEST(Robust, MergeRefusesShardsOfAnotherSeed) {
+  const std::string text = case_study(kGain);
+  io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  SweepOptions o = one("conventional", "pulse");
+  o.simulation = false;
+  o.disturbance.clear();
+  std::tie(o.first, o.last) = shard_range(24, {0, 2});
+  const ResultTable a = run_robust(text, "cs.toml", spec, o);
+  spec.seed = 4;
+  std::tie(o.first, o.last) = shard_range(24, {1, 2});
+  const ResultTable b = run_robust(text, "cs.toml", spec, o);
+  EXPECT_THAT(error_of([&] { merge_tables({a, b}, {"a.json", "b.json"}); }), HasSubstr("\"seed\" differs"));
+}
+
+TEST(Robust, AReversedGainIsUnstable) {
+  // b < 0: the controller, designed for b0 = +10, pushes the wrong way.
+  const std::string text = case_study(R"(
+[uncertainty]
+samples = 8
+[[uncertainty.parameter]]
+key = "simulation.plant.b"
+values = [-10.0, 10.0]
+)");
+  SweepOptions o = one("diag(1,1)", "pulse");
+  o.simulation = false;
+  o.disturbance.clear();
+  const ResultTable t = run_robust(text, "cs.toml", robust_spec(text, "cs.toml"), o);
+  const RobustSummary s = summarize(t);
+  std::size_t negative = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const bool neg = t.at("simulation.plant.b").numbers[r] < 0;
+    negative += neg;
+    EXPECT_EQ(t.at("stable").numbers[r], neg ? 0 : 1) << "row " << r;
+    EXPECT_EQ(t.at("status").texts[r], neg ? "unstable" : "ok");
+  }
+  EXPECT_DOUBLE_EQ(s.groups[0].p_unstable, static_cast<double>(negative) / 8);
+  EXPECT_DOUBLE_EQ(s.groups[0].p_unstable_continuous, s.groups[0].p_unstable);  // a continuous controller
+}
+
+TEST(Robust, SaturationProbabilityMatchesTheUnsaturatedRuns) {
+  // A run saturates iff the same run without limits exceeds them: the two
+  // trajectories agree until |u| first reaches the limit.
+  const std::string free = case_study(kGain);
+  const double limit = 0.2;  // max|u| of the sine case spans about 0.16 .. 0.25 over b in [8, 13]
+  const std::string limited = io::set_numeric(free, {{"limits.u_min[0]", -limit}, {"limits.u_max[0]", limit}});
+  const SweepOptions o = one("conventional", "sin");
+  const ResultTable a = run_robust(free, "free.toml", robust_spec(free, "free.toml"), o);
+  const ResultTable b = run_robust(limited, "lim.toml", robust_spec(limited, "lim.toml"), o);
+  std::size_t over = 0;
+  for (double u : a.at("max_abs_u").numbers) over += u > limit;
+  ASSERT_GT(over, 0u);
+  ASSERT_LT(over, a.rows());
+  EXPECT_DOUBLE_EQ(summarize(b).groups[0].p_saturated, static_cast<double>(over) / a.rows());
+  EXPECT_EQ(summarize(a).groups[0].p_saturated, 0);
+}
+
+TEST(Robust, WorstCaseFindsTheBoxEdgeAndBeatsTheSamples) {
+  const std::string text = case_study(kGain);
+  const io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  const ResultTable mc = run_robust(text, "cs.toml", spec, one("diag(1,10)", "sin"));
+  WorstCaseOptions w;
+  w.column = "iae";
+  w.case_name = "diag(1,10)";
+  w.disturbance = "sin";
+  const WorstCaseResult r = worst_case(text, "cs.toml", spec, w, &mc);
+  // IAE falls with b (previous test): the worst plant is b = 8, the box's edge.
+  ASSERT_EQ(r.x.size(), 1u);
+  EXPECT_NEAR(r.x[0], 8.0, 5e-3);  // BOBYQA's xtol_rel 1e-4 on the unit cube: 5e-4 of the 5-wide box, and margin
+  EXPECT_GE(r.worse_by, 0);
+  EXPECT_GE(r.value, r.mc_worst);
+  EXPECT_LE(r.global_evaluations, 60u);
+  EXPECT_LE(r.local_evaluations, 40u);
+  w.column = "disk_margin";
+  const WorstCaseResult m = worst_case(text, "cs.toml", spec, w, &mc);
+  EXPECT_NEAR(m.x[0], 13.0, 5e-3);
+  EXPECT_LE(m.value, m.mc_worst);
+}
+
+TEST(Robust, WorstCaseStopsAtABrokenLoop) {
+  const std::string text = case_study(R"(
+[uncertainty]
+samples = 4
+[[uncertainty.parameter]]
+key = "simulation.plant.b"
+uniform = [-5.0, 12.0]
+)");
+  WorstCaseOptions w;
+  w.column = "iae";
+  w.case_name = "conventional";
+  w.disturbance = "pulse";
+  const WorstCaseResult r = worst_case(text, "cs.toml", robust_spec(text, "cs.toml"), w);
+  EXPECT_TRUE(r.status == "unstable" || r.status == "simulation") << r.status;
+  EXPECT_LT(r.x[0], 0.0);
+  EXPECT_TRUE(r.global_stop == "UNSTABLE_FOUND" || r.local_stop == "UNSTABLE_FOUND");
+}
+
+TEST(Robust, BadInputIsNamed) {
+  const std::string base = case_study("");
+  EXPECT_THAT(error_of([&] { robust_spec(base, "cs.toml"); }), HasSubstr("no [uncertainty] table"));
+  const auto spec_of = [&](const std::string& key) {
+    return case_study("[uncertainty]\nsamples = 2\n[[uncertainty.parameter]]\nkey = \"" + key +
+                      "\"\nrelative = 0.1\n");
+  };
+  const std::string lq = spec_of("lq.R[0][0]");
+  EXPECT_THAT(error_of([&] { run_robust(lq, "cs.toml", robust_spec(lq, "cs.toml")); }),
+              HasSubstr("\"lq.R[0][0]\" is in [lq], a setting of the controller"));
+  // [simulation.plant] sets b: sampling [plant.parameters] b would not reach the truth
+  std::string shadow = case_study("");
+  shadow.replace(shadow.find("builtin = \"case_study\""), 22, "builtin = \"case_study\"\n[plant.parameters]\nb = 10.5");
+  shadow += "[uncertainty]\nsamples = 2\n[[uncertainty.parameter]]\nkey = \"plant.parameters.b\"\nrelative = 0.1\n";
+  EXPECT_THAT(error_of([&] { run_robust(shadow, "cs.toml", robust_spec(shadow, "cs.toml")); }),
+              HasSubstr("sample \"simulation.plant.b\" instead"));
+  const std::string text = case_study(kGain);
+  RobustOverrides ov;
+  ov.method = "halton";
+  EXPECT_THAT(error_of([&] { robust_spec(text, "cs.toml", ov); }), HasSubstr("--method \"halton\""));
+  WorstCaseOptions w;
+  w.column = "iae";
+  EXPECT_THAT(error_of([&] { worst_case(text, "cs.toml", robust_spec(text, "cs.toml"), w); }),
+              HasSubstr("4 Gamma cases"));
+  w.case_name = "conventional";
+  w.disturbance = "sin";
+  w.column = "gm_frequency";
+  EXPECT_THAT(error_of([&] { worst_case(text, "cs.toml", robust_spec(text, "cs.toml"), w); }),
+              HasSubstr("no worse direction"));
+  w.column = "nonsense";
+  EXPECT_THAT(error_of([&] { worst_case(text, "cs.toml", robust_spec(text, "cs.toml"), w); }),
+              HasSubstr("\"nonsense\" is not a numeric column"));
+  EXPECT_THAT(error_of([&] { summarize(ResultTable()); }), HasSubstr("not a table of adrc robust"));
+}
+
+TEST(Robust, ReportsNameEveryGroup) {
+  const std::string text = case_study(kGain);
+  SweepOptions o = one("diag(1,10)", "");
+  o.disturbance.clear();
+  const ResultTable t = run_robust(text, "cs.toml", robust_spec(text, "cs.toml"), o);
+  const RobustSummary s = summarize(t);
+  ASSERT_EQ(s.groups.size(), 2u);  // sin, pulse
+  const nlohmann::ordered_json j = robust_json(t, s);
+  EXPECT_EQ(j["samples"], 24);
+  EXPECT_EQ(j["method"], "lhs");
+  EXPECT_EQ(j["cases"][1]["disturbance"], "pulse");
+  EXPECT_EQ(j["cases"][0]["columns"]["iae"]["most_influential"], "simulation.plant.b");
+  const std::string txt = robust_text(t, s, robust_columns(t, "iae, disk_margin"));
+  EXPECT_THAT(txt, HasSubstr("case \"diag(1,10)\", disturbance \"pulse\": 24 samples"));
+  EXPECT_THAT(txt, HasSubstr("simulation.plant.b (-1.00)"));
+  EXPECT_THAT(error_of([&] { robust_columns(t, "iae, bogus"); }), HasSubstr("\"bogus\" is not a numeric column"));
+}
+
+}  // namespace
+}  // namespace adrc::studies
