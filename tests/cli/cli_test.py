@@ -733,6 +733,116 @@ def check_gnu_parallel():
            "the resumed run redid more than shard 1")
 
 
+UNCERTAIN_GAIN = """
+[uncertainty]
+samples = 16
+method = "lhs"
+seed = 5
+[[uncertainty.parameter]]
+key = "simulation.plant.b"
+uniform = [8.0, 13.0]
+"""
+
+
+def percentile(sorted_values, q):
+    """numpy.percentile's default (linear), written out: an independent check of the report's."""
+    at = q * (len(sorted_values) - 1)
+    k = int(math.floor(at))
+    if k + 1 >= len(sorted_values):
+        return sorted_values[k]
+    return sorted_values[k] + (sorted_values[k + 1] - sorted_values[k]) * (at - k)
+
+
+def check_robust():
+    # adrc robust: the text and JSON reports, the statistics recomputed here
+    # from the --csv table, and --worst-case at the box's edge (IAE falls as
+    # the true gain b rises: docs/robustness.md).
+    f = fast_case_study(UNCERTAIN_GAIN)
+    base = ["robust", f, "--case", "diag(1,10)", "--disturbance", "sin", "-q"]
+    csv_path = os.path.join(WORK, "robust.csv")
+    p = run(*base, "--csv", csv_path)
+    expect_ok(p)
+    contains(p, "16 samples (lhs, seed 5)", "case \"diag(1,10)\", disturbance \"sin\"", "P(unstable) = 0",
+             "P(diverged) = 0", "simulation.plant.b (-1.00)", "wrote " + csv_path)
+    p = run(*base, "--json")
+    expect_ok(p)
+    j = json.loads(p.stdout)
+    expect(j["samples"] == 16 and j["method"] == "lhs" and j["seed"] == 5, f"meta {j['samples']} {j['method']}")
+    expect(len(j["cases"]) == 1, f"{len(j['cases'])} groups")
+    rows = read_csv_rows(csv_path)
+    expect(len(rows) == 16, f"{len(rows)} rows")
+    iae = sorted(float(r["iae"]) for r in rows)
+    st = j["cases"][0]["columns"]["iae"]
+    # the mean of 16 numbers: a few roundings; the percentiles: one interpolation
+    expect(near(st["mean"], sum(iae) / 16, 1e-14), f"mean {st['mean']} vs {sum(iae) / 16}")
+    for key, q in (("p5", 0.05), ("p50", 0.5), ("p95", 0.95)):
+        expect(near(st[key], percentile(iae, q), 1e-14), f"{key} {st[key]} vs {percentile(iae, q)}")
+    expect(st["worst"] == iae[-1], f"worst {st['worst']} vs {iae[-1]}")
+    worst_row = rows[int(st["worst_sample"])]
+    expect(float(worst_row["iae"]) == iae[-1], "worst_sample does not attain the worst")
+    expect(float(worst_row["simulation.plant.b"]) == min(float(r["simulation.plant.b"]) for r in rows),
+           "the worst IAE is not at the least gain")
+    p = run(*base, "--worst-case", "iae", "--json")
+    expect_ok(p)
+    w = json.loads(p.stdout)["worst_case"]
+    expect(abs(w["parameters"]["simulation.plant.b"] - 8.0) < 5e-3, f"worst case at b = {w['parameters']}")
+    expect(w["monte_carlo"]["worse_by"] >= 0, f"worse_by {w['monte_carlo']}")
+    p = run("robust", f, "--case", "diag(1,10)", "-q", "--worst-case", "disk_margin", "--no-simulation")
+    expect_ok(p)
+    contains(p, "worst case of disk_margin (smallest)", "simulation.plant.b = 13")
+
+
+def check_robust_shards():
+    # adrc robust --shard K/N --table, adrc merge, adrc robust --from: the
+    # merged table is the unsharded one byte for byte, and so is the report.
+    f = fast_case_study(UNCERTAIN_GAIN)
+    base = ["robust", f, "--case", "conventional", "--disturbance", "pulse", "-q"]
+    whole = os.path.join(WORK, "robust_whole.json")
+    p = run(*base, "--table", whole)
+    expect_ok(p)
+    report = p.stdout.replace("wrote " + whole + "\n", "")
+    parts = []
+    for k in range(3):
+        part = os.path.join(WORK, f"robust_shard{k}.json")
+        expect_ok(run(*base, "--shard", f"{k}/3", "--table", part))
+        parts.append(part)
+    merged = os.path.join(WORK, "robust_merged.json")
+    expect_ok(run("merge", parts[2], parts[0], parts[1], "--json", merged))
+    expect(open(merged, "rb").read() == open(whole, "rb").read(), "the merged table is not the whole one")
+    p = run(*base, "--from", merged)
+    expect_ok(p)
+    expect(p.stdout == report, "the report from the merged table differs")
+    # another seed's shard is refused, naming the seed
+    other = os.path.join(WORK, "robust_other.json")
+    expect_ok(run(*base, "--seed", "6", "--shard", "1/3", "--table", other))
+    expect_bad_input(run("merge", parts[0], other, parts[2], "--json", "-"), "\"seed\" differs")
+    expect_bad_input(run("merge", parts[0], parts[2], "--json", "-"), "are in no table")
+
+
+def check_robust_errors():
+    def variant(extra, name):  # fast_case_study writes one file per check
+        path = os.path.join(WORK, name)
+        os.replace(fast_case_study(extra), path)
+        return path
+
+    f = variant(UNCERTAIN_GAIN, "robust_errors.toml")
+    expect_bad_input(run("robust", variant("", "robust_none.toml"), "-q"), "no [uncertainty] table")
+    lq = variant(UNCERTAIN_GAIN.replace("simulation.plant.b", "lq.R[0][0]").replace("uniform = [8.0, 13.0]",
+                                                                                           "relative = 0.2"), "robust_lq.toml")
+    expect_bad_input(run("robust", lq, "-q"), "\"lq.R[0][0]\" is in [lq]")
+    expect_bad_input(run("robust", f, "--method", "halton", "-q"), "--method \"halton\"")
+    expect_bad_input(run("robust", f, "--shard", "3/3", "-q"), "expected 0 <= K < N = 3")
+    expect_bad_input(run("robust", f, "--samples", "0", "-q"), "--samples")
+    expect_bad_input(run("robust", f, "--from", os.path.join(WORK, "none.json"), "-q"), "none.json")
+    expect_bad_input(run("robust", f, "--metrics", "iae,bogus", "-q", "--case", "g"), "--case \"g\": no such Gamma case")
+    expect_bad_input(run("robust", f, "--worst-case", "iae", "-q", "--no-simulation"), "4 Gamma cases")
+    bad_T = variant(UNCERTAIN_GAIN.replace("simulation.plant.b", "simulation.T").replace(
+        "uniform = [8.0, 13.0]", "uniform = [-2.0, -1.0]"), "robust_bad_T.toml")
+    p = run("robust", bad_T, "-q", "--case", "conventional", "--disturbance", "sin")
+    expect(p.returncode == 3, f"every sample refused: exit {p.returncode}, expected 3")
+    expect("no sample of the Monte Carlo could be evaluated; invalid: 16 rows" in p.stderr, p.stderr[-300:])
+
+
 CHECKS = {
     "Analyze": check_analyze,
     "AnalyzeOut": check_analyze_out,
@@ -762,6 +872,9 @@ CHECKS = {
     "GnuParallel": check_gnu_parallel,
     "Tune": check_tune,
     "TuneErrors": check_tune_errors,
+    "Robust": check_robust,
+    "RobustShards": check_robust_shards,
+    "RobustErrors": check_robust_errors,
 }
 
 if CHECK not in CHECKS:
