@@ -21,3 +21,12 @@ endforeach()
 # adrc pareto (pareto_cli_test.py: a small sweep, the front recomputed in Python, bad input)
 add_test(NAME Cli.Pareto
   COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/pareto_cli_test.py $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR})
+
+# tools/slurm_local.sh (docs/scaling.md's Slurm recipe): a throw-away one-node
+# Slurm cluster (munged, slurmctld, slurmd in a temp dir, on free ports), a
+# 4-task job array of shards and an afterok merge job; the merged table must be
+# the unsharded one. Skipped (77) unless root with slurm-wlm and munge.
+add_test(NAME Cli.SlurmArray
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/slurm_local.sh $<TARGET_FILE:adrc>
+    ${PROJECT_SOURCE_DIR}/scenarios/paper_case_study.toml 4)
+set_tests_properties(Cli.SlurmArray PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
