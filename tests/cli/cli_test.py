@@ -594,7 +594,7 @@ def check_sweep_interrupt():
     expect("interrupted" in stderr and "no result written" in stderr, f"stderr {stderr[-300:]!r}")
     expect(stdout == "", f"stdout {stdout[:200]!r}")
     expect(open(out).read() == "old\n", "the existing result file was changed")
-    left = [n for n in os.listdir(WORK) if ".tmp-" in n]
+    left = [n for n in os.listdir(WORK) if n.startswith("interrupted.csv.tmp")]  # not the other checks' (parallel)
     expect(not left, f"temporary files left: {left}")
 
 
