@@ -10,6 +10,7 @@
 
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/scenario_paths.hpp"
+#include "adrc/io/true_model.hpp"
 #include "adrc/studies/sampler.hpp"
 
 namespace adrc::studies {
@@ -189,6 +190,11 @@ PointSet robust_points(std::string_view text, const std::string& source, const i
   ps.count = sampler->size();
   ps.at = [sampler](std::size_t i) { return sampler->point(i); };
   ps.designs = io::design_all(base);
+  try {
+    io::true_model(base);
+  } catch (const io::ScenarioError& e) {
+    ps.no_analysis = std::string("no loop analysis: ") + e.what();
+  }
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const io::UncertainParameter& p : spec.parameters) {
     nlohmann::ordered_json j = {{"key", p.key}};

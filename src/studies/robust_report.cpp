@@ -79,6 +79,7 @@ json robust_json(const ResultTable& t, const RobustSummary& s) {
   for (const char* k : {"scenario", "source"}) j[k] = m.contains(k) ? m[k] : json(nullptr);
   j["samples"] = m.contains("points") ? m["points"] : json(nullptr);
   for (const char* k : {"first", "last", "method", "seed", "uncertainty"}) j[k] = m.contains(k) ? m[k] : json(nullptr);
+  if (m.contains("analysis")) j["analysis"] = m["analysis"];
   json cases = json::array();
   for (const RobustGroup& g : s.groups) {
     json c = {{"case", g.case_name},          {"disturbance", g.disturbance},
@@ -126,6 +127,7 @@ std::string robust_text(const ResultTable& t, const RobustSummary& s, const std:
       d.erase("key");
       out += fmt::format("  {}: {}\n", p["key"].get<std::string>(), d.dump());
     }
+  if (m.contains("analysis") && m["analysis"].is_string()) out += "  " + m["analysis"].get<std::string>() + "\n";
   std::size_t width = 6;
   for (const std::string& c : columns) width = std::max(width, c.size());
   for (const RobustGroup& g : s.groups) {

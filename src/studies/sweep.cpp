@@ -239,7 +239,9 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
   if (!ps.designs.empty() && ps.designs.size() != base.cases.size())
     throw std::invalid_argument("run_points: " + std::to_string(ps.designs.size()) + " designs for " +
                                 std::to_string(base.cases.size()) + " Gamma cases");
-  const Layout layout = make_layout(base, ps, o);
+  SweepOptions opt = o;
+  if (!ps.no_analysis.empty()) opt.analysis = false;
+  const Layout layout = make_layout(base, ps, opt);
   const std::size_t first = std::min(o.first, n), last = std::min(o.last, n);
   if (first > last)
     throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
@@ -277,6 +279,7 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   for (auto it = ps.meta.begin(); it != ps.meta.end(); ++it) t.meta[it.key()] = it.value();
+  if (!ps.no_analysis.empty() && o.analysis) t.meta["analysis"] = ps.no_analysis;
   t.meta["points"] = n;
   t.meta["first"] = first;
   t.meta["last"] = last;

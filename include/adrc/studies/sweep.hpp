@@ -87,6 +87,10 @@ struct PointSet {
   // column stable_continuous (after stable) holds the verdict on the
   // continuous-time loop when the analysed loop is sampled.
   std::vector<design::Design> designs;
+  // Not empty: why the loop analysis cannot run (the true plant has no linear
+  // model of the design model's shape); the columns are left out, as with
+  // SweepOptions::analysis = false, and the meta's "analysis" says why.
+  std::string no_analysis;
 };
 
 // The rows of every point in [options.first, options.last) of the set. The
