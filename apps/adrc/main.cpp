@@ -348,6 +348,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--csv", sweep_args.csv, "write the result table as CSV to this file (- for stdout)");
   sweep->add_option("--json", sweep_args.json, "write the result table as JSON to this file (- for stdout)");
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "no progress on stderr");
+  sweep->add_option("--cache", sweep_args.opt.cache,
+                    "keep each finished point's rows in this folder, keyed by a hash of its resolved scenario; a "
+                    "re-run (after a crash, or sharing points) reads them instead of computing them again");
   sweep->add_option("--shard", sweep_args.shard,
                     "K/N: run only shard K (from 0) of N, points [K P / N, (K + 1) P / N); `adrc merge` joins the "
                     "shards' tables (docs/scaling.md)");

@@ -50,6 +50,9 @@ RobustCommand& add_robust_command(CLI::App& app) {
                     "--worst-case: evaluations of the local phase (default: 30 per parameter, at least 40)");
   c.app->add_flag("--json", c.json, "print the report as one JSON object instead of text");
   c.app->add_flag("--quiet,-q", c.quiet, "no progress on stderr");
+  c.app->add_option("--cache", c.options.cache,
+                    "keep each finished sample's rows in this folder, keyed by a hash of its resolved scenario; a "
+                    "re-run (after a crash, or sharing samples) reads them instead of computing them again");
   return c;
 }
 

@@ -9,3 +9,5 @@ find_package(NLopt REQUIRED)  # Debian libnlopt-dev: adrc tune's DIRECT-L, COBYL
 target_link_libraries(adrc_studies PUBLIC adrc::io nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt Threads::Threads NLopt::nlopt)
 target_compile_options(adrc_studies PRIVATE ${ADRC_WARNINGS})
+# the point cache keys entries by version (point_cache.hpp)
+target_compile_definitions(adrc_studies PRIVATE ADRC_VERSION="${PROJECT_VERSION}")

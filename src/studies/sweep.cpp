@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "adrc/design/loop_analysis.hpp"
@@ -14,6 +15,7 @@
 #include "adrc/io/true_model.hpp"
 #include "adrc/sim/error.hpp"
 #include "adrc/sim/simulate.hpp"
+#include "adrc/studies/point_cache.hpp"
 
 namespace adrc::studies {
 namespace {
@@ -38,6 +40,7 @@ struct Layout {
   std::vector<std::string> case_names, disturbance_names;  // theirs (a point cannot change a name)
   std::size_t axes = 0, inputs = 0, outputs = 0, true_inputs = 0;
   bool analysis = false, simulation = false, fixed = false;
+  std::string signature;  // what shapes a point's rows besides its scenario (the cache's key)
   std::size_t col_case = 0, col_disturbance = 0, col_status = 0, col_reason = 0, col_loop = 0, col_metric = 0;
 };
 
@@ -110,6 +113,12 @@ Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions
   }
   t.meta["scenario"] = s.name;
   t.meta["source"] = s.source;
+  l.signature = std::string("adrc ") + ADRC_VERSION + "\nindex " + ps.index + "\ncases";
+  for (const std::string& c : l.case_names) l.signature += " \"" + c + "\"";
+  l.signature += "\ndisturbances";
+  for (const std::string& d : l.disturbance_names) l.signature += " \"" + d + "\"";
+  l.signature += std::string("\nanalysis ") + (l.analysis ? "on" : "off") + "\nsimulation " +
+                 (l.simulation ? "on" : "off") + "\ncontroller " + (l.fixed ? "fixed" : "designed") + "\n--\n";
   return l;
 }
 
@@ -156,9 +165,44 @@ std::size_t rows_per_point(const Layout& l) {
 
 // The rows of one point, written into t's rows [row0, row0 + rows_per_point):
 // each point has its own rows, so the threads write disjoint cells.
+void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
+              const io::SweepPoint& point, std::string_view resolved, std::size_t index, const Layout& l);
+
+// The rows of one point, from the cache when it has them.
 void run_point(ResultTable& t, std::size_t row0, std::string_view base, const std::string& source,
-               const PointSet& ps, std::size_t index, const Layout& l) {
+               const PointSet& ps, std::size_t index, const Layout& l, const PointCache* cache) {
   const io::SweepPoint point = ps.at(index);
+  const std::string text = point.empty() ? std::string() : io::set_numeric(base, point, source);
+  const std::string_view resolved = point.empty() ? base : std::string_view(text);
+  if (!cache) return run_rows(t, row0, source, ps, point, resolved, index, l);
+  const std::size_t n = rows_per_point(l);
+  const std::string key = cache->key(l.signature + std::string(l.fixed ? base : std::string_view()) + "\n--\n" +
+                                     std::string(resolved));
+  ResultTable rows;
+  if (cache->load(key, l.empty, n, rows)) {
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t c = 0; c < rows.columns(); ++c) {
+        const Column& col = rows.column(c);
+        if (col.kind == Kind::number)
+          t.set(row0 + r, c, col.numbers[r]);
+        else
+          t.set(row0 + r, c, col.texts[r]);
+      }
+    for (std::size_t r = 0; r < n; ++r) {  // the identity columns are this run's
+      t.set(row0 + r, 0, static_cast<double>(index));
+      for (std::size_t a = 0; a < l.axes; ++a) t.set(row0 + r, 1 + a, point[a].second);
+    }
+    return;
+  }
+  run_rows(t, row0, source, ps, point, resolved, index, l);
+  std::vector<std::size_t> mine(n);
+  for (std::size_t r = 0; r < n; ++r) mine[r] = row0 + r;
+  cache->store(key, t.select(mine));
+}
+
+// The rows of one point, computed.
+void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
+              const io::SweepPoint& point, std::string_view resolved, std::size_t index, const Layout& l) {
   // The parameters first, so that every failure below still leaves them.
   const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
   for (std::size_t r = 0; r < l.cases.size() * nd; ++r) {
@@ -177,7 +221,7 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
   };
   io::Scenario s;
   try {
-    s = io::parse_scenario(point.empty() ? std::string(base) : io::set_numeric(base, point, source), source);
+    s = io::parse_scenario(resolved, source);
   } catch (const std::exception& e) {
     fail(row0, l.cases.size() * nd, "invalid", e.what());
     return;
@@ -247,6 +291,8 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
     throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
                             ") is empty");
   const std::size_t total = last - first, per_point = rows_per_point(layout);
+  std::optional<PointCache> cache;
+  if (!o.cache.empty()) cache.emplace(o.cache);
   ResultTable t = layout.empty;
   for (std::size_t r = 0; r < total * per_point; ++r) t.add_row();
   std::vector<std::exception_ptr> errors(total);
@@ -257,7 +303,7 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
   const auto worker = [&] {
     for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
       try {
-        run_point(t, i * per_point, text, source, ps, first + i, layout);
+        run_point(t, i * per_point, text, source, ps, first + i, layout, cache ? &*cache : nullptr);
       } catch (...) {  // not a failure of the point (those are rows): e.g. out of memory
         errors[i] = std::current_exception();
       }

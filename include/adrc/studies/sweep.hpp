@@ -58,6 +58,7 @@ struct SweepOptions {
   // Called after each point, serialized, with (points done, points to run).
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: stop; run_sweep throws SweepCancelled
+  std::string cache;  // a folder of finished points (point_cache.hpp): "" none
 };
 
 class SweepCancelled : public std::runtime_error {
