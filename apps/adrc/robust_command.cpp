@@ -3,11 +3,16 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <list>
 #include <optional>
 
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/text_file.hpp"
+#include "adrc/report/robust_figures.hpp"
+#include "adrc/report/traces.hpp"
 #include "adrc/studies/robust_report.hpp"
 #include "adrc/studies/shard.hpp"
 #include "cli_common.hpp"
@@ -48,6 +53,10 @@ RobustCommand& add_robust_command(CLI::App& app) {
                     "--worst-case: evaluations of the global phase (default: 40 per parameter, at least 60)");
   c.app->add_option("--local-evals", c.local_evals,
                     "--worst-case: evaluations of the local phase (default: 30 per parameter, at least 40)");
+  c.app->add_option("--out", c.out,
+                    "write, per --metrics column and disturbance case, the empirical CDF of each Gamma case and a "
+                    "scatter against the most influential parameter (PNG, gnuplot), and samples.csv, into DIR, "
+                    "atomically");
   c.app->add_flag("--json", c.json, "print the report as one JSON object instead of text");
   c.app->add_flag("--quiet,-q", c.quiet, "no progress on stderr");
   c.app->add_option("--cache", c.options.cache,
@@ -58,9 +67,76 @@ RobustCommand& add_robust_command(CLI::App& app) {
 
 bool robust_parsed(const RobustCommand& c) { return c.app->parsed(); }
 
+namespace {
+
+// One figure per (column, disturbance case): each Gamma case's samples, and
+// the parameter of the largest mean |rank correlation| with the column over
+// the cases (the title shows the mean correlation).
+std::vector<adrc::report::RobustFigure> figures(const adrc::studies::ResultTable& t,
+                                                const adrc::studies::RobustSummary& s,
+                                                const std::vector<std::string>& columns) {
+  namespace st = adrc::studies;
+  std::vector<std::string> disturbances;
+  for (const st::RobustGroup& g : s.groups)
+    if (std::find(disturbances.begin(), disturbances.end(), g.disturbance) == disturbances.end())
+      disturbances.push_back(g.disturbance);
+  const st::Column& cs = t.at("case");
+  const st::Column& ds = t.at("disturbance");
+  const std::string scenario = t.meta.value("scenario", std::string("?"));
+  std::vector<adrc::report::RobustFigure> out;
+  for (const std::string& d : disturbances)
+    for (const std::string& col : columns) {
+      adrc::report::RobustFigure f;
+      f.stem = adrc::report::slug(d.empty() ? col : col + "_" + d);
+      f.title = scenario + ": " + col + (d.empty() ? "" : ", d = " + d);
+      f.metric = col;
+      // the parameter of the largest mean |rank correlation| over the cases; its mean correlation
+      std::vector<double> sum_abs(s.parameters.size(), 0), sum(s.parameters.size(), 0);
+      std::size_t cases = 0;
+      for (const st::RobustGroup& g : s.groups) {
+        if (g.disturbance != d) continue;
+        ++cases;
+        for (const st::ColumnStats& c : g.columns)
+          if (c.column == col)
+            for (std::size_t k = 0; k < c.rank_correlation.size() && k < sum.size(); ++k)
+              if (!std::isnan(c.rank_correlation[k])) {
+                sum_abs[k] += std::abs(c.rank_correlation[k]);
+                sum[k] += c.rank_correlation[k];
+              }
+      }
+      f.rank_correlation = std::numeric_limits<double>::quiet_NaN();
+      double best = 0;
+      for (std::size_t k = 0; k < sum.size(); ++k)
+        if (sum_abs[k] > best) {
+          best = sum_abs[k];
+          f.parameter = s.parameters[k];
+          f.rank_correlation = sum[k] / static_cast<double>(cases);
+        }
+      const st::Column& m = t.at(col);
+      const st::Column* p = f.parameter.empty() ? nullptr : &t.at(f.parameter);
+      for (const st::RobustGroup& g : s.groups) {
+        if (g.disturbance != d) continue;
+        adrc::report::RobustFigure::Series series;
+        series.label = g.case_name;
+        for (std::size_t r = 0; r < t.rows(); ++r)
+          if (cs.texts[r] == g.case_name && ds.texts[r] == d) {
+            series.metric.push_back(m.numbers[r]);
+            if (p) series.parameter.push_back(p->numbers[r]);
+          }
+        f.series.push_back(std::move(series));
+      }
+      out.push_back(std::move(f));
+    }
+  return out;
+}
+
+}  // namespace
+
 int run_robust_command(RobustCommand& c) {
   namespace st = adrc::studies;
   const std::string text = adrc::io::read_text_file(c.file, "scenario");
+  std::optional<adrc::report::StagedDir> dir;  // checked before the runs
+  if (!c.out.empty()) dir.emplace(c.out);
   st::RobustOverrides ov;
   ov.samples = c.samples;
   ov.method = c.method;
@@ -90,6 +166,11 @@ int run_robust_command(RobustCommand& c) {
   const st::RobustSummary s = st::summarize(t);
   const std::vector<std::string> columns =
       c.metrics.empty() ? st::default_robust_columns(t) : st::robust_columns(t, c.metrics);
+  if (dir) {
+    adrc::report::write_robust_figures(*dir, figures(t, s, columns));
+    dir->write("samples.csv", st::to_csv(t));
+    dir->commit();
+  }
   std::string out = cli::write_table(t, c.csv, c.table);
   const bool table_on_stdout = c.csv == "-" || c.table == "-";
   std::optional<st::WorstCaseResult> worst;
@@ -116,6 +197,7 @@ int run_robust_command(RobustCommand& c) {
   if (!c.json)
     for (const std::string* p : {&c.csv, &c.table})
       if (!p->empty() && *p != "-") report += "wrote " + *p + "\n";
+  if (!c.json && !c.out.empty()) report += "figures and samples.csv written to " + c.out + "\n";
   if (table_on_stdout)
     std::cerr << report;
   else

@@ -1,7 +1,7 @@
 // `adrc robust FILE [--samples N] [--method M] [--seed S] [--case C]
 // [--disturbance D] [--no-analysis] [--no-simulation] [-j N] [--shard K/N]
 // [--csv F] [--table F] [--from TABLE] [--metrics LIST] [--worst-case COLUMN
-// [--global-evals N] [--local-evals N]] [--json] [-q]`:
+// [--global-evals N] [--local-evals N]] [--out DIR] [--cache DIR] [--json] [-q]`:
 // a Monte Carlo of the scenario's controllers over its [uncertainty]
 // (studies/robust.hpp, docs/robustness.md).
 #pragma once
@@ -14,7 +14,7 @@
 
 struct RobustCommand {
   CLI::App* app = nullptr;
-  std::string file, csv, table, from, metrics, shard, method, worst;
+  std::string file, csv, table, from, metrics, shard, method, worst, out;
   std::size_t global_evals = 0, local_evals = 0;
   std::size_t samples = 0;
   std::uint64_t seed = 0;

@@ -65,6 +65,14 @@ std::string terminal(std::size_t width, std::size_t height) {
   return fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,10'\n", width, height);
 }
 
+bool log_axis(double lo, double hi) { return lo > 0 && hi / lo > 100; }
+
+std::string axis(char name, const std::string& label, bool log) {
+  std::string s;
+  if (log) s += fmt::format("set logscale {0}\nset format {0} '%g'\n", name);
+  return s + fmt::format("set {}label {} noenhanced\n", name, quote(label + (log ? " (log)" : "")));
+}
+
 void render(const StagedDir& dir, const std::string& preamble, const std::vector<Figure>& figures,
             const std::string& kept, const std::string& header) {
   if (figures.empty()) return;

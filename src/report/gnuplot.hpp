@@ -1,6 +1,7 @@
 // Internal to src/report: running gnuplot (pngcairo) on scripts written into
-// a report's staging folder, shared by the trace figures (figures.cpp) and
-// the loop-analysis figures (loop_figures.cpp).
+// a report's staging folder, shared by the trace figures (figures.cpp), the
+// loop-analysis figures (loop_figures.cpp), the Pareto figure
+// (pareto_figure.cpp) and the robustness figures (robust_figures.cpp).
 #pragma once
 
 #include <cstddef>
@@ -16,6 +17,15 @@ std::string quote(const std::string& s);
 
 // The pngcairo terminal at a size in pixels, enhanced text, Sans 10.
 std::string terminal(std::size_t width, std::size_t height);
+
+// Whether an axis is logarithmic: when the values plotted along it, from lo
+// to hi, are positive and span more than two decades (none plotted, lo = inf
+// and hi = -inf: not).
+bool log_axis(double lo, double hi);
+
+// The commands of axis name ('x', 'y'): with log, a logarithmic scale with
+// plain numbers ('%g') and " (log)" after the label (noenhanced).
+std::string axis(char name, const std::string& label, bool log);
 
 struct Figure {
   std::string file;      // the PNG, relative to the folder (for messages)

@@ -62,7 +62,7 @@ Axis axis(const std::vector<std::vector<const Point*>>& sets, std::size_t j) {
       hi = std::max(hi, p->f[j]);
     }
   Axis a;
-  a.log = lo > 0 && hi / lo > 100;
+  a.log = gnuplot::log_axis(lo, hi);
   a.lo = a.log ? std::log10(lo) : lo;
   a.hi = a.log ? std::log10(hi) : hi;
   return a;
@@ -116,10 +116,8 @@ std::string pareto_figure_commands(const ParetoPlot& plot, const std::string& fi
                   "set output " + quote(file) + "\n";
   s += "set title " + quote(plot.title) + " noenhanced\n";
   const Axis x = axis({front, dominated, infeasible}, 0), y = axis({front, dominated, infeasible}, 1);
-  for (const auto& [name, a, j] : {std::tuple{'x', &x, 0}, std::tuple{'y', &y, 1}}) {
-    if (a->log) s += fmt::format("set logscale {0}\nset format {0} '%g'\n", name);
-    s += fmt::format("set {}label {} noenhanced\n", name, quote(plot.axes[j] + (a->log ? " (log)" : "")));
-  }
+  for (const auto& [name, a, j] : {std::tuple{'x', &x, 0}, std::tuple{'y', &y, 1}})
+    s += gnuplot::axis(name, plot.axes[j], a->log);
   if (three) {
     s += "set palette rgbformulae 33,13,10\n";
     s += "set cblabel " + quote(plot.axes[2]) + " noenhanced\n";

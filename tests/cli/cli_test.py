@@ -787,6 +787,18 @@ def check_robust():
     w = json.loads(p.stdout)["worst_case"]
     expect(abs(w["parameters"]["simulation.plant.b"] - 8.0) < 5e-3, f"worst case at b = {w['parameters']}")
     expect(w["monte_carlo"]["worse_by"] >= 0, f"worse_by {w['monte_carlo']}")
+    # --out: an ECDF and a scatter per --metrics column and disturbance case, and the table
+    out = os.path.join(WORK, "robust-out")
+    p = run("robust", f, "--metrics", "iae,disk_margin", "-q", "--out", out)
+    expect_ok(p)
+    names = sorted(os.listdir(out)) if os.path.isdir(out) else []
+    want = sorted([f"{m}_{d}_{k}.png" for m in ("iae", "disk_margin") for d in ("sin", "pulse")
+                   for k in ("ecdf", "scatter")] + ["robust_figures.gp", "samples.csv"])
+    expect(names == want, f"--out wrote {names}")
+    for n in names:
+        if n.endswith(".png"):
+            with open(os.path.join(out, n), "rb") as fh:
+                expect(fh.read(8) == b"\x89PNG\r\n\x1a\n", f"{n} is not a PNG")
     p = run("robust", f, "--case", "diag(1,10)", "-q", "--worst-case", "disk_margin", "--no-simulation")
     expect_ok(p)
     contains(p, "worst case of disk_margin (smallest)", "simulation.plant.b = 13")
