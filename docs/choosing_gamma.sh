@@ -2,7 +2,7 @@
 # Regenerates the sweeps, fronts and figures of docs/choosing_gamma.md:
 #   sh docs/choosing_gamma.sh [BUILD_DIR]      (default build/release)
 # from the repository's root. Writes docs/img/choosing_gamma/*.png and the
-# result tables into choosing-gamma/ (not committed). About a minute on 2 cores.
+# result tables into choosing-gamma/ (not committed). About two minutes on 2 cores.
 set -eu
 ADRC=${1:-build/release}/adrc
 OUT=choosing-gamma
@@ -39,4 +39,15 @@ front iwp_iae_noise iwp iae,noise_to_u "stable == 1"
 front iwp_iae_disk iwp iae,max:disk_margin "stable == 1"
 front iwp_iae_peak_u iwp iae,max_abs_u "stable == 1"
 front iwp_iae_u2 iwp iae,int_u2 "stable == 1"
+
+# Robustness (docs/robustness.md): each case's controller on 1000 sampled
+# plants; the IAE's empirical CDFs and scatters against the most influential parameter.
+robust() {  # robust NAME SCENARIO DISTURBANCE
+  rm -rf "$OUT/$1"
+  "$ADRC" robust "scenarios/examples/$2.toml" --metrics iae --disturbance "$3" --out "$OUT/$1" -q > "$OUT/$1.txt"
+  cp "$OUT/$1/iae_$3_ecdf.png" "$IMG/$1_iae_ecdf.png"
+  cp "$OUT/$1/iae_$3_scatter.png" "$IMG/$1_iae_scatter.png"
+}
+robust cs_robust robust_case_study sin
+robust iwp_robust robust_iwp pulse
 echo "tables in $OUT/, figures in $IMG/"
