@@ -165,16 +165,23 @@ std::size_t rows_per_point(const Layout& l) {
 
 // The rows of one point, written into t's rows [row0, row0 + rows_per_point):
 // each point has its own rows, so the threads write disjoint cells.
+// resolved: the point's scenario text, or why it could not be written (invalid).
 void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
-              const io::SweepPoint& point, std::string_view resolved, std::size_t index, const Layout& l);
+              const io::SweepPoint& point, std::string_view resolved, const std::string& invalid,
+              std::size_t index, const Layout& l);
 
 // The rows of one point, from the cache when it has them.
 void run_point(ResultTable& t, std::size_t row0, std::string_view base, const std::string& source,
                const PointSet& ps, std::size_t index, const Layout& l, const PointCache* cache) {
   const io::SweepPoint point = ps.at(index);
-  const std::string text = point.empty() ? std::string() : io::set_numeric(base, point, source);
+  std::string text, invalid;
+  try {
+    if (!point.empty()) text = io::set_numeric(base, point, source);
+  } catch (const std::exception& e) {
+    invalid = e.what();
+  }
   const std::string_view resolved = point.empty() ? base : std::string_view(text);
-  if (!cache) return run_rows(t, row0, source, ps, point, resolved, index, l);
+  if (!cache || !invalid.empty()) return run_rows(t, row0, source, ps, point, resolved, invalid, index, l);
   const std::size_t n = rows_per_point(l);
   const std::string key = cache->key(l.signature + std::string(l.fixed ? base : std::string_view()) + "\n--\n" +
                                      std::string(resolved));
@@ -194,7 +201,7 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
     }
     return;
   }
-  run_rows(t, row0, source, ps, point, resolved, index, l);
+  run_rows(t, row0, source, ps, point, resolved, invalid, index, l);
   std::vector<std::size_t> mine(n);
   for (std::size_t r = 0; r < n; ++r) mine[r] = row0 + r;
   cache->store(key, t.select(mine));
@@ -202,7 +209,8 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
 
 // The rows of one point, computed.
 void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
-              const io::SweepPoint& point, std::string_view resolved, std::size_t index, const Layout& l) {
+              const io::SweepPoint& point, std::string_view resolved, const std::string& invalid,
+              std::size_t index, const Layout& l) {
   // The parameters first, so that every failure below still leaves them.
   const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
   for (std::size_t r = 0; r < l.cases.size() * nd; ++r) {
@@ -221,6 +229,7 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
   };
   io::Scenario s;
   try {
+    if (!invalid.empty()) throw io::ScenarioError(invalid);
     s = io::parse_scenario(resolved, source);
   } catch (const std::exception& e) {
     fail(row0, l.cases.size() * nd, "invalid", e.what());
