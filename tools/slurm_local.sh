@@ -5,6 +5,9 @@
 #   tools/slurm_local.sh ADRC SCENARIO [SHARDS] [adrc sweep options...]
 # SHARDS defaults to 4. Without sweep options it sweeps the paper case study's
 # Gamma_22 over 8 points (for scenarios/paper_case_study.toml).
+# ADRC_STUDY=robust runs `adrc robust` instead (its table option is --table;
+# without options, 8 samples of diag(1,10) under the pulse, for a scenario
+# with [uncertainty] such as scenarios/examples/robust_case_study.toml).
 #
 # Everything lives in a fresh temp dir: munge key and socket, slurm.conf on
 # free TCP ports, state, spool, logs, the tables. munged, slurmctld and slurmd
@@ -27,8 +30,16 @@ shift 2
 shards=4
 if [ $# -gt 0 ] && [[ $1 =~ ^[0-9]+$ ]]; then shards=$1; shift; fi
 [ "$shards" -ge 1 ] || { echo "slurm_local: SHARDS must be >= 1" >&2; exit 2; }
-if [ $# -eq 0 ]; then
+study=${ADRC_STUDY:-sweep}
+case $study in
+  sweep) table=--json ;;
+  robust) table=--table ;;
+  *) echo "slurm_local: ADRC_STUDY=$study: expected sweep or robust" >&2; exit 2 ;;
+esac
+if [ $# -eq 0 ] && [ "$study" = sweep ]; then
   set -- --case 'diag(1,10)' --disturbance pulse --vary 'compensator.Gamma[diag(1,10)].value[1][1]=0..100:8'
+elif [ $# -eq 0 ]; then
+  set -- --case 'diag(1,10)' --disturbance pulse --samples 8
 fi
 sweep_opts=("$@")
 [ -x "$adrc" ] || { echo "slurm_local: $adrc is not executable" >&2; exit 2; }
@@ -134,7 +145,7 @@ die() { echo "slurm_local: FAILED: $*" >&2; logs; exit 1; }
 # The reference: the unsharded sweep, outside Slurm.
 mkdir -p "$tmp/work"
 cd "$tmp/work"
-"$adrc" sweep "$scenario" "${sweep_opts[@]}" -q --json whole.json >whole.out 2>&1 ||
+"$adrc" "$study" "$scenario" "${sweep_opts[@]}" -q "$table" whole.json >whole.out 2>&1 ||
   die "the unsharded sweep failed"
 
 # munge: a fresh key, its own socket, seed, log and pid file.
@@ -228,10 +239,10 @@ up=$(elapsed "$start")
 # The job array: task K runs shard K/N; then the merge job, after all of them.
 {
   echo '#!/bin/bash'
-  printf 'exec %q sweep %q' "$adrc" "$scenario"
+  printf 'exec %q %q %q' "$adrc" "$study" "$scenario"
   printf ' %q' "${sweep_opts[@]}"
   # shellcheck disable=SC2016  # expanded by the job, not here
-  printf ' -j 1 -q --shard "${SLURM_ARRAY_TASK_ID}/%d" --json "shard_${SLURM_ARRAY_TASK_ID}.json"\n' "$shards"
+  printf ' -j 1 -q --shard "${SLURM_ARRAY_TASK_ID}/%d" %s "shard_${SLURM_ARRAY_TASK_ID}.json"\n' "$shards" "$table"
 } >shard.sbatch
 t0=$(now_ms)
 array=$(sbatch --parsable --job-name=adrc-shard --array="0-$((shards - 1))" --cpus-per-task=1 \

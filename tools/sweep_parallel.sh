@@ -12,11 +12,17 @@ if [ $# -lt 5 ]; then
 fi
 adrc=$1 n=$2 jobs=$3 out=$4 scenario=$5
 shift 5
+study=${ADRC_STUDY:-sweep}
+case $study in
+  sweep) table=--json ;;
+  robust) table=--table ;;
+  *) echo "$0: ADRC_STUDY=$study: expected sweep or robust" >&2; exit 2 ;;
+esac
 mkdir -p "$out"
 last=$((n - 1))
 # {} is the shard index; --quote passes every argument to adrc as is (no shell).
 parallel --will-cite --quote --jobs "$jobs" --joblog "$out/joblog.txt" --resume --halt now,fail=1 \
-  "$adrc" sweep "$scenario" "$@" -j 1 -q --shard "{}/$n" --json "$out/shard{}.json" \
+  "$adrc" "$study" "$scenario" "$@" -j 1 -q --shard "{}/$n" "$table" "$out/shard{}.json" \
   ::: $(seq 0 "$last")
 files=""
 for k in $(seq 0 "$last"); do files="$files $out/shard$k.json"; done

@@ -10,7 +10,7 @@ endif()
 set(ADRC_CLI_CHECKS
   CaseStudyText IwpText CaseStudyJson IwpJson
   MissingFile BadScenario BadDesignJson Usage Help Version
-  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Shards GnuParallel Tune TuneErrors Robust RobustShards RobustErrors)
+  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Shards GnuParallel Tune TuneErrors Robust RobustShards RobustErrors GnuParallelRobust)
 foreach(check IN LISTS ADRC_CLI_CHECKS)
   add_test(NAME Cli.${check}
     COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
@@ -30,3 +30,8 @@ add_test(NAME Cli.SlurmArray
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/slurm_local.sh $<TARGET_FILE:adrc>
     ${PROJECT_SOURCE_DIR}/scenarios/paper_case_study.toml 4)
 set_tests_properties(Cli.SlurmArray PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The same for adrc robust (ADRC_STUDY=robust): 3 array tasks of 8 samples' shards.
+add_test(NAME Cli.SlurmArrayRobust
+  COMMAND ${CMAKE_COMMAND} -E env ADRC_STUDY=robust bash ${PROJECT_SOURCE_DIR}/tools/slurm_local.sh
+    $<TARGET_FILE:adrc> ${PROJECT_SOURCE_DIR}/scenarios/examples/robust_case_study.toml 3)
+set_tests_properties(Cli.SlurmArrayRobust PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -733,6 +733,28 @@ def check_gnu_parallel():
            "the resumed run redid more than shard 1")
 
 
+def check_gnu_parallel_robust():
+    # tools/sweep_parallel.sh with ADRC_STUDY=robust: adrc robust's shards under
+    # GNU parallel, merged, equal the unsharded table. Skipped (77) without parallel.
+    import shutil
+    if not shutil.which("parallel"):
+        print("GNU parallel not installed: skipped")
+        sys.exit(77)
+    f = fast_case_study(UNCERTAIN_GAIN)
+    opts = ["--case", "diag(1,10)", "--disturbance", "pulse"]
+    whole = os.path.join(WORK, "par_robust_whole.json")
+    expect_ok(run("robust", f, *opts, "-q", "--table", whole))
+    out = os.path.join(WORK, "par_robust")
+    subprocess.run(["rm", "-rf", out])
+    p = subprocess.run(["sh", os.path.join(SOURCE, "tools", "sweep_parallel.sh"), ADRC, "3", "2", out, f, *opts],
+                       cwd=SOURCE, capture_output=True, text=True, timeout=300, env={**os.environ, "ADRC_STUDY": "robust"})
+    print(p.stdout[-2000:], p.stderr[-2000:])
+    expect(p.returncode == 0, f"sweep_parallel.sh exit {p.returncode}")
+    merged = os.path.join(out, "merged.json")
+    expect(os.path.exists(merged) and open(merged, "rb").read() == open(whole, "rb").read(),
+           "the merged robust table is not the unsharded one")
+
+
 UNCERTAIN_GAIN = """
 [uncertainty]
 samples = 16
@@ -887,6 +909,7 @@ CHECKS = {
     "Robust": check_robust,
     "RobustShards": check_robust_shards,
     "RobustErrors": check_robust_errors,
+    "GnuParallelRobust": check_gnu_parallel_robust,
 }
 
 if CHECK not in CHECKS:
