@@ -183,7 +183,9 @@ int run_sweep(const std::string& file, SweepArgs& a) {
   if (!a.vary.empty()) spec.combine = a.combine == "zip" ? adrc::io::SweepSpec::Combine::zip
                                                           : adrc::io::SweepSpec::Combine::product;
   if (!a.shard.empty()) {
-    const auto [first, last] = adrc::studies::shard_range(adrc::io::point_count(spec), adrc::studies::parse_shard(a.shard));
+    const adrc::studies::Shard shard = adrc::studies::parse_shard(a.shard);
+    const auto [first, last] = adrc::studies::shard_range(adrc::io::point_count(spec), shard);
+    a.opt.shards = shard.count;
     a.opt.first = first;
     a.opt.last = last;
   }

@@ -148,7 +148,9 @@ int run_robust_command(RobustCommand& c) {
     t = st::read_table(adrc::io::read_text_file(c.from, "result table"), c.from);
   } else {
     if (!c.shard.empty()) {
-      const auto [first, last] = st::shard_range(spec.samples, st::parse_shard(c.shard));
+      const st::Shard shard = st::parse_shard(c.shard);
+      const auto [first, last] = st::shard_range(spec.samples, shard);
+      c.options.shards = shard.count;
       c.options.first = first;
       c.options.last = last;
     }

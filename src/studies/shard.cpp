@@ -147,6 +147,7 @@ ResultTable merge_tables(const std::vector<ResultTable>& tables, const std::vect
   ResultTable out = tables[base].select({});
   out.meta = tables[0].meta;
   for (const Range& r : ranges) out.append(tables[r.table]);
+  out.meta.erase("shards");  // the whole run's table
   if (out.meta.contains("first")) out.meta["first"] = 0;
   if (out.meta.contains("last")) out.meta["last"] = next;
   return out;

@@ -338,6 +338,7 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
   t.meta["points"] = n;
   t.meta["first"] = first;
   t.meta["last"] = last;
+  if (o.shards) t.meta["shards"] = o.shards;
   return t;
 }
 

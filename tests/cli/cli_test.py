@@ -689,6 +689,9 @@ def check_shards():
     expect_ok(run("sweep", f, "--case", "diag(1,10)", "--disturbance", "pulse", "--vary", f"{GAMMA22}=0..50:3",
                   "--vary", "lq.R[0][0]=10,100", "-q", "--shard", "1/4", "--json", other))
     expect_bad_input(run("merge", s[0], other, s[2], s[3], "--csv", "-"), "not shards of one sweep")
+    # shards of two splits (of 4 and of 9): their counts differ, whatever the ranges
+    nine = [os.path.join(WORK, f"shard{k}of9.json") for k in range(9)]
+    expect_bad_input(run("merge", s[0], *nine[2:], "--csv", "-"), "their \"shards\" differs")
     expect_bad_input(run(*sweep, "--shard", "4/4"), "expected 0 <= K < N = 4")
     expect_bad_input(run(*sweep, "--shard", "1"), "expected K/N")
     expect_bad_input(run("merge", os.path.join(WORK, "nothing.csv")), "nothing.csv")

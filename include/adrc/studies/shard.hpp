@@ -30,7 +30,8 @@ std::pair<std::size_t, std::size_t> shard_range(std::size_t points, const Shard&
 
 // The tables of the shards of one sweep, in any order, as one table in point
 // order. Every table must have the same columns and, in JSON, the same meta
-// but for its range (scenario, source, axes, combine, points); their point
+// but for its range (scenario, source, axes, combine, points, and the shard
+// count "shards", which the merged table drops); their point
 // ranges must not overlap and, with meta, must cover [0, points) (a
 // TableError naming the sources and the missing or repeated points
 // otherwise). A CSV has no meta: its range is that of its "point" column, and

@@ -59,6 +59,9 @@ struct SweepOptions {
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: stop; run_sweep throws SweepCancelled
   std::string cache;  // a folder of finished points (point_cache.hpp): "" none
+  // > 0: the run is one of this many shards (shard.hpp); the meta's "shards"
+  // says so, and merge_tables refuses shards of different counts.
+  std::size_t shards = 0;
 };
 
 class SweepCancelled : public std::runtime_error {
