@@ -34,8 +34,10 @@ from . import _adrc
 from . import _arrays
 from ._result import Result, ScenarioRun
 from ._sweep import SweepResult, sweep, read_table
+from ._executor import IncompleteRun
 from ._pareto import ParetoResult, pareto
 from ._tune import TuneResult, tune
+from ._robust import RobustResult, robust, worst_case
 from ._analysis import (StateSpace, StabilityMargins, LoopAnalysis, LoopSystems, CaseAnalysis,
                         freqresp, hinfnorm, h2norm, poles, frequency_grid, margins, analyze)
 
@@ -73,8 +75,9 @@ __all__ = [
     "reproduce",
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
     "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
-    "sweep", "SweepResult", "read_table", "TableError",
+    "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
     "pareto", "ParetoResult", "tune", "TuneResult",
+    "robust", "RobustResult", "worst_case",
 ]
 
 

@@ -124,8 +124,16 @@ def _axes(vary):
     return axes
 
 
+def _table(text, source, *, axes, combine, case, disturbance, analysis, simulation, jobs, first, last):
+    """The native ResultTable of the sweep's points [first, last) (last None: to the end)."""
+    return _adrc.sweep(text, source, [tuple(a) for a in axes], str(combine), "" if case is None else str(case),
+                       "" if disturbance is None else str(disturbance), bool(analysis), bool(simulation),
+                       int(jobs), int(first), _sys.maxsize if last is None else int(last))
+
+
 def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None, analysis=True,
-          simulation=True, jobs=0, first=0, last=None, source=None):
+          simulation=True, jobs=0, first=0, last=None, source=None, executor=None, chunk_size=None,
+          resume=None):
     """Run a scenario at every point of a sweep, as ``adrc sweep FILE --vary KEY=SPEC ...``.
 
     Parameters
@@ -143,9 +151,25 @@ def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None
     analysis, simulation : bool
         The loop columns (margins, peaks, noise gains) and the metric columns.
     jobs : int
-        Threads; 0: all cores. The table does not depend on it.
+        Threads; 0: all cores. The table does not depend on it. With an
+        ``executor``, the threads of each task, and 0 means 1 (the
+        executor's workers are the parallelism).
     first, last : int, optional
-        Only the points [first, last) (a shard).
+        Only the points [first, last) (a shard). Not with ``executor`` or
+        ``resume``, which run the whole sweep.
+    executor : concurrent.futures.Executor or dask.distributed.Client, optional
+        Run the points in chunks on it (a ``ProcessPoolExecutor``, a Dask
+        cluster's ``Client``, ...). A task carries the scenario's text, the
+        options and a point range, and returns the chunk's table as JSON text
+        (no native object is pickled; workers must be able to
+        ``import adrc``). The chunks are merged as ``adrc merge`` does: the
+        table is byte for byte that of the run in this process.
+    chunk_size : int, optional
+        Points per task (>= 1); default about 8 tasks per worker.
+    resume : IncompleteRun, optional
+        The exception of an earlier call with the same scenario and options
+        whose chunks did not all finish: only its missing points run (on
+        ``executor``, or here without one).
 
     Returns
     -------
@@ -157,14 +181,44 @@ def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None
         An unknown path (the message lists the paths that exist), a bad spec, an
         unknown case or disturbance: before anything runs. A point that fails
         is a row with its ``status`` and ``reason``, not an exception.
+    IncompleteRun
+        With ``executor``: some chunks failed (a worker died, ...). It lists
+        the missing points and keeps the finished chunks; pass it as
+        ``resume=`` to compute only the missing points. A dead process
+        breaks a ``ProcessPoolExecutor`` (every chunk not finished is lost,
+        resume on a new one); Dask reschedules the chunks of a dead worker
+        and gives up on a chunk only after it killed
+        ``distributed.scheduler.allowed-failures`` + 1 workers.
     KeyboardInterrupt
-        Ctrl-C stops the sweep.
+        Ctrl-C stops the sweep (and cancels an executor's pending tasks).
+
+    Examples
+    --------
+    >>> from concurrent.futures import ProcessPoolExecutor
+    >>> with ProcessPoolExecutor(2) as ex:                      # doctest: +SKIP
+    ...     t = adrc.sweep("case.toml", {"observer.bandwidth": "100..1000:40:log"}, executor=ex)
+    >>> from dask.distributed import Client                     # doctest: +SKIP
+    >>> t = adrc.sweep("case.toml", executor=Client("tcp://scheduler:8786"), chunk_size=20)
     """
+    from . import _executor
     text, src = _scenario_text(scenario, source)
     axes = _axes(vary) if vary else []
     if int(jobs) < 0:
         raise ValueError(f"jobs = {jobs}: expected >= 0 (0: all cores)")
-    table = _adrc.sweep(text, src, axes, str(combine), "" if case is None else str(case),
-                        "" if disturbance is None else str(disturbance), bool(analysis), bool(simulation),
-                        int(jobs), int(first), _sys.maxsize if last is None else int(last))
-    return SweepResult(table)
+    _executor.check_executor(executor)
+    chunk_size = _executor.check_chunk_size(chunk_size)
+    options = {"axes": [(k, list(v), s) for k, v, s in axes], "combine": str(combine),
+               "case": None if case is None else str(case),
+               "disturbance": None if disturbance is None else str(disturbance),
+               "analysis": bool(analysis), "simulation": bool(simulation)}
+    if executor is None and resume is None:
+        if chunk_size is not None:
+            raise TypeError("sweep: chunk_size= needs executor= (or resume=)")
+        return SweepResult(_table(text, src, jobs=jobs, first=first, last=last, **options))
+    if first != 0 or last is not None:
+        raise ValueError("sweep: first= and last= choose a shard of one process; executor= and resume= run the "
+                         "whole sweep in chunks")
+    # the points (and every ScenarioError) from an empty range, before anything is submitted
+    points = _json.loads(_table(text, src, jobs=1, first=0, last=0, **options).meta)["points"]
+    jobs = int(jobs) if executor is None or int(jobs) > 0 else 1
+    return SweepResult(_executor.run_chunked("sweep", text, src, options, points, executor, jobs, chunk_size, resume))

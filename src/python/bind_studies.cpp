@@ -6,15 +6,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <atomic>
 #include <optional>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
 #include "adrc/studies/pareto.hpp"
 #include "adrc/studies/pareto_report.hpp"
+#include "adrc/studies/shard.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "adrc/studies/tune.hpp"
 #include "adrc/studies/tune_report.hpp"
@@ -35,8 +34,7 @@ py::object column_values(const Column& c) {
   return std::move(a);
 }
 
-// axes: (key, values, spec) per axis. Ctrl-C: the main thread's progress
-// calls check Python's signals, and a pending KeyboardInterrupt stops the sweep.
+// axes: (key, values, spec) per axis. Ctrl-C stops the sweep (run_interruptible).
 ResultTable sweep(const std::string& text, const std::string& source,
                   const std::vector<std::tuple<std::string, std::vector<double>, std::string>>& axes,
                   const std::string& combine, const std::string& case_name, const std::string& disturbance,
@@ -57,25 +55,9 @@ ResultTable sweep(const std::string& text, const std::string& source,
   o.jobs = jobs;
   o.first = first;
   o.last = last;
-  std::atomic<bool> cancel{false};
-  bool interrupted = false;
-  const std::thread::id main = std::this_thread::get_id();
-  o.cancel = &cancel;
-  o.progress = [&](std::size_t, std::size_t) {
-    if (std::this_thread::get_id() != main) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted = true;
-      cancel = true;
-    }
-  };
-  try {
-    py::gil_scoped_release release;
-    return studies::run_sweep(text, source, spec, o);
-  } catch (const studies::SweepCancelled&) {
-    if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt
-    throw;
-  }
+  return run_interruptible(o, [&](const studies::SweepOptions& so) {
+    return studies::run_sweep(text, source, spec, so);
+  });
 }
 
 // The front of t as `adrc pareto` computes it: "json" (pareto_report.hpp's
@@ -167,6 +149,15 @@ void bind_studies(py::module_& m) {
   m.def("tune", &tune, py::arg("text"), py::arg("source"), py::arg("vary"), py::arg("objective"),
         py::arg("maximize"), py::arg("constraints"), py::arg("case_name"), py::arg("disturbance"),
         py::arg("global_evaluations"), py::arg("local_evaluations"));
+  // The tables of a sweep's shards (any order) as the whole run's table
+  // (studies/shard.hpp): python/adrc/_executor.py merges its chunks with it.
+  m.def(
+      "merge_tables",
+      [](const std::vector<ResultTable>& tables, const std::vector<std::string>& sources, std::size_t points) {
+        py::gil_scoped_release release;
+        return studies::merge_tables(tables, sources, points);
+      },
+      py::arg("tables"), py::arg("sources"), py::arg("points") = 0);
 }
 
 }  // namespace adrc::python

@@ -7,10 +7,12 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "adrc/sim/options.hpp"
+#include "adrc/studies/sweep.hpp"
 
 namespace adrc::python {
 
@@ -22,6 +24,13 @@ void bind_controller(py::module_& m);  // adrc.Controller (bind_controller.cpp)
 void bind_plants(py::module_& m);  // before bind_sim: Scenario.true_plant returns a PlantSpec
 void bind_analysis(py::module_& m);  // adrc.StateSpace, margins, analyze (bind_analysis.cpp)
 void bind_studies(py::module_& m);   // adrc.sweep, the result table (bind_studies.cpp)
+void bind_robust(py::module_& m);    // adrc.robust, the worst case (bind_robust.cpp)
+
+// Runs a study with o's progress checking Python's signals (on the calling
+// thread, with the GIL), so that Ctrl-C stops it: the KeyboardInterrupt is
+// rethrown. The GIL is released while it runs.
+studies::ResultTable run_interruptible(studies::SweepOptions& o,
+                                       const std::function<studies::ResultTable(const studies::SweepOptions&)>& run);
 
 // A numpy array that owns `v` (moved, no copy), with the given shape.
 py::array take_vector(std::vector<double>&& v, const std::vector<py::ssize_t>& shape);

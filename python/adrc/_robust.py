@@ -1,0 +1,146 @@
+"""Monte Carlo over plant uncertainty (``adrc robust``) and its worst case.
+
+C++ ``adrc::studies::run_robust`` (include/adrc/studies/robust.hpp),
+``worst_case`` (worst_case.hpp) and the report of robust_report.hpp;
+docs/robustness.md.
+"""
+import json as _json
+import sys as _sys
+
+from . import _adrc, _executor
+from ._sweep import SweepResult, _scenario_text
+
+
+def _number(v):
+    """The report's JSON numbers: "inf"/"-inf" are infinities, null is NaN."""
+    if v is None:
+        return float("nan")
+    if v == "inf":
+        return float("inf")
+    if v == "-inf":
+        return float("-inf")
+    return v
+
+
+def _numbers(x):
+    if isinstance(x, dict):
+        return {k: _numbers(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_numbers(v) for v in x]
+    if x is None or x in ("inf", "-inf"):
+        return _number(x)
+    return x
+
+
+class RobustResult(SweepResult):
+    """The table of a Monte Carlo: one row per sample, Gamma case and disturbance case.
+
+    The columns are a sweep's (:class:`SweepResult`): ``sample``, each sampled
+    path, ``case``, ``disturbance``, ``status``, ``reason``, the loop columns
+    (with ``stable_continuous``) and the metrics. :meth:`to_dict` is the
+    report of ``adrc robust --json``: per case the probabilities of
+    instability, divergence and saturation, and every column's mean,
+    p5/p50/p95, worst sample and rank correlations.
+    """
+
+    def __repr__(self):
+        return f"<RobustResult {self.meta.get('scenario', '')!r}: {len(self)} rows, {len(self.names)} columns>"
+
+    def to_dict(self):
+        """The report, as ``adrc robust --json`` prints it (null and "inf" as NaN and inf)."""
+        return _numbers(_json.loads(_adrc.robust_report(self._table)))
+
+    def group(self, case, disturbance=""):
+        """The report of one Gamma case (and disturbance case): a dict as in :meth:`to_dict`'s "cases"."""
+        for g in self.to_dict()["cases"]:
+            if g["case"] == case and g["disturbance"] == (disturbance or ""):
+                return g
+        raise KeyError(f"no group case={case!r}, disturbance={disturbance!r}")
+
+
+def _table(text, source, *, samples, method, seed, case, disturbance, analysis, simulation, cache, jobs, first,
+           last):
+    return _adrc.robust(text, source, int(samples or 0), method or "", None if seed is None else int(seed),
+                        "" if case is None else str(case), "" if disturbance is None else str(disturbance),
+                        bool(analysis), bool(simulation), int(jobs), int(first),
+                        _sys.maxsize if last is None else int(last), "" if cache is None else str(cache))
+
+
+def _robust_chunk(text, source, options, jobs, first, last):
+    return _table(text, source, jobs=jobs, first=first, last=last, **options).to_json()
+
+
+_executor.KINDS["robust"] = _robust_chunk
+
+
+def robust(scenario, *, samples=None, method=None, seed=None, case=None, disturbance=None, analysis=True,
+           simulation=True, jobs=0, first=0, last=None, cache=None, source=None, executor=None, chunk_size=None,
+           resume=None):
+    """A Monte Carlo of the scenario's controllers over its ``[uncertainty]``, as ``adrc robust FILE``.
+
+    Each Gamma case's controller is designed once for the scenario as
+    written; each sample changes the true plant (and the run) only.
+
+    Parameters
+    ----------
+    scenario : path or str
+        A scenario file with an ``[uncertainty]`` table, or its TOML text.
+    samples, method, seed : optional
+        Override the table's N, ``"random"`` / ``"lhs"`` / ``"sobol"``, seed.
+    case, disturbance : str, optional
+        Only this Gamma case, only this disturbance case.
+    analysis, simulation : bool
+        The loop columns and the metric columns.
+    jobs : int
+        Threads (0: all cores; with an executor, per task, 0 meaning 1).
+    first, last : int, optional
+        Only the samples [first, last) (a shard; not with ``executor``).
+    cache : path, optional
+        A folder of finished samples (``--cache``): a re-run reads them.
+    executor, chunk_size, resume
+        As :func:`adrc.sweep`: chunks of samples on a
+        ``concurrent.futures.Executor`` or a ``dask.distributed.Client``; the
+        table is byte for byte the in-process one.
+
+    Returns
+    -------
+    RobustResult
+    """
+    text, src = _scenario_text(scenario, source)
+    if int(jobs) < 0:
+        raise ValueError(f"jobs = {jobs}: expected >= 0 (0: all cores)")
+    _executor.check_executor(executor)
+    chunk_size = _executor.check_chunk_size(chunk_size)
+    options = {"samples": None if samples is None else int(samples), "method": method, "seed": seed,
+               "case": case, "disturbance": disturbance, "analysis": bool(analysis),
+               "simulation": bool(simulation), "cache": None if cache is None else str(cache)}
+    if executor is None and resume is None:
+        if chunk_size is not None:
+            raise TypeError("robust: chunk_size= needs executor= (or resume=)")
+        return RobustResult(_table(text, src, jobs=jobs, first=first, last=last, **options))
+    if first != 0 or last is not None:
+        raise ValueError("robust: first= and last= choose a shard of one process; executor= and resume= run the "
+                         "whole Monte Carlo in chunks")
+    points = _json.loads(_table(text, src, jobs=1, first=0, last=0, **options).meta)["points"]
+    jobs = int(jobs) if executor is None or int(jobs) > 0 else 1
+    return RobustResult(_executor.run_chunked("robust", text, src, options, points, executor, jobs, chunk_size,
+                                              resume))
+
+
+def worst_case(scenario, column, *, case=None, disturbance=None, samples=None, method=None, seed=None,
+               analysis=True, simulation=True, global_evaluations=0, local_evaluations=0, monte_carlo=None,
+               source=None):
+    """The plant of the uncertainty box that makes ``column`` worst, as ``adrc robust --worst-case``.
+
+    ``monte_carlo``: a :class:`RobustResult` of the same scenario, whose
+    worst sample seeds the local phase and is compared. Returns the report's
+    dict: the worst plant (``parameters``), its ``value``, ``status``
+    ("unstable" or "simulation" when the loop breaks there), ``monte_carlo``
+    (``worse_by``) and the evaluations.
+    """
+    text, src = _scenario_text(scenario, source)
+    table = None if monte_carlo is None else monte_carlo._table
+    return _numbers(_json.loads(_adrc.worst_case(
+        text, src, int(samples or 0), method or "", None if seed is None else int(seed), str(column),
+        "" if case is None else str(case), "" if disturbance is None else str(disturbance), bool(analysis),
+        bool(simulation), int(global_evaluations), int(local_evaluations), table)))
