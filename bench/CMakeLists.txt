@@ -24,3 +24,10 @@ add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE adrc::studies benchmark::benchmark)
 target_compile_options(bench_sweep PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(bench_sweep PRIVATE ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `adrc robust`: the 10,000-sample Monte Carlo of the case study (b in [8, 13]),
+# on two threads and on one, with and without the loop analysis.
+add_executable(bench_robust bench_robust.cpp)
+target_link_libraries(bench_robust PRIVATE adrc::studies benchmark::benchmark)
+target_compile_options(bench_robust PRIVATE ${ADRC_WARNINGS})
+target_compile_definitions(bench_robust PRIVATE ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

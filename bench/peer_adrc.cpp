@@ -14,6 +14,13 @@
 //   peer_adrc sweep REPS JOBS  the 1,000-point sweep of bench/sweep_setup.hpp (design, loop analysis and
 //                              simulation of every point) on JOBS threads; median_s is per point (wall);
 //                              check = the IAE of point 0; "iae" lists every point's
+//   peer_adrc robust REPS JOBS [N]
+//                              the Monte Carlo of bench/robust_setup.hpp (N samples, default 10,000,
+//                              of b on [8, 13], LHS; 4 Gamma cases, d = 2 sin t; loop analysis and
+//                              simulation of every sample) on JOBS threads; median_s is per sample
+//                              (wall, its 4 cases); check = the IAE of sample 0, case 0; "cases" names
+//                              the Gamma cases, "b" lists every sample's b, "iae" every case's IAEs
+//                              (one list per case, in sample order)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,6 +39,7 @@
 #include "adrc/sim/plants/case_study.hpp"
 #include "adrc/sim/simulator.hpp"
 #include "case_study_setup.hpp"
+#include "robust_setup.hpp"
 #include "sweep_setup.hpp"
 
 namespace {
@@ -62,7 +70,8 @@ void print(double median, long calls, double check) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: peer_adrc care|sim|dopri5|cloop|step REPS | sweep REPS JOBS | gains\n");
+    std::fprintf(stderr,
+                 "usage: peer_adrc care|sim|dopri5|cloop|step REPS | sweep REPS JOBS | robust REPS JOBS [N] | gains\n");
     return 2;
   }
   const std::string what = argv[1];
@@ -81,6 +90,47 @@ int main(int argc, char** argv) {
     const auto& iae = t.at("iae").numbers;
     std::printf("{\"median_s\": %.9e, \"calls\": %d, \"check\": %.17g, \"iae\": [", per_point, reps * 1000, iae.at(0));
     for (std::size_t i = 0; i < iae.size(); ++i) std::printf("%s%.17g", i ? ", " : "", iae[i]);
+    std::printf("]}\n");
+    return 0;
+  }
+  if (what == "robust") {
+    const std::size_t jobs = argc > 3 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[3]))) : 0;
+    const std::size_t n = argc > 4 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[4]))) : bench::kRobustSamples;
+    const io::UncertaintySpec sp = bench::robust_spec(n);
+    const studies::SweepOptions o = bench::robust_options(jobs);
+    studies::ResultTable t;
+    const double per_sample = median_seconds(reps, 1, [&] {
+      t = studies::run_robust(bench::robust_scenario(), "robust.toml", sp, o);
+    }) / static_cast<double>(n);
+    if (!studies::failures(t).empty() || t.rows() != n * bench::kRobustCases) {
+      std::fprintf(stderr, "peer_adrc robust: %zu rows, some failed\n", t.rows());
+      return 1;
+    }
+    const auto& sample = t.at("sample").numbers;
+    const auto& b = t.at("simulation.plant.b").numbers;
+    const auto& cs = t.at("case").texts;
+    const auto& iae = t.at("iae").numbers;
+    std::vector<std::string> cases;
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (std::find(cases.begin(), cases.end(), cs[r]) == cases.end()) cases.push_back(cs[r]);
+    std::vector<double> bs(n);
+    std::vector<std::vector<double>> by_case(cases.size(), std::vector<double>(n));
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const auto i = static_cast<std::size_t>(sample[r]);
+      bs.at(i) = b[r];
+      by_case[static_cast<std::size_t>(std::find(cases.begin(), cases.end(), cs[r]) - cases.begin())].at(i) = iae[r];
+    }
+    std::printf("{\"median_s\": %.9e, \"calls\": %zu, \"check\": %.17g, \"cases\": [", per_sample,
+                static_cast<std::size_t>(reps) * n, by_case.at(0).at(0));
+    for (std::size_t c = 0; c < cases.size(); ++c) std::printf("%s\"%s\"", c ? ", " : "", cases[c].c_str());
+    std::printf("], \"b\": [");
+    for (std::size_t i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", bs[i]);
+    std::printf("], \"iae\": [");
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      std::printf("%s[", c ? ", " : "");
+      for (std::size_t i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", by_case[c][i]);
+      std::printf("]");
+    }
     std::printf("]}\n");
     return 0;
   }
