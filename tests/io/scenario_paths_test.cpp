@@ -136,7 +136,7 @@ x = 1
 
 // The schema's integer keys (docs/scenarios.md).
 bool integer_key(const std::string& path) {
-  for (const char* k : {".record_every", ".seed", ".channel", ".order", ".smoothness"}) {
+  for (const char* k : {".record_every", ".seed", ".channel", ".order", ".smoothness", ".samples"}) {
     const std::string key = k;
     if (path.size() >= key.size() && path.compare(path.size() - key.size(), key.size(), key) == 0) return true;
   }

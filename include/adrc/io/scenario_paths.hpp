@@ -27,7 +27,7 @@
 // added when it would otherwise read as an integer; -0.0, subnormals and +-inf
 // are kept. An integer leaf stays an integer when the value is integral (and
 // within int64; -0.0 becomes 0), else it becomes a float; a key the schema
-// requires to be an integer (record_every, seed, channel, order, smoothness)
+// requires to be an integer (record_every, seed, channel, order, smoothness, samples)
 // then fails in parse_scenario with a message naming it.
 #pragma once
 
