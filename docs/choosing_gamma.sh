@@ -14,7 +14,7 @@ mkdir -p "$OUT" "$IMG"
 # study's paper design is omega_o = 400, the IWP's L = [60, 1100, 6000] is not
 # a bandwidth design (poles -10, -20, -30 on a chain), so its sweep brackets it.
 sed 's/^poles = \[-400.0, -400.0, -400.0\]/bandwidth = 400.0/' scenarios/paper_case_study.toml > "$OUT/case_study.toml"
-sed 's/^L = \[\[60.0\], \[1100.0\], \[6000.0\]\]/bandwidth = 20.0/' scenarios/paper_iwp.toml > "$OUT/iwp.toml"
+sed 's/^L = \[\[60.0\], \[1100.0\], \[6000.0\]\]/bandwidth = 20.0/' scenarios/examples/paper_iwp_pulse_0p1s.toml > "$OUT/iwp.toml"
 grep -q '^bandwidth = 400.0' "$OUT/case_study.toml"
 grep -q '^bandwidth = 20.0' "$OUT/iwp.toml"
 

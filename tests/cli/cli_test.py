@@ -198,6 +198,9 @@ PAPER_T1 = {
     "pulse": {"conventional": 1.567e-03, "diag(1,1)": 1.285e-03, "diag(1,10)": 4.342e-04, "diag(1,100)": 4.468e-05},
 }
 PAPER_T3 = {"conventional": 0.02755, "[1,20]": 0.01244, "[1,50]": 0.007699}
+# Fig. 5: "about 0.055 for conventional ADRC but 0.03 and 0.015 for the proposed method".
+PAPER_FIG5 = {"conventional": 0.055, "[1,20]": 0.03, "[1,50]": 0.015}
+IWP_PULSE_0P1S = "scenarios/examples/paper_iwp_pulse_0p1s.toml"
 
 
 def expect_progress(p):
@@ -295,10 +298,35 @@ def check_reproduce():
                 tol = 0.15 if g == "diag(1,100)" else 0.05
                 expect(near(j["table1"][col][g]["ours"], ref, tol), f"sin {g} not within {tol}")
     expect(sorted(j["table3"]) == sorted(PAPER_T3), f"table3 rows {sorted(j['table3'])}")
-    # The pulse amplitude in paper_iwp.toml was calibrated to this published value;
-    # 0.1% covers the rounding of the amplitude to 5 digits.
-    expect(near(j["table3"]["conventional"]["ours"], PAPER_T3["conventional"], 1e-3), "IWP calibration")
-    expect("peak_tilt" in j["table3"]["[1,20]"], "table3 rows carry the peak tilt")
+    # The pulse's width and amplitude in paper_iwp.toml were fitted to the conventional
+    # row's two published figures (scripts/iwp_pulse_calibration.py): Table 3's IAE, to
+    # 0.1% (the rounding of the amplitude to 5 digits), and Fig. 5's peak tilt, to 2%
+    # (the rounding of the width to 1 ms; the figure itself is read off a plot).
+    conv = j["table3"]["conventional"]
+    expect(near(conv["ours"], PAPER_T3["conventional"], 1e-3),
+           f"IWP calibration: conventional IAE {conv['ours']} vs Table 3's {PAPER_T3['conventional']} (rtol 1e-3)")
+    expect(near(conv["peak_tilt"]["ours"], PAPER_FIG5["conventional"], 0.02),
+           f"IWP calibration: conventional peak {conv['peak_tilt']['ours']} vs Fig. 5's {PAPER_FIG5['conventional']} "
+           "(rtol 0.02)")
+    for g, ref in PAPER_FIG5.items():
+        expect(j["table3"][g]["peak_tilt"]["paper"] == ref, f"table3 {g}: Fig. 5 peak {j['table3'][g]['peak_tilt']}")
+    # The Gamma rows are predictions (docs/reproduction.md): their IAE and peak ratios
+    # to the conventional row are within 15% of the paper's (14% measured, the IAE of
+    # [1,20]); with the 0.1 s pulse over T = 10 s they were 3x off.
+    for g in ("[1,20]", "[1,50]"):
+        row = j["table3"][g]
+        for what, e in (("IAE", row), ("peak", row["peak_tilt"])):
+            expect(near(e["ours_ratio"], e["paper_ratio"], 0.15),
+                   f"table3 {g}: {what} ratio {e['ours_ratio']:.3f} vs the paper's {e['paper_ratio']:.3f} (rtol 0.15)")
+    # The reading of before, kept as scenarios/examples/paper_iwp_pulse_0p1s.toml: a 0.1 s
+    # pulse at t = 1 s, T = 10 s, the amplitude fitted to the conventional IAE only.
+    p = run("run", IWP_PULSE_0P1S, "--json")
+    expect_progress(p)
+    alt = {c["Gamma"]: c for c in load_json(p)["cases"]}
+    expect(near(alt["conventional"]["iae"][0], PAPER_T3["conventional"], 1e-3),
+           f"{IWP_PULSE_0P1S}: conventional IAE {alt['conventional']['iae'][0]} (rtol 1e-3)")
+    expect(near(alt["conventional"]["peak_abs_e"][0], 0.0277, 0.01),
+           f"{IWP_PULSE_0P1S}: conventional peak {alt['conventional']['peak_abs_e'][0]}, documented 0.0277")
     for f in ["README.md", "tables.json", "fig1.png", "fig2.png", "fig5.png", "figures.gp",
               "traces/paper_iwp/1_20__pulse.csv"]:
         path = os.path.join(out, f)
@@ -327,7 +355,9 @@ def check_reproduce_atomic():
     os.makedirs(bad, exist_ok=True)
     iwp = open(os.path.join(SOURCE, IWP)).read()
     write("badscen/paper_case_study.toml", open(os.path.join(SOURCE, CASE_STUDY)).read())
-    write("badscen/paper_iwp.toml", iwp.replace("b = ", "b = ").replace("t1 = 1.1}", "t1 = 1.00001}"))
+    bad_iwp = iwp.replace("t1 = 1.527}", "t1 = 1.00001}")  # a pulse narrower than h
+    expect(bad_iwp != iwp, "paper_iwp.toml's pulse is not t1 = 1.527: update the bad copy")
+    write("badscen/paper_iwp.toml", bad_iwp)
     p = run("reproduce", "--out", keep, "--scenarios", bad)
     expect_bad_input_progress(p, "pulse")
     expect(sorted(os.listdir(keep)) == ["marker"], f"the old report was touched: {os.listdir(keep)}")

@@ -202,7 +202,7 @@ TEST(EquationPlant, IwpIdealActuatorMatchesTheBuiltin) {
   // the ideal actuator (theta, theta') evolve on their own, by the formula of
   // iwp_equations(), and are the builtin's measured state, so the measured-
   // state design (G on (theta, theta')) sees the same signals in both.
-  // paper_iwp.toml's simulation: sampled, T = 10, RK4 h = 1e-4, the torque
+  // the 0.1 s reading of the pulse (scenarios/examples/paper_iwp_pulse_0p1s.toml): sampled, T = 10, RK4 h = 1e-4, the torque
   // pulse 5.7693e-3 N m on [1, 1.1). kSameFormula: as for the case study.
   const sim::PlantSpec eq = sim::equation_plant(iwp_equations());
   sim::PlantSpec builtin = sim::builtin_plant("iwp");
