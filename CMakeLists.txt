@@ -1,11 +1,17 @@
 cmake_minimum_required(VERSION 3.25)
-project(adrc VERSION 0.1.0 LANGUAGES C CXX Fortran)
+project(adrc VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ADRC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ADRC_EMBEDDED_CHECKS "Cross-compile the runtime core with avr-gcc and arm-none-eabi-gcc as tests" OFF)
 option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ADRC_BUILD_BENCH "Build the benchmarks (bench/; needs Google Benchmark)" ON)
 option(ADRC_FUZZ "Build the libFuzzer targets (fuzz/; clang, with ADRC_SANITIZE)" OFF)
+# OFF: no Fortran, SLICOT or LAPACK (a WebAssembly build, issue 15); the
+# design layer then uses its Eigen-only kernels (include/adrc/design/portable.hpp).
+option(ADRC_WITH_SLICOT "Solve Riccati equations, place poles and compute norms with SLICOT/LAPACK" ON)
+if(ADRC_WITH_SLICOT)
+  enable_language(Fortran)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -29,8 +35,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(LAPACK REQUIRED)
-find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+if(ADRC_WITH_SLICOT)
+  find_package(LAPACK REQUIRED)
+  find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+endif()
 find_package(Boost REQUIRED)
 
 # core: the runtime controller, header-only, no heap, no exceptions, no STL.

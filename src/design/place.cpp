@@ -1,5 +1,9 @@
 // place: the choice between the robust KNV method (place_knv.cpp) and SLICOT
-// SB01BD by their verified accuracy (place.hpp); acker: Ackermann.
+// SB01BD by their verified accuracy (place.hpp); acker: Ackermann. The
+// portable place (portable.hpp; the public one without SLICOT) replaces
+// SB01BD by the controller-Hessenberg method (place_siso.cpp): alone for one
+// input, and as the fallback on B v for several (KNV needs each pole's
+// multiplicity <= rank(B); a single input's closed loop takes any).
 #include "adrc/design/place.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -14,15 +18,17 @@
 #include <vector>
 
 #include "adrc/design/ctrb.hpp"
+#include "adrc/design/portable.hpp"
 #include "check.hpp"
 #include "place_internal.hpp"
-#include "slicot.hpp"
 #include "solvers_internal.hpp"
+#if ADRC_WITH_SLICOT
+#include "slicot.hpp"
+#endif
 
 namespace adrc::design {
 namespace {
 
-using fortran::Int;
 using cplx = std::complex<double>;
 
 // A complex pole's partner must be its conjugate to this relative accuracy.
@@ -91,6 +97,9 @@ detail::PoleCheck require_verified(const char* who, const Matrix& A, const Matri
   return c;
 }
 
+#if ADRC_WITH_SLICOT
+using fortran::Int;
+
 std::string sb01bd_meaning(Int info) {
   switch (info) {
     case 1: return "the reduction of A to a real Schur form failed";
@@ -134,26 +143,59 @@ Matrix sb01bd(const char* who, const Matrix& A, const Matrix& B, RealPoles p) {
                           std::to_string(nfp) + " kept fixed)");
   return -f;  // SB01BD: eig(A + B F) = poles; u = -K x
 }
+#endif
 
 PlaceResult make_result(Matrix K, detail::PoleCheck c, const char* method, int iterations) {
   return PlaceResult{std::move(K), std::move(c.achieved), c.error, c.cond, method, iterations};
 }
 
-}  // namespace
+// The single-input method on B v for several inputs: the first v of ones,
+// e_1, ..., e_m that makes (A, Bv) controllable; K = v k.
+Matrix hessenberg_bv(const char* who, const Matrix& A, const Matrix& B, const ComplexVector& ordered) {
+  const Eigen::Index m = B.cols();
+  std::string why;
+  for (Eigen::Index j = -1; j < m; ++j) {
+    const Vector v = j < 0 ? Vector(Vector::Ones(m) / std::sqrt(double(m))) : Vector(Vector::Unit(m, j));
+    try {
+      return v * detail::place_siso(who, A, B * v, ordered);
+    } catch (const DesignError& e) {
+      why = e.what();
+    }
+  }
+  detail::fail(who, "no input direction v in {ones, e_1, ..., e_m} makes (A, B v) controllable (last: " + why + ")");
+}
 
-PlaceResult place_result(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+// place_result with SLICOT's SB01BD (slicot) or the controller-Hessenberg
+// method as the second method.
+PlaceResult place_with(bool slicot, const Matrix& A, const Matrix& B, const ComplexVector& poles) {
   const char* who = "place";
   validate(who, A, B, poles);
   RealPoles p = split_conjugates(who, poles);
   require_controllable(who, A, B);
-  if (B.cols() == 1) {  // unique gain: SB01BD alone, as its errors say
-    Matrix K = sb01bd(who, A, B, p);
+  ComplexVector ordered(A.rows());
+  for (Eigen::Index i = 0; i < ordered.size(); ++i) ordered(i) = {p.wr[std::size_t(i)], p.wi[std::size_t(i)]};
+#if !ADRC_WITH_SLICOT
+  slicot = false;
+#endif
+  const char* second = slicot ? "sb01bd" : B.cols() == 1 ? "hessenberg" : "hessenberg_bv";
+  const auto second_gain = [&]() -> Matrix {
+#if ADRC_WITH_SLICOT
+    if (slicot) return sb01bd(who, A, B, p);
+#endif
+    return B.cols() == 1 ? detail::place_siso(who, A, B, ordered) : hessenberg_bv(who, A, B, ordered);
+  };
+  if (B.cols() == 1 && slicot) {  // unique gain: SB01BD alone, as its errors say
+    Matrix K = second_gain();
     detail::PoleCheck c = require_verified(who, A, B, K, poles);
-    return make_result(std::move(K), std::move(c), "sb01bd", 0);
+    return make_result(std::move(K), std::move(c), second, 0);
   }
   // Both methods, each verified; the better verified accuracy wins (KNV on
   // ties). The accuracy includes eig's own rounding, eps * cond(X) *
-  // ||A - BK||, below which the measured pole errors are noise.
+  // ||A - BK||, below which the measured pole errors are noise. (Without
+  // SLICOT also for one input: the Hessenberg method's rounding grows with
+  // ||phi(H)||, KNV's (the unique eigenvectors, K from them) with their
+  // condition number; neither bounds the other, and KNV refuses repeated
+  // poles.)
   std::optional<PlaceResult> best;
   double best_accuracy = 0;
   std::string failures;
@@ -173,15 +215,19 @@ PlaceResult place_result(const Matrix& A, const Matrix& B, const ComplexVector& 
                   (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
     }
   };
-  ComplexVector ordered(A.rows());
-  for (Eigen::Index i = 0; i < ordered.size(); ++i) ordered(i) = {p.wr[std::size_t(i)], p.wi[std::size_t(i)]};
   consider("knv0", [&] {
     detail::KnvGain g = detail::place_knv0(who, A, B, ordered);
     return std::pair<Matrix, int>(std::move(g.K), g.iterations);
   });
-  consider("sb01bd", [&] { return std::pair<Matrix, int>(sb01bd(who, A, B, p), 0); });
+  consider(second, [&] { return std::pair<Matrix, int>(second_gain(), 0); });
   if (!best) detail::fail(who, "no method placed the poles " + detail::format(poles) + ": " + failures);
   return *best;
+}
+
+}  // namespace
+
+PlaceResult place_result(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+  return place_with(true, A, B, poles);
 }
 
 Matrix place(const Matrix& A, const Matrix& B, const ComplexVector& poles) { return place_result(A, B, poles).K; }
@@ -218,5 +264,12 @@ Matrix acker(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
   require_verified(who, A, B, K, poles);
   return K;
 }
+
+namespace portable {
+PlaceResult place_result(const Matrix& A, const Matrix& B, const ComplexVector& poles) {
+  return place_with(false, A, B, poles);
+}
+Matrix place(const Matrix& A, const Matrix& B, const ComplexVector& poles) { return place_result(A, B, poles).K; }
+}  // namespace portable
 
 }  // namespace adrc::design

@@ -109,7 +109,7 @@ void bind_design(py::module_& m) {
       .def_readonly("pole_error", &design::PlaceResult::pole_error,
                     "max |achieved - requested| / max |requested|")
       .def_readonly("cond", &design::PlaceResult::cond, "condition number of the closed-loop eigenvectors")
-      .def_readonly("method", &design::PlaceResult::method, "'knv0' or 'sb01bd'")
+      .def_readonly("method", &design::PlaceResult::method, "'knv0' or 'sb01bd' ('hessenberg', 'hessenberg_bv' in a build without SLICOT)")
       .def_readonly("iterations", &design::PlaceResult::iterations, "KNV sweeps (0 for sb01bd)")
       .def("__repr__", [](const design::PlaceResult& r) {
         std::ostringstream s;

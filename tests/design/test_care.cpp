@@ -32,8 +32,10 @@
 #include <vector>
 
 #include "matrix_util.hpp"
+#include "riccati_examples.hpp"
 #include "adrc/design/care.hpp"
 #include "adrc/design/error.hpp"
+#include "adrc/design/portable.hpp"
 
 namespace {
 
@@ -217,7 +219,9 @@ TEST(CareIndefiniteQ, ScalarClosedForm) {
 TEST(CareIndefiniteQ, NoStabilizingSolutionRefused) {
   for (const double q : {-2.0, -5.0}) {
     const std::string msg = error_of([q] { care(scalar(1), scalar(1), scalar(q), scalar(1)); });
-    EXPECT_THAT(msg, HasSubstr("care: SB02OD failed with INFO = 5"));
+    if (adrc::design::kWithSlicot) {
+      EXPECT_THAT(msg, HasSubstr("care: SB02OD failed with INFO = 5"));
+    }
     EXPECT_THAT(msg, HasSubstr("no stabilizing solution exists"));
     EXPECT_THAT(msg, HasSubstr("Hamiltonian's eigenvalue closest to the imaginary axis is"));
   }
@@ -544,18 +548,10 @@ TEST(CareCarex, Ex2_8_ArnoldLaub1984Ex2) {
 // scipy's solve_continuous_are agrees with Octave to 4e-15 (relative,
 // Frobenius). Well conditioned (residual 4e-15): 1e-12.
 TEST(CareCarex, Ex3_1_Laub1979Ex4_StringOfVehicles) {
-  const int l = 20, n = 2 * l - 1;
-  Matrix A = Matrix::Zero(n, n), B = Matrix::Zero(n, l), C = Matrix::Zero(l - 1, n);
-  for (int k = 0; k < l; ++k) {
-    A(2 * k, 2 * k) = -1;
-    B(2 * k, k) = 1;
-  }
-  for (int k = 0; k < l - 1; ++k) {
-    A(2 * k + 1, 2 * k) = 1;
-    A(2 * k + 1, 2 * k + 2) = -1;
-    C(k, 2 * k + 1) = 1;
-  }
-  const Matrix Q = 10 * C.transpose() * C, R = Matrix::Identity(l, l);
+  const adrc::design::test::RiccatiExample ex =
+      adrc::design::test::find_example(adrc::design::test::carex_examples(), "CAREX 3.1");
+  const Matrix &A = ex.A, &B = ex.B, &Q = ex.Q, &R = ex.R;
+  const int n = static_cast<int>(A.rows());
   const RiccatiSolution s = care(A, B, Q, R);
   EXPECT_NEAR(s.X.trace(), 212.92340385908039, 1e-12 * 212.9);
   EXPECT_NEAR(s.X.norm(), 51.437191951180729, 1e-12 * 51.4);
@@ -572,13 +568,10 @@ TEST(CareCarex, Ex3_1_Laub1979Ex4_StringOfVehicles) {
 //   x_k = l_k + sqrt(l_k^2 + 1).
 // Well conditioned: 1e-13 (measured 8e-15 at n = 64).
 TEST(CareCarex, Ex3_2_Laub1979Ex5_Circulant) {
-  const int n = 64;
-  Matrix A = -2 * Matrix::Identity(n, n);
-  for (int i = 0; i < n; ++i) {
-    A(i, (i + 1) % n) = 1;
-    A(i, (i + n - 1) % n) = 1;
-  }
-  const Matrix I = Matrix::Identity(n, n);
+  const adrc::design::test::RiccatiExample ex =
+      adrc::design::test::find_example(adrc::design::test::carex_examples(), "CAREX 3.2");
+  const int n = static_cast<int>(ex.A.rows());
+  const Matrix &A = ex.A, &I = ex.B;
   const RiccatiSolution s = care(A, I, I, I);
   Matrix X(n, n);
   for (int i = 0; i < n; ++i)
@@ -820,7 +813,11 @@ TEST(CareValidation, NotStabilizable) {
 // with its INFO meaning, not returned.
 TEST(CareValidation, NoStabilizingSolutionReportsSolverInfo) {
   const std::string msg = error_of([] { care(scalar(0), scalar(1), scalar(0), scalar(1)); });
-  EXPECT_THAT(msg, HasSubstr("care: SB02OD failed with INFO = 5: the number of stable eigenvalues found is not n"));
+  if (adrc::design::kWithSlicot) {
+    EXPECT_THAT(msg, HasSubstr("care: SB02OD failed with INFO = 5: the number of stable eigenvalues found is not n"));
+  } else {  // the portable solver names its own cause (portable.hpp)
+    EXPECT_THAT(msg, HasSubstr("care: no stabilizing solution exists"));
+  }
 }
 
 TEST(DareValidation, NamesDare) {

@@ -26,6 +26,7 @@
 #include "matrix_util.hpp"
 #include "place_poles.hpp"
 #include "adrc/design/place.hpp"
+#include "adrc/design/portable.hpp"
 
 namespace {
 
@@ -157,7 +158,8 @@ TEST(PlaceKnv, RepeatedAboveRankBFallsBackToSb01bd) {
   const Matrix A = mat(4, 4, {0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 2, 3, 4});
   const Matrix B = mat(4, 2, {0, 0, 1, 0, 0, 0, 0, 1});
   const PlaceResult r = place_result(A, B, poles({-2.0, -2.0, -2.0, -1.0}));
-  EXPECT_EQ(r.method, "sb01bd");
+  // Without SLICOT the fallback is the single-input method on B v (portable.hpp).
+  EXPECT_EQ(r.method, adrc::design::kWithSlicot ? "sb01bd" : "hessenberg_bv");
   EXPECT_EQ(r.iterations, 0);
   EXPECT_LE(r.pole_error, 1e-4);
 }
@@ -166,7 +168,9 @@ TEST(PlaceKnv, RepeatedAboveRankBFallsBackToSb01bd) {
 TEST(PlaceKnv, SingleInputIsSb01bd) {
   const Matrix A = mat(2, 2, {0, 1, 1.0 / 40, 1.0 / 40}), B = mat(2, 1, {0, 10});
   const PlaceResult r = place_result(A, B, poles({{-1, 2}, {-1, -2}}));
-  EXPECT_EQ(r.method, "sb01bd");
+  if (adrc::design::kWithSlicot) {
+    EXPECT_EQ(r.method, "sb01bd");  // else "hessenberg" or "knv0" (portable.hpp)
+  }
   EXPECT_LE(r.pole_error, 1e-14);
 }
 

@@ -32,7 +32,7 @@ struct PlaceResult {
   ComplexVector poles;      // the achieved eig(A - B K), poles(i) paired with the requested pole i
   double pole_error = 0;    // max_i |poles(i) - requested(i)| / max_i |requested(i)| (||A||_F if all are 0)
   double cond = 0;          // 2-norm condition number of the unit-column eigenvector matrix of A - B K
-  std::string method;       // "knv0" or "sb01bd"
+  std::string method;       // "knv0" or "sb01bd"; without SLICOT (portable.hpp) "hessenberg" or "hessenberg_bv"
   int iterations = 0;       // KNV sweeps until |det X| settled (0 for sb01bd)
 };
 
