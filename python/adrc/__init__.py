@@ -61,6 +61,7 @@ Signal = _adrc.Signal
 Reference = _adrc.Reference
 PlantSpec = _adrc.PlantSpec
 SimOptions = _adrc.SimOptions
+Fault = _adrc.Fault
 Scenario = _adrc.Scenario
 STATUS_SATURATED = _adrc.STATUS_SATURATED
 STATUS_INPUT_FAULT = _adrc.STATUS_INPUT_FAULT
@@ -71,7 +72,7 @@ __all__ = [
     "care", "dare", "lqr", "dlqr", "place", "place_result", "acker", "ctrb", "obsv", "c2d",
     "bandwidth_poles", "plant_model", "case_study_model", "iwp_model", "plants",
     "design", "Design", "PlantModel", "Controller",
-    "Signal", "Reference", "PlantSpec", "SimOptions", "simulate", "Result", "equations", "callable_plant",
+    "Signal", "Reference", "PlantSpec", "SimOptions", "Fault", "simulate", "Result", "equations", "callable_plant",
     "Scenario", "load_scenario", "parse_scenario", "run_scenario", "ScenarioRun",
     "reproduce",
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
@@ -845,7 +846,7 @@ def _signals(x, name, kind=Signal):
 # the scenario's value for simulate(scenario, ...).
 _SIM_KEYWORDS = ("T", "h", "integrator", "rtol", "atol", "mode", "one_sample_delay", "input_delay", "x0", "xhat0",
                  "disturbance", "output_noise", "state_noise", "reference", "record_every", "settle",
-                 "settle_absolute", "divergence_bound")
+                 "settle_absolute", "divergence_bound", "faults")
 _MODES = ("auto", "continuous", "sampled")
 
 
@@ -882,6 +883,8 @@ def _options(o, kw):
             setattr(o, k, _signals(v, k))
         elif k == "reference":
             o.reference = _signals(v, k, Reference)
+        elif k == "faults":
+            o.faults = _faults(v)
         elif k == "record_every":
             try:
                 every = _operator.index(v)
@@ -891,6 +894,24 @@ def _options(o, kw):
                 raise ValueError(f"record_every must be >= 0, got {v}")
             o.record_every = every
     return o
+
+
+def _faults(v):
+    """Fault objects, or dicts of Fault's keywords (the [[simulation.fault]] keys)."""
+    if isinstance(v, (Fault, dict)):
+        v = [v]
+    out = []
+    for i, f in enumerate(v):
+        if isinstance(f, Fault):
+            out.append(f)
+        elif isinstance(f, dict):
+            try:
+                out.append(Fault(**f))
+            except TypeError as e:
+                raise TypeError(f"faults[{i}]: {e}") from None
+        else:
+            raise TypeError(f"faults[{i}]: expected an adrc.Fault or a dict, got {type(f).__name__}")
+    return out
 
 
 def _sim_defaults():
@@ -913,7 +934,7 @@ def _scenario(s):
 def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, atol=None, mode=None,
              one_sample_delay=None, input_delay=None, x0=None, xhat0=None, disturbance=None, output_noise=None,
              state_noise=None, reference=None, record_every=None, settle=None, settle_absolute=None,
-             divergence_bound=None, gamma=None, case=None):
+             divergence_bound=None, faults=None, gamma=None, case=None):
     """Simulate a closed loop: a true plant under an ADRC design.
 
     Two forms:
@@ -981,6 +1002,12 @@ def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, 
         Default {settle} and {settle_absolute}.
     divergence_bound : float
         A state beyond it ends the run with SimError. Default {divergence_bound}.
+    faults : list of Fault or dict
+        Sampled only: sensor and actuator faults in time windows,
+        ``Fault(kind, start, end=inf, on='', channel=0, value=nan, every=0)``
+        or a dict of the same keys (docs/scenarios.md, [[simulation.fault]]).
+        The metrics ``input_fault_time``, ``state_fault_time`` and
+        ``recovery_time`` (NaN without faults) say what they did.
 
     Returns
     -------
@@ -1006,7 +1033,8 @@ def simulate(plant, design=None, *, T=None, h=None, integrator=None, rtol=None, 
           "one_sample_delay": one_sample_delay, "input_delay": input_delay, "x0": x0, "xhat0": xhat0, "disturbance": disturbance,
           "output_noise": output_noise, "state_noise": state_noise, "reference": reference,
           "record_every": record_every,
-          "settle": settle, "settle_absolute": settle_absolute, "divergence_bound": divergence_bound}
+          "settle": settle, "settle_absolute": settle_absolute, "divergence_bound": divergence_bound,
+          "faults": faults}
     if isinstance(plant, (Scenario, str, _os.PathLike)) and plant not in _builtin_names():
         if design is not None:
             raise TypeError("simulate(scenario, ...) takes no design: the scenario designs its Gamma cases")

@@ -44,6 +44,13 @@ class Result:
     int_abs_u, int_u2, max_abs_u : ndarray, (nu,)
     saturated_fraction : float
         Fraction of the run with an input at its limit.
+    input_fault_time, state_fault_time : float
+        With ``faults``: the time [s] the controller held u on a bad reading
+        (``STATUS_INPUT_FAULT``) or a non-finite update (``STATUS_STATE_FAULT``);
+        NaN without faults.
+    recovery_time : ndarray, (ny,)
+        With faults: from the end of the last fault until |e| stays within
+        the settling band; NaN without faults or if one lasts past T.
     steps : int
         Grid steps taken.
     sampled : bool

@@ -141,6 +141,50 @@ std::vector<double> sized_vector(const Reader& in, const toml::table& t, std::st
   return std_vector(v);
 }
 
+// [[simulation.fault]]: sensor and actuator faults in time windows (sim/fault.hpp).
+std::vector<sim::Fault> parse_faults(const Context& c, const toml::node& node, const sim::SimOptions& o,
+                                     unsigned ny, unsigned nm, unsigned nu) {
+  const Reader& in = c.in;
+  const auto* a = node.as_array();
+  if (!a || !a->is_array_of_tables())
+    in.fail("[simulation] fault", &node, "expected [[simulation.fault]] tables, got " + describe(node));
+  if (!a->empty() && (!c.s.spec.Ts || o.mode == sim::ControllerMode::continuous))
+    in.fail("[simulation] fault", &node,
+            "faults need the sampled controller ([sampling] Ts, controller \"auto\" or \"sampled\"); the "
+            "continuous ESO has no samples to corrupt");
+  const bool measured = c.s.spec.gamma_acts_on == design::ActsOn::measured;
+  std::vector<sim::Fault> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string fp = "[[simulation.fault]] " + std::to_string(i);
+    const toml::node& fn = *a->get(i);
+    const toml::table& ft = *fn.as_table();
+    in.check_keys(ft, fp, {"kind", "on", "channel", "start", "end", "value", "every"});
+    sim::Fault f;
+    f.kind = in.enumeration<sim::FaultKind>(
+        in.required(ft, "kind", fp, "the fault's kind"), fp + " kind",
+        {{"nan", sim::FaultKind::nan}, {"inf", sim::FaultKind::inf}, {"-inf", sim::FaultKind::neg_inf},
+         {"stuck", sim::FaultKind::stuck}, {"dropout", sim::FaultKind::dropout}, {"spike", sim::FaultKind::spike},
+         {"drift", sim::FaultKind::drift}, {"effectiveness", sim::FaultKind::effectiveness},
+         {"limit", sim::FaultKind::limit}});
+    if (const toml::node* v = ft.get("on"))
+      f.on = in.enumeration<sim::FaultOn>(*v, fp + " on",
+                                          {{"y", sim::FaultOn::output}, {"x", sim::FaultOn::state}, {"u", sim::FaultOn::input}});
+    else if (!sim::sensor_kind(f.kind))
+      f.on = sim::FaultOn::input;  // effectiveness and limit act on u only
+    const unsigned n = f.on == sim::FaultOn::output ? ny : (f.on == sim::FaultOn::state ? nm : nu);
+    f.channel = term_channel(in, ft, fp, n, "the true plant has",
+                             f.on == sim::FaultOn::output ? "output" : (f.on == sim::FaultOn::state ? "measured state" : "input"));
+    f.start = in.number(in.required(ft, "start", fp, "the fault's start in s"), fp + " start");
+    if (const toml::node* v = ft.get("end")) f.end = in.number(*v, fp + " end");
+    if (const toml::node* v = ft.get("value")) f.value = in.number(*v, fp + " value");
+    if (const toml::node* v = ft.get("every")) f.every = in.number(*v, fp + " every");
+    const std::string problem = sim::fault_problem(f, ny, nm, nu, measured);
+    if (!problem.empty()) in.fail(fp, &fn, problem);
+    out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace
 
 void parse_simulation(Context& c, const toml::node& node) {
@@ -150,7 +194,7 @@ void parse_simulation(Context& c, const toml::node& node) {
   in.check_keys(t, path,
                 {"T", "h", "integrator", "rtol", "atol", "controller", "one_sample_delay", "input_delay", "x0", "xhat0",
                  "record_every", "settle_relative", "settle_absolute", "divergence_bound", "max_steps", "plant", "disturbance",
-                 "output_noise", "state_noise", "reference"});
+                 "output_noise", "state_noise", "reference", "fault"});
   SimulationSpec sp;
   sim::SimOptions& o = sp.options;
   o.T = in.positive(in.required(t, "T", path, "the end time in s, > 0"), path + " T");
@@ -258,6 +302,8 @@ void parse_simulation(Context& c, const toml::node& node) {
     o.state_noise = parse_signals(in, *v, path + " state_noise", nm);
   }
   if (const toml::node* v = t.get("reference")) o.reference = parse_tracking(c, *v);
+  if (const toml::node* v = t.get("fault"))
+    o.faults = parse_faults(c, *v, o, sp.plant.plant().r(), nm, sp.plant.plant().m());
   c.s.simulation = std::move(sp);
 }
 

@@ -168,6 +168,43 @@ void bind_sim(py::module_& m) {
         return out + ")";
       });
 
+  // A fault in the loop (sim/fault.hpp), spelled as in [[simulation.fault]].
+  py::class_<sim::Fault>(m, "Fault")
+      .def(py::init([](const std::string& kind, double start, double end, const std::string& on, unsigned channel,
+                       double value, double every) {
+             sim::Fault f = sim::make_fault(sim::FaultKind::nan, sim::FaultOn::output, channel, start, end, value, every);
+             bool known = false;
+             std::string names;
+             for (int k = 0; k <= static_cast<int>(sim::FaultKind::limit); ++k) {
+               const auto fk = static_cast<sim::FaultKind>(k);
+               names += (names.empty() ? "'" : ", '") + std::string(sim::fault_kind_name(fk)) + "'";
+               if (kind == sim::fault_kind_name(fk)) f.kind = fk, known = true;
+             }
+             if (!known) throw py::value_error("Fault: kind must be one of " + names + ", got '" + kind + "'");
+             if (on == "y" || on == "x" || on == "u")
+               f.on = on == "y" ? sim::FaultOn::output : (on == "x" ? sim::FaultOn::state : sim::FaultOn::input);
+             else if (on.empty())
+               f.on = sim::sensor_kind(f.kind) ? sim::FaultOn::output : sim::FaultOn::input;
+             else
+               throw py::value_error("Fault: on must be 'y', 'x' or 'u', got '" + on + "'");
+             return f;
+           }),
+           py::arg("kind"), py::arg("start"), py::arg("end") = std::numeric_limits<double>::infinity(),
+           py::arg("on") = "", py::arg("channel") = 0u, py::arg("value") = std::numeric_limits<double>::quiet_NaN(),
+           py::arg("every") = 0.0)
+      .def_property_readonly("kind", [](const sim::Fault& f) { return std::string(sim::fault_kind_name(f.kind)); })
+      .def_property_readonly("on", [](const sim::Fault& f) { return std::string(sim::fault_on_name(f.on)); })
+      .def_readonly("channel", &sim::Fault::channel)
+      .def_readonly("start", &sim::Fault::start)
+      .def_readonly("end", &sim::Fault::end)
+      .def_readonly("value", &sim::Fault::value)
+      .def_readonly("every", &sim::Fault::every)
+      .def("__repr__", [](const sim::Fault& f) {
+        return "Fault('" + std::string(sim::fault_kind_name(f.kind)) + "' on " + sim::fault_on_name(f.on) + "[" +
+               std::to_string(f.channel) + "], " + sim::detail::num(f.start) + " <= t < " + sim::detail::num(f.end) +
+               ")";
+      });
+
   py::class_<sim::SimOptions>(m, "SimOptions")
       .def(py::init<>())
       .def_readwrite("T", &sim::SimOptions::T)
@@ -191,7 +228,8 @@ void bind_sim(py::module_& m) {
                     [](sim::SimOptions& o, double v) { o.settle.relative = v; })
       .def_property("settle_absolute", [](const sim::SimOptions& o) { return o.settle.absolute; },
                     [](sim::SimOptions& o, double v) { o.settle.absolute = v; })
-      .def_readwrite("divergence_bound", &sim::SimOptions::divergence_bound);
+      .def_readwrite("divergence_bound", &sim::SimOptions::divergence_bound)
+      .def_readwrite("faults", &sim::SimOptions::faults);
 
   m.def("simulate", [](const sim::PlantSpec& p, const design::Design& d, const sim::SimOptions& o) {
     sim::Result r;

@@ -78,7 +78,15 @@ add_test(NAME EmbeddedPil.CaseStudy
 add_test(NAME EmbeddedPil.Iwp
   COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_iwp.elf
           ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 5)
-set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp PROPERTIES TIMEOUT 300)
+# The same loops with sensor and actuator faults (pil_harness.cpp: pil_faults).
+add_test(NAME EmbeddedPil.CaseStudyFaults
+  COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_case_study.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 3 faults)
+add_test(NAME EmbeddedPil.IwpFaults
+  COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_iwp.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 3 faults)
+set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp EmbeddedPil.CaseStudyFaults EmbeddedPil.IwpFaults
+  PROPERTIES TIMEOUT 300)
 
 # ---- The same PIL on a Cortex-M4F in qemu-system-arm -------------------------
 add_subdirectory(cortexm)

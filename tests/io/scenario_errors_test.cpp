@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "adrc/io/scenario.hpp"
 #include "scenario_test_util.hpp"
 
@@ -473,6 +475,50 @@ TEST(ScenarioErrors, SimulationTableIsChecked) {
   Toml none;
   none.extra = "[simulation]\nT = 1.0\nh = 1e-3\n";
   EXPECT_THAT(parse_error(none.str()), AllOf(HasSubstr("[simulation] disturbance"), HasSubstr("missing")));
+}
+
+TEST(ScenarioErrors, FaultsAreChecked) {
+  // [[simulation.fault]] (sim/fault.hpp): sampled controller only; kind, on,
+  // channel, window and value checked at the table's line.
+  const auto scenario = [](const std::string& fault, bool sampled = true) {
+    Toml t;
+    t.extra = std::string(sampled ? "[sampling]\nTs = 2e-3\n" : "") + kSim + "[[simulation.fault]]\n" + fault;
+    return t.str();
+  };
+  const Scenario ok = adrc::io::parse_scenario(
+      scenario("kind = \"dropout\"\nstart = 0.2\nend = 0.3\n[[simulation.fault]]\nkind = \"limit\"\nstart = 0.4\n"
+               "value = 2.5\n"),
+      "ok.toml");
+  const auto& f = ok.simulation->options.faults;
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].kind, adrc::sim::FaultKind::dropout);
+  EXPECT_EQ(f[0].on, adrc::sim::FaultOn::output);
+  EXPECT_EQ(f[0].end, 0.3);
+  EXPECT_EQ(f[1].on, adrc::sim::FaultOn::input);  // limit acts on u without saying so
+  EXPECT_TRUE(std::isinf(f[1].end));
+  EXPECT_EQ(f[1].value, 2.5);
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\nstart = 0.2\n", false)),
+              AllOf(HasSubstr("[simulation] fault"), HasSubstr("faults need the sampled controller")));
+  EXPECT_THAT(parse_error(scenario("kind = \"melt\"\nstart = 0.2\n")),
+              AllOf(HasSubstr("[[simulation.fault]] 0 kind"), HasSubstr("\"dropout\""), HasSubstr("\"melt\"")));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\n")),
+              AllOf(HasSubstr("[[simulation.fault]] 0"), HasSubstr("start"), HasSubstr("missing")));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\nstart = 0.5\nend = 0.1\n")),
+              AllOf(HasSubstr("[[simulation.fault]] 0"), HasSubstr("end = 0.1 s; expected end > start = 0.5"),
+                    HasSubstr("line")));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\nstart = 0.1\nchannel = 1\n")),
+              AllOf(HasSubstr("[[simulation.fault]] 0 channel"), HasSubstr("in [0, 1)")));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\non = \"x\"\nstart = 0.1\n")),
+              HasSubstr("needs a design that feeds back a measured state"));
+  EXPECT_THAT(parse_error(scenario("kind = \"effectiveness\"\nstart = 0.1\nvalue = 2\n")),
+              HasSubstr("value = 2; kind = \"effectiveness\" expects the remaining effectiveness in [0, 1]"));
+  EXPECT_THAT(parse_error(scenario("kind = \"spike\"\nstart = 0.1\n")), HasSubstr("needs value, the spike's height"));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\nstart = 0.1\nevery = 0.1\n")),
+              HasSubstr("every is for kind = \"spike\" only"));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\nstart = 0.1\nwhen = 2\n")),
+              AllOf(HasSubstr("unknown key"), HasSubstr("when")));
+  EXPECT_THAT(parse_error(scenario("kind = \"nan\"\non = \"z\"\nstart = 0.1\n")),
+              AllOf(HasSubstr("[[simulation.fault]] 0 on"), HasSubstr("\"y\", \"x\", \"u\"")));
 }
 
 TEST(ScenarioErrors, ReferenceNamesMustExist) {

@@ -11,8 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "adrc/design/loop_analysis.hpp"
-#include "adrc/sim/plants/lti.hpp"
-#include "adrc/sim/simulator.hpp"
+#include "first_order_recurrence.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -20,72 +19,14 @@ namespace {
 using namespace adrc;
 using sim_test::FirstOrder;
 
-constexpr double kTs = 0.01, kH = 1e-3, kT = 1.0, kX0 = 0.5, kD = 1.0, kUlim = 0.6;
-constexpr int kSamples = 100, kStepSample = 5;  // d = kD from t = 5 Ts = 0.05
-
-using Plant = sim::plants::Lti<1, 1, 1, 1>;
-
-sim::SimOptions options(bool delay, double input_delay = 0) {
-  sim::SimOptions o;
-  o.input_delay = input_delay;
-  o.T = kT;
-  o.h = kH;
-  o.x0 = {kX0};
-  o.one_sample_delay = delay;
-  o.disturbance = {sim::Signal::step(kStepSample * kTs, kD)};
-  o.record_every = static_cast<std::size_t>(std::lround(kTs / kH));  // one row per sample
-  return o;
-}
+using namespace sim_test::sampled;
 
 template <typename CtlScalar>
 sim::Result run(const FirstOrder& p, bool delay, double input_delay = 0, std::size_t record_every = 0) {
   const design::Design d = design::design(p.spec(kUlim, kTs));
-  const Plant plant = sim::plants::make_lti<1, 1, 1, 1>(p.model());
   sim::SimOptions o = options(delay, input_delay);
   if (record_every) o.record_every = record_every;
-  return sim::Simulator<Plant, 1, 1, CtlScalar>(plant, d, o).run();
-}
-
-// x(t_k) and e(t_k+) by hand, from the closed forms of FirstOrder:
-//   forward-Euler predictor GESO: nu = y_k - e1, u_k = sat(-F e),
-//     e1+ = e1 + Ts (a e1 + e2 + b u_k) + Ts L1 nu,  e2+ = e2 + Ts L2 nu;
-//   exact ZOH of the plant: x_{k+1} = E x_k + (E - 1)/a (b u_applied + d_k),
-//     E = exp(a Ts), u_applied = u_k (no delay) or u_{k-1}, u_{-1} = 0;
-//   a delay tau = (j + f) Ts, 0 <= f < 1: u_{k-j-1} on [t_k, t_k + f Ts),
-//     u_{k-j} after, so x_{k+1} = E x_k + b (G0 u_{k-j} + G1 u_{k-j-1}) + G d_k
-//     with G0 = (exp(a (1 - f) Ts) - 1)/a, G1 = exp(a (1 - f) Ts) (exp(a f Ts) - 1)/a.
-struct Recurrence {
-  std::vector<double> x, e1, e2, u_applied;
-  int saturated = 0;
-};
-
-Recurrence recurrence(const FirstOrder& p, bool delay, double tau = 0) {
-  Recurrence r;
-  const double E = std::exp(p.a * kTs), G = (E - 1) / p.a;
-  if (delay) tau += kTs;
-  const int j = static_cast<int>(std::floor(tau / kTs + 1e-9));
-  const double f = std::max(0.0, tau / kTs - j);
-  const double E0 = std::exp(p.a * (1 - f) * kTs);
-  const double G0 = (E0 - 1) / p.a, G1 = E0 * (std::exp(p.a * f * kTs) - 1) / p.a;
-  std::vector<double> us;  // u_0, u_1, ...
-  const auto u_at = [&](int i) { return i >= 0 && i < static_cast<int>(us.size()) ? us[i] : 0.0; };
-  double x = kX0, e1 = 0, e2 = 0;
-  for (int k = 0; k <= kSamples; ++k) {
-    r.x.push_back(x);
-    const double nu = x - e1;
-    const double s = -(p.F1() * e1 + p.F2() * e2);
-    const double u = std::clamp(s, -kUlim, kUlim);
-    r.saturated += u != s ? 1 : 0;
-    const double n1 = e1 + kTs * (p.a * e1 + e2 + p.b * u) + kTs * p.L1() * nu;
-    const double n2 = e2 + kTs * p.L2() * nu;
-    e1 = n1, e2 = n2;
-    r.e1.push_back(e1);
-    r.e2.push_back(e2);
-    us.push_back(u);
-    r.u_applied.push_back(f > 0 ? u_at(k - j - 1) : u_at(k - j));  // from t_k on
-    x = E * x + p.b * (G0 * u_at(k - j) + G1 * u_at(k - j - 1)) + G * (k >= kStepSample ? kD : 0.0);
-  }
-  return r;
+  return sim::Simulator<Plant, 1, 1, CtlScalar>(plant(p), d, o).run();
 }
 
 TEST(SimSampled, ZohAndOneSampleDelayMatchTheRecurrence) {
@@ -193,15 +134,15 @@ TEST(SimSampled, TheLoopAnalysisOfADelayHasTheRecurrencesPoles) {
 TEST(SimSampled, InputDelayIsCheckedAndNeedsTheSampledLoop) {
   const FirstOrder p;
   const design::Design d = design::design(p.spec(kUlim, kTs));
-  const Plant plant = sim::plants::make_lti<1, 1, 1, 1>(p.model());
+  const Plant lti = plant(p);
   for (const double bad : {-1e-3, std::nan(""), HUGE_VAL}) {
     const sim::SimOptions o = options(false, bad);
-    EXPECT_THROW((sim::Simulator<Plant, 1, 1, double>(plant, d, o)), sim::SimError) << bad;
+    EXPECT_THROW((sim::Simulator<Plant, 1, 1, double>(lti, d, o)), sim::SimError) << bad;
   }
   sim::SimOptions o = options(false, 0.01);
   o.mode = sim::ControllerMode::continuous;
   try {
-    sim::Simulator<Plant, 1, 1, double> s(plant, d, o);
+    sim::Simulator<Plant, 1, 1, double> s(lti, d, o);
     ADD_FAILURE() << "a continuous controller with a delay was accepted";
   } catch (const sim::SimError& e) {
     EXPECT_NE(std::string(e.what()).find("input_delay = 0.01 s needs the sampled controller"), std::string::npos)
@@ -209,7 +150,7 @@ TEST(SimSampled, InputDelayIsCheckedAndNeedsTheSampledLoop) {
   }
   o = options(false, 1e300);  // longer than the run: the plant never sees u, and nothing huge is allocated
   o.mode = sim::ControllerMode::sampled;
-  const sim::Result r = sim::Simulator<Plant, 1, 1, double>(plant, d, o).run();
+  const sim::Result r = sim::Simulator<Plant, 1, 1, double>(lti, d, o).run();
   EXPECT_EQ(r.metrics["max_abs_u"][0], 0.0);
 }
 

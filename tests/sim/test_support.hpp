@@ -65,9 +65,10 @@ struct FirstOrder {
 
 // The paper's case study, section 2.2: eq. (17) model, Q = diag(20, 1), R = 100,
 // observer poles -400 x3, Gamma = diag(1, g22) (Gamma = 0 if conventional),
-// |u| <= ulim (ulim <= 0: unbounded), Gamma acting on `acts_on`.
+// |u| <= ulim (ulim <= 0: unbounded), Gamma acting on `acts_on`; Ts > 0:
+// sampled (the default discretization).
 inline design::Design case_study_design(double g22, bool conventional, double ulim = 10,
-                                        design::ActsOn acts_on = design::ActsOn::estimate) {
+                                        design::ActsOn acts_on = design::ActsOn::estimate, double Ts = 0) {
   design::DesignSpec s;
   s.plant = design::case_study_model();
   s.Q = (design::Matrix(2, 2) << 20, 0, 0, 1).finished();
@@ -79,6 +80,7 @@ inline design::Design case_study_design(double g22, bool conventional, double ul
     s.u_min = design::Vector::Constant(1, -ulim);
     s.u_max = design::Vector::Constant(1, ulim);
   }
+  if (Ts > 0) s.Ts = Ts;
   return design::design(s);
 }
 

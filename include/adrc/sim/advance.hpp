@@ -18,12 +18,6 @@ namespace adrc::sim {
 
 namespace detail {
 
-inline std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 // Fixed-step classic RK4 over one grid interval: exactly four right-hand-side
 // calls per interval, in stage order (the metric integrals rely on it).
 template <class State>

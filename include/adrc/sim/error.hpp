@@ -5,7 +5,9 @@
 // returns a table with NaN in it.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace adrc::sim {
 
@@ -13,5 +15,14 @@ class SimError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+namespace detail {
+// A number in an error message, to 9 significant digits.
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+}  // namespace detail
 
 }  // namespace adrc::sim

@@ -70,7 +70,19 @@ struct MetricBlock {
     double y_start[NY] = {}, s_prev[NY] = {}, t_prev[NY] = {};
     double t10[NY] = {}, t90[NY] = {}, over[NY] = {}, sp_settle_t[NY] = {};
     bool has10[NY] = {}, has90[NY] = {};
+    // Faults (fault.hpp): set by the simulator when a run injects any.
+    bool faults = false;
+    double t_clear = std::numeric_limits<double>::quiet_NaN();  // the last window's end (NaN: never within T)
+    double fault_time[2] = {};  // kInputFault, kStateFault [s]
+    bool rec_started[NY] = {}, rec_pending[NY] = {};
+    double rec_t[NY] = {};
   };
+
+  // Over a grid step of length dt: the sampled controller's last status.
+  static ADRC_METRIC_HOT void status_step(Accum& a, double dt, bool input_fault, bool state_fault) {
+    if (input_fault) a.fault_time[0] += dt;
+    if (state_fault) a.fault_time[1] += dt;
+  }
 
   // At a grid point: e = y - v(t), y the output; w the step windows.
   static ADRC_METRIC_HOT void observe(Accum& a, double t, const double (&e)[NY], const double (&y)[NY],
@@ -86,6 +98,18 @@ struct MetricBlock {
       } else if (a.pending[i]) {
         a.pending[i] = false;
         a.settle_t[i] = t;
+      }
+      if (t >= a.t_clear) {  // false while t_clear is NaN
+        if (!a.rec_started[i]) {
+          a.rec_started[i] = true;
+          a.rec_t[i] = t;
+          a.rec_pending[i] = v > b;
+        } else if (v > b) {
+          a.rec_pending[i] = true;
+        } else if (a.rec_pending[i]) {
+          a.rec_pending[i] = false;
+          a.rec_t[i] = t;
+        }
       }
       if (w[i].defined && t >= w[i].t0) step_point(a, i, t, y[i], w[i], band);
     }
@@ -116,6 +140,11 @@ struct MetricBlock {
             v[i] = step ? (a.sp_pending[i] ? T : a.sp_settle_t[i]) - w[i].t0 : nan;
             break;
           case MetricMethod::final_error: v[i] = a.e_last[i]; break;
+          case MetricMethod::input_fault_time: v[i] = a.faults ? a.fault_time[0] : nan; break;
+          case MetricMethod::state_fault_time: v[i] = a.faults ? a.fault_time[1] : nan; break;
+          case MetricMethod::recovery_time:
+            v[i] = a.faults && a.rec_started[i] ? (a.rec_pending[i] ? T : a.rec_t[i]) - a.t_clear : nan;
+            break;
         }
       }
     }

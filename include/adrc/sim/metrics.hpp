@@ -41,6 +41,9 @@ enum class MetricMethod {
   overshoot,      // max over t >= t_c of (y - v(T)) / change, >= 0
   setpoint_settling,  // time after t_c when |y - v(T)| last entered the band of the change (T - t_c if outside at T)
   final_error,    // e(T) = y(T) - v(T)
+  input_fault_time,  // time the sampled controller's last status had kInputFault (faults injected only)
+  state_fault_time,  // the same for kStateFault
+  recovery_time,  // after the last fault window ends: when |e| last entered the settling band
 };
 
 enum class MetricFormat { sci, seconds, percent, flag };
@@ -94,6 +97,14 @@ inline constexpr MetricInfo kMetrics[] = {
      MetricFormat::sci},
     {"saturated_fraction", "sat [%]", "", "fraction of the time with an input at its limit", MetricOf::run,
      MetricMethod::time_fraction, nullptr, MetricFormat::percent},
+    // Faults ([[simulation.fault]], fault.hpp); NaN for a run without faults.
+    {"input_fault_time", "in-fault [s]", "s", "time the controller held u on a bad measurement (kInputFault)",
+     MetricOf::run, MetricMethod::input_fault_time, nullptr, MetricFormat::seconds},
+    {"state_fault_time", "st-fault [s]", "s", "time the controller held u on a non-finite update (kStateFault)",
+     MetricOf::run, MetricMethod::state_fault_time, nullptr, MetricFormat::seconds},
+    {"recovery_time", "recover [s]", "s",
+     "time from the end of the last fault until |e| stays within the settling band (T - end if outside at T)",
+     MetricOf::output, MetricMethod::recovery_time, nullptr, MetricFormat::seconds},
 };
 inline constexpr std::size_t kMetricCount = sizeof(kMetrics) / sizeof(kMetrics[0]);
 

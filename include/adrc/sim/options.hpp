@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "adrc/sim/fault.hpp"
 #include "adrc/sim/metrics.hpp"
 #include "adrc/sim/reference.hpp"
 #include "adrc/sim/signal.hpp"
@@ -67,6 +68,8 @@ struct SimOptions {
   // signals add); more is refused up front, naming T, h and the count, rather
   // than run for hours (1e8 RK4 steps of the case study take about 5 s).
   double max_steps = 1e8;
+  // Sensor and actuator faults in time windows (fault.hpp; sampled controller only).
+  std::vector<Fault> faults;
 };
 
 struct Result {

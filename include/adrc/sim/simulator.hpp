@@ -18,6 +18,11 @@
 // With a measured-state design (ActsOn::measured, a G term) the controller is
 // given plant.measured_state(x) + state noise.
 //
+// Faults (SimOptions::faults, fault.hpp; sampled only) change the readings at
+// the samples and what the plant receives from the held u; the core's fault
+// statuses are then counted (input_fault_time, state_fault_time) instead of
+// ending the run, which they do without injected faults.
+//
 // The grid (grid.hpp) lands on every breakpoint of the signals; the metric
 // table's entries (metrics.hpp, metric_block.hpp) are integrated with the same
 // RK stages or taken at the grid points. With dopri5 the integrals are extra ODE states (they enter
@@ -43,6 +48,7 @@
 #include "adrc/design/to_gains.hpp"
 #include "adrc/sim/advance.hpp"
 #include "adrc/sim/error.hpp"
+#include "adrc/sim/fault.hpp"
 #include "adrc/sim/grid.hpp"
 #include "adrc/sim/metric_block.hpp"
 #include "adrc/sim/options.hpp"
@@ -107,6 +113,13 @@ class Simulator {
       bad("input_delay = " + detail::num(o.input_delay) +
           " s needs the sampled controller (a design with Ts); the continuous ESO has no delay line");
     in_ = Inputs(o, sampled_);
+    if (!o.faults.empty()) {
+      if (!sampled_)
+        bad("faults need the sampled controller (a design with Ts); the continuous ESO has no samples to corrupt");
+      for (std::size_t i = 0; i < o.faults.size(); ++i) check_fault(o.faults[i], i, NY, NM, NU, measured_);
+      fault_breakpoints(o.faults, o.T, in_.breakpoints);
+      t_clear_ = fault_clear_time(o.faults, o.T);
+    }
     if (sampled_) {
       delay_ = o.input_delay + (o.one_sample_delay ? Ts_ : 0.0);
       // u switches at t_k + delay: grid points unless the delay is a multiple of h
@@ -236,16 +249,18 @@ class Simulator {
     for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
   }
 
+  // u: the controller's held output (the metrics'); up: what the plant receives (u unless an actuator fault acts).
   struct SampSys {
     const Simulator* s;
     double tm;
     const double (*u)[NU];
+    const double (*up)[NU];
     bool sat;
-    void operator()(const SampState& z, SampState& dz, double t) const { s->samp_rhs(z, dz, t, tm, *u, sat); }
+    void operator()(const SampState& z, SampState& dz, double t) const { s->samp_rhs(z, dz, t, tm, *u, *up, sat); }
   };
 
   void samp_rhs(const SampState& z, SampState& dz, double t, double tm, const double (&u)[NU],
-                bool sat) const {
+                const double (&up)[NU], bool sat) const {
     double x[N];
     for (unsigned i = 0; i < N; ++i) x[i] = z[i];
     double y[NY];
@@ -258,7 +273,7 @@ class Simulator {
     double d[ND];
     for (unsigned i = 0; i < ND; ++i) d[i] = in_.dist[i].value_in_step(t, tm);
     double dx[N];
-    plant_(t, x, u, d, dx);
+    plant_(t, x, up, d, dx);
     for (unsigned i = 0; i < N; ++i) dz[i] = dx[i];
     Block::integrands(t, y, u, sat, dz.data() + N);
   }
@@ -367,27 +382,35 @@ class Simulator {
       ctl.reset(e0, u0);
     }
     Accum acc;
-    double u_applied[NU] = {};
+    acc.metrics.faults = !opt_.faults.empty();
+    acc.metrics.t_clear = t_clear_;
+    FaultInjector faults(opt_.faults, NY, NM, NU);  // sized here, once
+    double u_applied[NU] = {}, u_plant[NU] = {};
     bool sat_applied = false;
+    core::Status st_last = core::kOk;
     detail::Ring<Pending> pending(pending_capacity_);
     const auto sample = [&](double t) {
       double x[N];
       for (unsigned i = 0; i < N; ++i) x[i] = z[i];
-      double y[NY], v[NY] = {}, xr[NX] = {};
+      double y[NY], v[NY] = {}, xr[NX] = {}, xm[NM] = {};
       plant_.output(x, y);
       if (track_.active) track_.eval(t, t, v, xr);
+      if (in_.has_ynoise)
+        for (unsigned i = 0; i < NY; ++i) y[i] += in_.ynoise[i](t);
+      if (measured_) {
+        plant_.measured_state(x, xm);
+        if (in_.has_xnoise)
+          for (unsigned i = 0; i < NM; ++i) xm[i] += in_.xnoise[i](t);
+      }
+      if (!faults.empty()) faults.sense(t, y, measured_ ? xm : nullptr);
       CtlScalar yc[NY];  // the measured output error y - C r of eq. (4)
-      for (unsigned i = 0; i < NY; ++i)
-        yc[i] = static_cast<CtlScalar>((in_.has_ynoise ? y[i] + in_.ynoise[i](t) : y[i]) - v[i]);
+      for (unsigned i = 0; i < NY; ++i) yc[i] = static_cast<CtlScalar>(y[i] - v[i]);
       CtlScalar uc[NU];
       core::Status st;
       if constexpr (NM == NX) {
         if (measured_) {
-          double xm[NM];
-          plant_.measured_state(x, xm);
           CtlScalar xc[NM];
-          for (unsigned i = 0; i < NM; ++i)
-            xc[i] = static_cast<CtlScalar>((in_.has_xnoise ? xm[i] + in_.xnoise[i](t) : xm[i]) - xr[i]);
+          for (unsigned i = 0; i < NM; ++i) xc[i] = static_cast<CtlScalar>(xm[i] - xr[i]);
           st = ctl.step(yc, xc, uc);
         } else {
           st = ctl.step(yc, uc);
@@ -395,7 +418,8 @@ class Simulator {
       } else {
         st = ctl.step(yc, uc);  // measured_ needs NM == NX (checked in the constructor)
       }
-      if (core::is_fault(st))
+      st_last = st;
+      if (core::is_fault(st) && faults.empty())
         throw SimError("simulation diverged at t = " + detail::num(t) +
                        ": the sampled controller reported a fault (status " + std::to_string(st) + ")");
       double eh[NE], u[NU];
@@ -437,8 +461,14 @@ class Simulator {
     while (!grid.done()) {
       const double t0 = grid.current().t;
       const GridPoint& g = grid.next();
-      adv(SampSys{this, 0.5 * (t0 + g.t), &u_applied, sat_applied}, z, t0, g.t, changed);
+      const double tm = 0.5 * (t0 + g.t);
+      if (faults.acts_on_input()) faults.actuate(tm, u_applied, u_plant);
+      adv(SampSys{this, tm, &u_applied, faults.acts_on_input() ? &u_plant : &u_applied, sat_applied}, z, t0, g.t,
+          changed);
       ++steps;
+      if (acc.metrics.faults)
+        Block::status_step(acc.metrics, g.t - t0, (st_last & core::kInputFault) != 0,
+                           (st_last & core::kStateFault) != 0);
       check(z.data(), N, "x", g.t);
       changed = g.breakpoint;
       if (!grid.done() && g.regular && g.k % ks_ == 0) {
@@ -458,6 +488,7 @@ class Simulator {
   bool sampled_ = false, measured_ = false;
   double Ts_ = 0;
   double delay_ = 0;  // sampled: input_delay, plus Ts with one_sample_delay
+  double t_clear_ = std::numeric_limits<double>::quiet_NaN();  // the faults' last end (fault_clear_time)
   std::size_t pending_capacity_ = 2;
   struct Pending {
     double t = 0;  // when it is applied

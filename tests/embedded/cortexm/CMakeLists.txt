@@ -38,5 +38,8 @@ add_test(NAME EmbeddedPilCortexM.CaseStudy
 add_test(NAME EmbeddedPilCortexM.Iwp
   COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_m4f_iwp.elf
           ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 5)
-set_tests_properties(EmbeddedPilCortexM.CaseStudy EmbeddedPilCortexM.Iwp PROPERTIES
+add_test(NAME EmbeddedPilCortexM.CaseStudyFaults
+  COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_m4f_case_study.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 3 faults)
+set_tests_properties(EmbeddedPilCortexM.CaseStudy EmbeddedPilCortexM.Iwp EmbeddedPilCortexM.CaseStudyFaults PROPERTIES
   TIMEOUT 50 ENVIRONMENT ADRC_PIL_QEMU=${QEMU_SYSTEM_ARM})

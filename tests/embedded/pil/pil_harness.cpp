@@ -41,10 +41,17 @@
 // in y (and in the gyro for the IWP) must return kInputFault with u held at
 // the last good output; a valid sample afterwards must clear the fault.
 //
+// With the argument "faults", the closed loop itself runs with the faults of
+// pil_faults() (sim/fault.hpp: a NaN burst, a dropout, a spike, a drift, a
+// loss of actuator effectiveness), applied on the host side by the same
+// FaultInjector the simulator uses: the chip's statuses must equal its twin's,
+// sample by sample, and its u and IAE must agree with the host simulation of
+// the same faults as above.
+//
 // Also reported where the simulator counts them (simavr): the cycles of every
 // step, their maximum against the budget Ts * f_CPU.
 //
-// usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T
+// usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T [faults]
 //   PLANT: case_study | iwp
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
@@ -64,6 +71,7 @@
 #include "adrc/design/to_gains.hpp"
 #include "adrc/io/emit_header.hpp"
 #include "adrc/io/scenario.hpp"
+#include "adrc/sim/fault.hpp"
 #include "adrc/sim/grid.hpp"
 #include "adrc/sim/plants/case_study.hpp"
 #include "adrc/sim/plants/iwp.hpp"
@@ -86,6 +94,7 @@ struct Figures {
   double max_du_twin = 0, tol_twin = 0;         // chip vs the host core on the chip's inputs
   std::size_t twin_differs = 0;                 // samples where the two are not bit-identical
   double iae_pil = 0, iae_host = 0;
+  std::size_t chip_faults = 0;  // samples the chip flagged kInputFault or kStateFault
   std::uint64_t max_cycles = 0, sum_cycles = 0;
   double budget = 0;
   int failures = 0;
@@ -113,7 +122,9 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     o.disturbance[i].breakpoints(o.T, bps);
     o.disturbance[i].periodic_breakpoints(periods);
   }
+  sim::fault_breakpoints(o.faults, o.T, bps);
   sim::Grid grid(o.h, o.T, bps, periods);
+  sim::FaultInjector faults(o.faults, NY, NX, NU);
 
   // The host trace at the sample instants: u after each sample.
   std::vector<double> u_host;
@@ -130,27 +141,29 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
   const core::Gains<float, NX, 1, NU, NY> twin_gains = design::to_gains<float, NX, 1, NU, NY>(d);
   core::Controller<float, NX, 1, NU, NY> twin(twin_gains);
   State z{};
-  double u_applied[NU] = {};
+  double u_applied[NU] = {}, u_plant[NU] = {};
   const auto sample = [&](double t) {
-    double x[N], y[NY];
+    double x[N], y[NY], xm[Plant::NM] = {};
     for (unsigned i = 0; i < N; ++i) x[i] = z[i];
     plant.output(x, y);
+    if (measured) plant.measured_state(x, xm);
+    if (!faults.empty()) faults.sense(t, y, measured ? xm : nullptr);
     float yc[NY], xc[NX], uc[NU];
     for (unsigned i = 0; i < NY; ++i) yc[i] = static_cast<float>(y[i]);
-    if (measured) {
-      double xm[Plant::NM];
-      plant.measured_state(x, xm);
+    if (measured)
       for (unsigned i = 0; i < NX; ++i) xc[i] = static_cast<float>(xm[i]);
-    }
     const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc);
-    if (core::is_fault(st)) throw std::runtime_error("the chip reported a fault at t = " + std::to_string(t));
+    if (core::is_fault(st)) {
+      if (faults.empty()) throw std::runtime_error("the chip reported a fault at t = " + std::to_string(t));
+      ++f.chip_faults;
+    }
     f.max_cycles = std::max(f.max_cycles, ctl.last_cycles());
     f.sum_cycles += ctl.last_cycles();
     float ut[NU];
-    if (measured)
-      twin.step(yc, xc, ut);
-    else
-      twin.step(yc, ut);
+    const core::Status st_twin = measured ? twin.step(yc, xc, ut) : twin.step(yc, ut);
+    if (st_twin != st)
+      fail(f, "at t = " + std::to_string(t) + " the chip's status is " + std::to_string(st) + ", its twin's " +
+                  std::to_string(st_twin));
     if (std::memcmp(ut, uc, sizeof ut) != 0) ++f.twin_differs;
     for (unsigned j = 0; j < NU; ++j)
       f.max_du_twin = std::max(f.max_du_twin, std::abs(static_cast<double>(uc[j]) - static_cast<double>(ut[j])));
@@ -186,7 +199,9 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
   while (!grid.done()) {
     const double t0 = grid.current().t;
     const sim::GridPoint& g = grid.next();
-    rk4.do_step(Sys{&plant, &o, u_applied, 0.5 * (t0 + g.t)}, z, t0, g.t - t0);
+    const double tm = 0.5 * (t0 + g.t);
+    if (faults.acts_on_input()) faults.actuate(tm, u_applied, u_plant);
+    rk4.do_step(Sys{&plant, &o, faults.acts_on_input() ? u_plant : u_applied, tm}, z, t0, g.t - t0);
     if (!grid.done() && g.regular && g.k % ks == 0) sample(g.t);
   }
   f.iae_pil = z[N];
@@ -269,6 +284,16 @@ int run(const Plant& plant, const io::Scenario& s, const io::GammaCase& c, const
   run_pil<Plant, NX>(plant, d, o, *link, host, f);
   const double iae_rel = f.iae_pil / f.iae_host - 1;
   std::printf("  samples %zu at Ts = %g s, T = %g s\n", f.samples, d.eso->Ts, o.T);
+  if (!o.faults.empty()) {
+    std::printf("  faults: %zu; the chip flagged %zu samples, the host simulation %.6g s of kInputFault "
+                "(%.0f samples)\n",
+                o.faults.size(), f.chip_faults, host.metrics["input_fault_time"][0],
+                host.metrics["input_fault_time"][0] / d.eso->Ts);
+    if (f.chip_faults == 0) fail(f, "no fault reached the chip");
+    if (std::abs(static_cast<double>(f.chip_faults) * d.eso->Ts -
+                 host.metrics["input_fault_time"][0] - host.metrics["state_fault_time"][0]) > 1e-9)
+      fail(f, "the chip flagged a different number of fault samples than the host simulation");
+  }
   std::printf("  max |u_PIL - u_host| = %.3g (at t = %.4f s), tolerance %.3g (64 ulp of %g)\n", f.max_du,
               f.t_max_du, f.tol_u, u_abs_max);
   std::printf("  chip vs host core on the same inputs: max |du| = %.3g, %zu of %zu samples not bit-identical, "
@@ -294,9 +319,28 @@ int run(const Plant& plant, const io::Scenario& s, const io::GammaCase& c, const
 
 }  // namespace
 
+// The closed-loop faults of the "faults" runs, within the firmware's
+// measurement ranges where a reading is meant to pass (|y| <= 2 for the case
+// study; |theta| <= 0.5 rad, |gyro| <= 35 rad/s for the IWP).
+std::vector<sim::Fault> pil_faults(bool iwp) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  using K = sim::FaultKind;
+  using On = sim::FaultOn;
+  std::vector<sim::Fault> v = {
+      sim::make_fault(K::nan, On::output, 0, 0.2, 0.23, none),     // a NaN burst in the pulse
+      sim::make_fault(K::dropout, On::output, 0, 0.6, 0.7, none),  // the sensor repeats itself
+      sim::make_fault(K::spike, On::output, 0, 1.0, 1.5, iwp ? 0.02 : 0.3),
+      sim::make_fault(K::drift, On::output, 0, 1.5, 2.0, iwp ? 0.01 : 0.2),
+      sim::make_fault(K::effectiveness, On::input, 0, 2.0, 2.5, 0.5),
+  };
+  v[2].every = 0.1;
+  if (iwp) v.push_back(sim::make_fault(K::dropout, On::state, 1, 0.4, 0.45, none));  // the gyro
+  return v;
+}
+
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: %s case_study|iwp FIRMWARE.elf SCENARIO.toml CASE T\n", argv[0]);
+  if (argc != 6 && !(argc == 7 && std::string(argv[6]) == "faults")) {
+    std::fprintf(stderr, "usage: %s case_study|iwp FIRMWARE.elf SCENARIO.toml CASE T [faults]\n", argv[0]);
     return 2;
   }
   try {
@@ -309,6 +353,7 @@ int main(int argc, char** argv) {
     const double u_abs_max = std::max(std::abs(s.spec.u_min(0)), std::abs(s.spec.u_max(0)));
     std::printf("PIL %s: %s, Gamma case \"%s\", firmware %s\n", plant.c_str(), s.name.c_str(), c.name.c_str(),
                 elf.substr(elf.find_last_of('/') + 1).c_str());
+    if (argc == 7) o.faults = pil_faults(plant == "iwp");
     if (plant == "case_study") {
       o.disturbance = {sim::Signal::pulse(0.1, 0.5, 1.0) + sim::Signal::sine(2, 1)};
       return run<sim::plants::CaseStudy, 2>(sim::plants::CaseStudy{}, s, c, o, elf, u_abs_max);
