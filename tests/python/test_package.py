@@ -4,6 +4,7 @@ the CLI, docstrings."""
 import inspect
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -49,7 +50,11 @@ def test_python_m_adrc_reproduce_equals_cli(cli, tmp_path):
     c = subprocess.run([cli] + args, capture_output=True, text=True)
     assert py.returncode == c.returncode == 0, py.stderr
     assert py.stdout == c.stdout
-    assert py.stderr == c.stderr  # the same progress lines
+    # The same progress lines; the simulations run in parallel, so in any order
+    # of completion (the [k/11] counter goes with whichever finishes k-th).
+    def progress(err):
+        return sorted(re.sub(r"^adrc: \[\d+/", "adrc: [", line) for line in err.splitlines())
+    assert progress(py.stderr) == progress(c.stderr)
     assert "table1" in json.loads(py.stdout)
     # The text form with a report folder (no figures: gnuplot is optional).
     outp, outc = tmp_path / "py", tmp_path / "cli"
