@@ -9,6 +9,23 @@ option(ADRC_FUZZ "Build the libFuzzer targets (fuzz/; clang, with ADRC_SANITIZE)
 # OFF: no Fortran, SLICOT or LAPACK (a WebAssembly build, issue 15); the
 # design layer then uses its Eigen-only kernels (include/adrc/design/portable.hpp).
 option(ADRC_WITH_SLICOT "Solve Riccati equations, place poles and compute norms with SLICOT/LAPACK" ON)
+# OFF: equation plants ([plant.equations]) are refused with a message (the
+# WebAssembly build: muparser is a compiled library without one).
+option(ADRC_WITH_MUPARSER "Equation plants, evaluated with muparser" ON)
+if(EMSCRIPTEN)  # the web tuner (src/web/, web/; the wasm preset): the libraries and the facade only
+  set(ADRC_WITH_SLICOT OFF CACHE BOOL "" FORCE)
+  set(ADRC_WITH_MUPARSER OFF CACHE BOOL "" FORCE)
+  set(ADRC_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(ADRC_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+  set(ADRC_EMBEDDED_CHECKS OFF CACHE BOOL "" FORCE)
+  set(ADRC_SIM_FIXED_MAX_N 0 CACHE STRING "" FORCE)  # run-time plants padded: a 40% smaller module
+  # The library reports bad input by exceptions; emscripten's default aborts on
+  # throw. WebAssembly's own exceptions (node >= 17, chromium >= 95): the
+  # JavaScript-emulated ones (-fexceptions) route every call that may throw
+  # through JavaScript and made the module twice as slow and 30% larger.
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions)
+endif()
 if(ADRC_WITH_SLICOT)
   enable_language(Fortran)
 endif()
@@ -30,16 +47,20 @@ if(ADRC_FUZZ)  # coverage instrumentation for libFuzzer in everything; fuzz/ lin
   list(APPEND ADRC_WARNINGS -Wno-error)  # clang warns where gcc does not; gcc's builds keep -Werror
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
+if(EMSCRIPTEN)
+  include(cmake/wasm_deps.cmake)
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(tomlplusplus REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(Boost REQUIRED)
+endif()
 if(ADRC_WITH_SLICOT)
   find_package(LAPACK REQUIRED)
   find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 endif()
-find_package(Boost REQUIRED)
 
 # core: the runtime controller, header-only, no heap, no exceptions, no STL.
 add_library(adrc_core INTERFACE)
@@ -49,8 +70,12 @@ add_library(adrc::core ALIAS adrc_core)
 add_subdirectory(src/design)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
-add_subdirectory(src/studies)
 add_subdirectory(src/report)
+add_subdirectory(src/web)  # the web tuner's facade: the wasm module, or its native twin
+if(EMSCRIPTEN)
+  return()
+endif()
+add_subdirectory(src/studies)
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 

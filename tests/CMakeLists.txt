@@ -30,6 +30,7 @@ endif()
 add_subdirectory(cli)
 add_subdirectory(crosscheck)
 add_subdirectory(fuzz)  # the fuzz targets replayed over their seeds (gcc)
+add_subdirectory(web)  # the web tuner: wasm against native, and the page in chromium
 if(TARGET _adrc)
   add_subdirectory(python)  # pytest suite of the Python package
 endif()

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include <fmt/format.h>
+
 #include "toml_paths.hpp"
 #include "toml_reader.hpp"
 
@@ -79,6 +81,30 @@ std::vector<std::string> numeric_of(const std::vector<PathEntry>& index, std::st
   return out;
 }
 
+std::vector<std::string> strings_of(const std::vector<PathEntry>& index) {
+  std::vector<std::string> out;
+  for (const PathEntry& e : index)
+    if (e.node->is_string()) out.push_back(e.path);
+  return out;
+}
+
+// A TOML basic string holding s.
+std::string toml_string(std::string_view s) {
+  std::string q = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      q += '\\';
+      q += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      q += fmt::format("\\u{:04X}", c);
+    } else {
+      q += ch;
+    }
+  }
+  return q + "\"";
+}
+
 // "a, b, c" with at most kListed entries, then "and N more".
 std::string listing(const std::vector<std::string>& paths) {
   std::string s;
@@ -87,21 +113,22 @@ std::string listing(const std::vector<std::string>& paths) {
   return s;
 }
 
-std::string unknown_path(std::string_view path, const std::vector<std::string>& numeric) {
+std::string unknown_path(std::string_view path, const std::vector<std::string>& numeric,
+                         const std::string& kind = "numeric") {
   std::string msg = "unknown path \"" + std::string(path) + "\"; ";
-  if (numeric.empty()) return msg + "the document has no numeric values";
-  if (numeric.size() < kListed) return msg + "the numeric paths are: " + listing(numeric);
+  if (numeric.empty()) return msg + "the document has no " + kind + " values";
+  if (numeric.size() < kListed) return msg + "the " + kind + " paths are: " + listing(numeric);
   const auto common = [&](const std::string& p) {
     return static_cast<std::size_t>(std::mismatch(p.begin(), p.end(), path.begin(), path.end()).first - p.begin());
   };
   std::size_t longest = 0;
   for (const std::string& p : numeric) longest = std::max(longest, common(p));
-  if (longest == 0) return msg + "the " + std::to_string(numeric.size()) + " numeric paths are: " + listing(numeric);
+  if (longest == 0) return msg + "the " + std::to_string(numeric.size()) + " " + kind + " paths are: " + listing(numeric);
   std::vector<std::string> near;
   for (const std::string& p : numeric)
     if (common(p) == longest) near.push_back(p);
   return msg + std::to_string(near.size()) + " of the " + std::to_string(numeric.size()) +
-         " numeric paths start with \"" + std::string(path.substr(0, longest)) + "\": " + listing(near) +
+         " " + kind + " paths start with \"" + std::string(path.substr(0, longest)) + "\": " + listing(near) +
          "; the other " + std::to_string(numeric.size() - near.size()) + " are not listed";
 }
 
@@ -140,9 +167,13 @@ Written write(const toml::node& leaf, double v) {
     return {std::to_string(i), true, i, 0};
   }
   if (std::isnan(v)) return {std::signbit(v) ? "-nan" : "nan", false, 0, v};
+#if defined(__EMSCRIPTEN__)  // emscripten 3.1.6's libc++ has no to_chars(double): fmt's, also shortest
+  std::string s = fmt::format("{}", v);
+#else
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip; "inf", "-inf"
   std::string s(buf, r.ptr);
+#endif
   if (s.find_first_of(".ein") == std::string::npos) s += ".0";  // "2" would read as an integer
   return {s, false, 0, v};
 }
@@ -295,6 +326,32 @@ std::string set_numeric(std::string_view toml_text, const std::vector<std::pair<
       throw std::logic_error(source + ": set_numeric: \"" + assignments[k].first + "\" = " + edits[k].value.text +
                              " did not read back (" + why + ")");
   }
+  return out;
+}
+
+std::string set_string(std::string_view toml_text, const std::string& path, const std::string& value,
+                       const std::string& source) {
+  const toml::table root = detail::parse_document(toml_text, source);
+  const std::vector<detail::PathEntry> index = detail::path_index(root);
+  std::string why;
+  const std::optional<std::string> canon = detail::canonical_path(path, why);
+  if (!canon) throw ScenarioError(source + ": " + why);
+  const toml::node* leaf = detail::at(index, *canon);
+  if (!leaf) throw ScenarioError(source + ": " + detail::unknown_path(path, detail::strings_of(index), "string"));
+  if (!leaf->is_string()) {
+    const std::string what = detail::describe(*leaf);
+    throw ScenarioError(source + ": path \"" + path + "\" names " + (std::strchr("aeiou", what[0]) ? "an " : "a ") +
+                        what + ", not a string");
+  }
+  const detail::Offsets offset(toml_text);
+  std::string out(toml_text);
+  const std::size_t begin = offset(leaf->source().begin), end = offset(leaf->source().end);
+  out.replace(begin, end - begin, detail::toml_string(value));
+  // Guard against a misread source region: the leaf must read back as written.
+  const toml::table check = detail::parse_document(out, source);
+  const toml::node* n = detail::at(detail::path_index(check), *canon);
+  if (!n || !n->is_string() || n->as_string()->get() != value)
+    throw std::logic_error(source + ": set_string: \"" + path + "\" did not read back");
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "adrc/io/scenario.hpp"
+#include "from_chars.hpp"
 #include "toml_paths.hpp"
 #include "toml_reader.hpp"
 
@@ -50,7 +51,7 @@ double number(std::string_view token, const std::string& what) {
   const std::string quoted = what + " \"" + std::string(token) + "\"";
   if (s.size() > 1 && s[0] == '+' && s[1] != '+' && s[1] != '-') s.remove_prefix(1);
   double v = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  const auto r = detail::from_chars(s.data(), s.data() + s.size(), v);
   if (r.ptr != s.data() + s.size() || r.ec == std::errc::invalid_argument) bad(quoted + ": expected a number");
   if (r.ec == std::errc::result_out_of_range) bad(quoted + ": out of the range of a double");
   if (std::isnan(v)) bad(quoted + ": expected a number, got nan");

@@ -77,37 +77,6 @@ void print_progress(std::size_t done, std::size_t total, const std::string& what
     std::cerr << "adrc: [" << done + 1 << "/" << total << "] " << what << "\n";
 }
 
-// A copy of s with only the named Gamma and disturbance cases (all if none
-// named), in the order given; an unknown name is a ScenarioError listing the
-// names there are.
-io::Scenario select_cases(const io::Scenario& s, const std::vector<std::string>& gamma,
-                          const std::vector<std::string>& disturbance) {
-  io::Scenario out = s;
-  const auto pick = [&s](const auto& all, const std::vector<std::string>& names, const char* what) {
-    std::decay_t<decltype(all)> kept;
-    for (const std::string& name : names) {
-      bool found = false;
-      for (const auto& c : all)
-        if (c.name == name) {
-          kept.push_back(c);
-          found = true;
-        }
-      if (!found) {
-        std::string there;
-        for (const auto& c : all) there += (there.empty() ? "" : ", ") + ("\"" + c.name + "\"");
-        throw io::ScenarioError(s.source + ": no " + what + " case \"" + name + "\"; the scenario has " + there);
-      }
-    }
-    return kept;
-  };
-  if (!gamma.empty()) out.cases = pick(s.cases, gamma, "Gamma");
-  if (!disturbance.empty()) {
-    if (!s.simulation) throw io::ScenarioError(s.source + ": no [simulation] table");
-    out.simulation->disturbances = pick(s.simulation->disturbances, disturbance, "disturbance");
-  }
-  return out;
-}
-
 }  // namespace
 
 void bind_sim(py::module_& m) {
@@ -274,7 +243,7 @@ void bind_sim(py::module_& m) {
                     })
       .def_property_readonly("reference", [](const Scenario& s) { return s.reference.values; })
       .def("designs", [](const Scenario& s) { return io::design_all(s); })
-      .def("select", &select_cases, py::arg("gamma") = std::vector<std::string>(),
+      .def("select", &io::select_cases, py::arg("gamma") = std::vector<std::string>(),
            py::arg("disturbance") = std::vector<std::string>())
       .def("__repr__", [](const Scenario& s) { return "Scenario('" + s.name + "', " + s.source + ")"; });
 

@@ -38,10 +38,7 @@ bool plottable(double w, const std::vector<double>& grid) {
 // ---- the data -------------------------------------------------------------
 
 // A CSV column and where a block's columns start (1-based, as gnuplot counts).
-struct Column {
-  std::string name;
-  std::vector<double> v;
-};
+using Column = LoopColumn;
 
 struct Block {
   std::size_t first = 0;  // |G|, or sigma_max G with sigma_min G next
@@ -115,7 +112,8 @@ std::vector<double> unwrapped_phase(const std::vector<std::complex<double>>& l, 
   return p;
 }
 
-Response evaluate(const LoopAnalysis& a, FrequencyRange range) {
+// bode: only w and the loop's columns (L and l_i), not the closed-loop blocks.
+Response evaluate(const LoopAnalysis& a, FrequencyRange range, bool bode = false) {
   Response r;
   r.w = figure_grid(a, range);
   const design::LoopSystems& s = a.systems;
@@ -135,25 +133,30 @@ Response evaluate(const LoopAnalysis& a, FrequencyRange range) {
     c.im = r.add("Im " + l + " [1]");
     r.l.push_back(c);
   }
-  r.S = r.add_block("S", "1", m, m);
-  r.T = r.add_block("T", "1", m, m);
-  r.So = r.add_block("S_o", "1", s.nz, s.nz);
-  r.To = r.add_block("T_o", "1", s.nz, s.nz);
-  r.nu = r.add_block("noise->u", "u/y", m, s.r);
-  r.dy = r.add_block("d->y", "y/d", s.r, s.q);
+  if (!bode) {
+    r.S = r.add_block("S", "1", m, m);
+    r.T = r.add_block("T", "1", m, m);
+    r.So = r.add_block("S_o", "1", s.nz, s.nz);
+    r.To = r.add_block("T_o", "1", s.nz, s.nz);
+    r.nu = r.add_block("noise->u", "u/y", m, s.r);
+    r.dy = r.add_block("d->y", "y/d", s.r, s.q);
+  }
 
   const std::size_t K = r.w.size();
   std::vector<std::vector<std::complex<double>>> l(static_cast<std::size_t>(m), std::vector<std::complex<double>>(K));
   for (std::size_t k = 0; k < K; ++k) {
     const double w = r.w[k];
     r.cols[0].v[k] = w;
-    const ComplexMatrix S = Si(w), T = Ti(w);
     if (m == 1) {
       l[0][k] = Li(w)(0, 0);  // as analyze_loop: L itself for one input
-    } else {
+      if (bode) continue;
+    }
+    const ComplexMatrix S = Si(w), T = Ti(w);
+    if (m > 1) {
       r.set(r.L, k, Li(w));
       // l_i = 1/[S]_ii - 1 = [T]_ii/[S]_ii, the latter without cancellation where l_i is small.
       for (Eigen::Index i = 0; i < m; ++i) l[static_cast<std::size_t>(i)][k] = T(i, i) / S(i, i);
+      if (bode) continue;
     }
     r.set(r.S, k, S);
     r.set(r.T, k, T);
@@ -482,6 +485,10 @@ std::vector<double> figure_grid(const LoopAnalysis& a, FrequencyRange range, std
 }
 
 std::string loop_csv(const LoopAnalysis& a, FrequencyRange range) { return csv(evaluate(a, range)); }
+
+std::vector<LoopColumn> loop_columns(const LoopAnalysis& a, FrequencyRange range, bool bode) {
+  return evaluate(a, range, bode).cols;
+}
 
 std::string loop_csv_path(const std::string& case_name, const LoopAnalysis& a) {
   return slug(case_name) + "_" + loop_kind(a) + ".csv";

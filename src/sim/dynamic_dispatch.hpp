@@ -1,7 +1,7 @@
 // Run-time sizes of a DynamicModel to the simulator's fixed template sizes.
 //
 // Two paths (simulate_dynamic in dynamic_plant.cpp picks one):
-//  - fixed: Simulator<DynamicPlant<n, m, r, 4>, n, q> for n <= 4, q <= n,
+//  - fixed: Simulator<DynamicPlant<n, m, r, 4>, n, q> for n <= kFixedMaxN, q <= n,
 //    m, r <= 2 when the plant's n is the design's; one translation unit per n
 //    (dynamic_n1.cpp ... dynamic_n4.cpp) so they build in parallel. The
 //    disturbance input is zero-padded to kFixedMaxP channels.
@@ -21,7 +21,13 @@
 
 namespace adrc::sim::detail {
 
-inline constexpr unsigned kFixedMaxN = 4, kFixedMaxM = 2, kFixedMaxR = 2, kFixedMaxP = 4;
+// ADRC_SIM_FIXED_MAX_N (CMake; 4, or 0 in the WebAssembly build, where the
+// fixed grid would be 40% of the module): the largest n on the fixed path.
+#ifndef ADRC_SIM_FIXED_MAX_N
+#define ADRC_SIM_FIXED_MAX_N 4
+#endif
+inline constexpr unsigned kFixedMaxN = ADRC_SIM_FIXED_MAX_N, kFixedMaxM = 2, kFixedMaxR = 2, kFixedMaxP = 4;
+static_assert(kFixedMaxN <= 4, "dynamic_n1.cpp ... dynamic_n4.cpp hold n <= 4");
 
 // The plant concept of sim/plant.hpp around a DynamicModel; copies clone it,
 // so every Simulator evaluates a model of its own. The model may have fewer

@@ -74,12 +74,14 @@ Result simulate_dynamic(const DynamicModel& model, const design::Design& d, cons
                      s.r <= kFixedMaxR && model.p <= kFixedMaxP;
   if (!fixed) return simulate_padded(model, d, o);
   const DynamicCall c{model, d, o, s.q, s.m, s.r};
-  switch (s.n) {
-    case 1: return dynamic_n1(c);
-    case 2: return dynamic_n2(c);
-    case 3: return dynamic_n3(c);
-    default: return dynamic_n4(c);
-  }
+  if constexpr (kFixedMaxN >= 1)
+    if (s.n == 1) return dynamic_n1(c);
+  if constexpr (kFixedMaxN >= 2)
+    if (s.n == 2) return dynamic_n2(c);
+  if constexpr (kFixedMaxN >= 3)
+    if (s.n == 3) return dynamic_n3(c);
+  if constexpr (kFixedMaxN >= 4) return dynamic_n4(c);
+  return simulate_padded(model, d, o);  // not reached: `fixed` holds n <= kFixedMaxN
 }
 
 Result simulate_dynamic_padded(const DynamicModel& model, const design::Design& d, const SimOptions& o) {

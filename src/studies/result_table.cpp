@@ -329,7 +329,6 @@ ResultTable read_table(std::string_view text, const std::string& source) {
 }
 
 nlohmann::ordered_json json_number(double v) {
-  using json = nlohmann::ordered_json;
   return std::isnan(v) ? json(nullptr) : std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : json(v);
 }
 

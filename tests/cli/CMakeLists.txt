@@ -10,7 +10,7 @@ endif()
 set(ADRC_CLI_CHECKS
   CaseStudyText IwpText CaseStudyJson IwpJson
   MissingFile BadScenario BadDesignJson Usage Help Version
-  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Shards GnuParallel Tune TuneErrors Robust RobustShards RobustErrors GnuParallelRobust)
+  RunJson RunText RunCsv RunErrors Reproduce ReproduceText ReproduceAtomic Plants Examples WebCaseStudyStep Analyze AnalyzeOut Sweep SweepErrors SweepInterrupt Shards GnuParallel Tune TuneErrors Robust RobustShards RobustErrors GnuParallelRobust)
 foreach(check IN LISTS ADRC_CLI_CHECKS)
   add_test(NAME Cli.${check}
     COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py

@@ -421,6 +421,21 @@ def check_examples():
             expect(fh.read(8) == b"\x89PNG\r\n\x1a\n", f"{n} is not a PNG")
 
 
+def check_web_case_study_step():
+    # scenarios/examples/web_case_study.toml (the web tuner's default) is the
+    # sampled case study with RK4 at h = Ts = 1 ms instead of 0.1 ms: every
+    # IAE within 1e-6 relative of the h = 0.1 ms file's (measured 1.8e-7, the
+    # pulse at diag(1,10)), and the rest of the report the same.
+    fast = load_json(run("run", "scenarios/examples/web_case_study.toml", "--json"))["cases"]
+    fine = load_json(run("run", "scenarios/paper_case_study_sampled.toml", "--json"))["cases"]
+    expect(len(fast) == len(fine) == 8, f"{len(fast)} and {len(fine)} cases")
+    for a, b in zip(fast, fine):
+        expect((a["Gamma"], a["disturbance"]) == (b["Gamma"], b["disturbance"]), f"{a['Gamma']} vs {b['Gamma']}")
+        rel = abs(a["iae"][0] / b["iae"][0] - 1)
+        expect(rel <= 1e-6, f"{a['Gamma']}, {a['disturbance']}: IAE {a['iae'][0]} vs {b['iae'][0]} (rel {rel:.2e})")
+        expect(a["slowest_rate"] == b["slowest_rate"], f"{a['Gamma']}: the same design")
+
+
 def check_analyze():
     # `adrc analyze`: every shipped scenario analyses; the paper's loops are
     # stable with positive margins; a sampled section exactly when [sampling]
@@ -942,6 +957,7 @@ CHECKS = {
     "ReproduceAtomic": check_reproduce_atomic,
     "Plants": check_plants,
     "Examples": check_examples,
+    "WebCaseStudyStep": check_web_case_study_step,
     "Sweep": check_sweep,
     "SweepErrors": check_sweep_errors,
     "SweepInterrupt": check_sweep_interrupt,

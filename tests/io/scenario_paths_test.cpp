@@ -17,6 +17,8 @@
 #include <random>
 #include <sstream>
 
+#include <toml++/toml.h>
+
 #include "adrc/io/scenario.hpp"
 #include "scenario_test_util.hpp"
 
@@ -356,6 +358,52 @@ TEST(ScenarioPathErrors, ALeafAssignedTwiceAndInvalidToml) {
   EXPECT_THAT(set_error("a = [1\n", {{"a[0]", 1}}), HasSubstr("s.toml: invalid TOML at line"));
   EXPECT_THAT(set_error("a = 1\n[sweep]\nb = 2\n", {{"sweep.b", 1}}),
               HasSubstr("unknown path \"sweep.b\"; the numeric paths are: a"));
+}
+
+// ------------------------------------------------------------ set_string
+
+std::string string_error(const std::string& text, const std::string& path, const std::string& value) {
+  try {
+    set_string(text, path, value, "s.toml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioStrings, ReplacesOnlyTheStringAndReadsBack) {
+  const std::string text = "# c\n[sampling]\nTs = 0.001\ndiscretization = \"euler\"   # how\nform = 'predictor'\n";
+  EXPECT_EQ(set_string(text, "sampling.discretization", "zoh"),
+            "# c\n[sampling]\nTs = 0.001\ndiscretization = \"zoh\"   # how\nform = 'predictor'\n");
+  // A literal string becomes a basic one; quotes, backslashes and control
+  // characters are escaped, and the text reads back as given.
+  const std::string odd = set_string(text, "sampling.form", "a\"b\\c\td\x01");
+  EXPECT_EQ(odd, "# c\n[sampling]\nTs = 0.001\ndiscretization = \"euler\"   # how\nform = \"a\\\"b\\\\c\\u0009d\\u0001\"\n");
+  EXPECT_EQ(toml::parse(odd).at_path("sampling.form").value<std::string>(), "a\"b\\c\td\x01");
+  EXPECT_EQ(set_string("n = \"θ\"\n", "n", "ω ≥ 0"), "n = \"ω ≥ 0\"\n");
+}
+
+TEST(ScenarioStrings, TheShippedDiscretizationsParse) {
+  const std::string text = shipped_text("paper_case_study_sampled.toml");
+  for (const char* d : {"euler", "zoh", "matched"}) {
+    const Scenario s = parse_scenario(set_string(text, "sampling.discretization", d), "s.toml");
+    ASSERT_TRUE(s.spec.Ts.has_value());
+  }
+  try {
+    parse_scenario(set_string(text, "sampling.discretization", "bogus"), "s.toml");
+    FAIL() << "a bad discretization parsed";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("discretization"), HasSubstr("bogus")));
+  }
+}
+
+TEST(ScenarioStrings, ErrorsNameThePath) {
+  const std::string text = "a = 1\n[t]\ns = \"x\"\nu = [\"p\", \"q\"]\n";
+  EXPECT_EQ(string_error(text, "t.v", "y"), "s.toml: unknown path \"t.v\"; the string paths are: t.s, t.u[0], t.u[1]");
+  EXPECT_EQ(string_error(text, "a", "y"), "s.toml: path \"a\" names an integer 1, not a string");
+  EXPECT_EQ(string_error(text, "t", "y"), "s.toml: path \"t\" names a table {s, u}, not a string");
+  EXPECT_THAT(string_error(text, "t[", "y"), HasSubstr("s.toml: "));
+  EXPECT_EQ(string_error("a = 1\n", "b", "y"), "s.toml: unknown path \"b\"; the document has no string values");
 }
 
 }  // namespace

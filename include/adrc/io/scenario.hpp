@@ -103,6 +103,12 @@ design::Design design_case(const Scenario& s, const GammaCase& c);
 // design_case for every case, in the file's order (result i is s.cases[i]).
 std::vector<design::Design> design_all(const Scenario& s);
 
+// s with only the named Gamma and disturbance cases, in the order named (an
+// empty list keeps them all); an unknown name is a ScenarioError listing the
+// scenario's cases.
+Scenario select_cases(const Scenario& s, const std::vector<std::string>& gamma,
+                      const std::vector<std::string>& disturbance);
+
 // The options of one run: [simulation]'s, under disturbance case k (an index
 // into SimulationSpec::disturbances). A ScenarioError without [simulation].
 sim::SimOptions simulation_options(const Scenario& s, std::size_t disturbance);

@@ -53,4 +53,10 @@ double numeric_value(std::string_view toml_text, const std::string& path, const 
 std::string set_numeric(std::string_view toml_text, const std::vector<std::pair<std::string, double>>& assignments,
                         const std::string& source = "<string>");
 
+// toml_text with the string at path replaced by value (a TOML basic string,
+// escaped; everything else kept exactly): the web tuner's discretization and
+// integrator. The errors are set_numeric's, for strings.
+std::string set_string(std::string_view toml_text, const std::string& path, const std::string& value,
+                       const std::string& source = "<string>");
+
 }  // namespace adrc::io

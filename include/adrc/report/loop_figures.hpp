@@ -61,6 +61,14 @@ std::vector<double> figure_grid(const design::LoopAnalysis& a, FrequencyRange ra
 // gain crossover of the summary phase margin, which is then measured from -180.
 std::string loop_csv(const design::LoopAnalysis& a, FrequencyRange range);
 
+// The same columns at full precision (the web tuner's Bode plot, src/web/);
+// bode: only w and the loop's (L, and l_i for several inputs).
+struct LoopColumn {
+  std::string name;
+  std::vector<double> v;
+};
+std::vector<LoopColumn> loop_columns(const design::LoopAnalysis& a, FrequencyRange range, bool bode = false);
+
 // Where write_loop_figures puts a case's CSV: "<slug of the case>_<kind>.csv".
 std::string loop_csv_path(const std::string& case_name, const design::LoopAnalysis& a);
 

@@ -66,7 +66,7 @@ Lti<N, NU, NY, ND> make_lti(const design::PlantModel& m, const design::Matrix& B
   for (unsigned i = 0; i < N; ++i) {
     for (unsigned j = 0; j < N; ++j) p.A[i][j] = m.A(i, j);
     for (unsigned j = 0; j < NU; ++j) p.Bu[i][j] = m.Bu(i, j);
-    for (unsigned j = 0; j < D.cols(); ++j) p.Bd[i][j] = D(i, j);
+    for (Eigen::Index j = 0; j < D.cols(); ++j) p.Bd[i][static_cast<unsigned>(j)] = D(i, j);
   }
   for (unsigned i = 0; i < NY; ++i)
     for (unsigned j = 0; j < N; ++j) p.C[i][j] = m.C(i, j);

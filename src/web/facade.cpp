@@ -1,0 +1,345 @@
+#include "facade.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "adrc/design/error.hpp"
+#include "adrc/io/design_report.hpp"
+#include "adrc/io/emit_fixed_header.hpp"
+#include "adrc/io/emit_header.hpp"
+#include "adrc/io/loop_report.hpp"
+#include "adrc/io/scenario.hpp"
+#include "adrc/io/scenario_paths.hpp"
+#include "adrc/report/loop_figures.hpp"
+#include "adrc/report/run.hpp"
+#include "adrc/report/tables.hpp"
+
+namespace adrc::web {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
+
+// A failure of one stage, as the CLI words it (apps/adrc/main.cpp).
+struct Failure {
+  std::string stage, message;
+};
+
+std::string reply_error(const std::string& stage, const std::string& message) {
+  return json{{"ok", false}, {"stage", stage}, {"error", message}}.dump();
+}
+
+// The request's scenario: "text" with "set" applied, and its source name.
+struct Request {
+  json body;
+  std::string text, source;
+};
+
+Request read_request(const std::string& request_json) {
+  Request r;
+  try {
+    r.body = json::parse(request_json);
+  } catch (const json::exception& e) {
+    throw Failure{"request", std::string("the request is not JSON: ") + e.what()};
+  }
+  if (!r.body.is_object()) throw Failure{"request", "the request is not a JSON object"};
+  const auto text = r.body.find("text");
+  if (text == r.body.end() || !text->is_string()) throw Failure{"request", "the request has no \"text\" string"};
+  r.source = r.body.value("source", std::string("<string>"));
+  r.text = text->get<std::string>();
+  const auto text_set = r.body.find("set_text");
+  if (text_set != r.body.end()) {
+    if (!text_set->is_array()) throw Failure{"request", "\"set_text\" is not an array of [path, string]"};
+    for (const json& a : *text_set) {
+      if (!a.is_array() || a.size() != 2 || !a[0].is_string() || !a[1].is_string())
+        throw Failure{"request", "\"set_text\": " + a.dump() + " is not [path, string]"};
+      try {
+        r.text = io::set_string(r.text, a[0].get<std::string>(), a[1].get<std::string>(), r.source);
+      } catch (const io::ScenarioError& e) {
+        throw Failure{"scenario", e.what()};
+      }
+    }
+  }
+  const auto set = r.body.find("set");
+  if (set == r.body.end()) return r;
+  std::vector<std::pair<std::string, double>> assignments;
+  if (!set->is_array()) throw Failure{"request", "\"set\" is not an array of [path, value]"};
+  for (const json& a : *set) {
+    if (!a.is_array() || a.size() != 2 || !a[0].is_string())
+      throw Failure{"request", "\"set\": " + a.dump() + " is not [path, value]"};
+    double v = 0;
+    if (a[1].is_number()) {
+      v = a[1].get<double>();
+    } else if (a[1].is_string() && (a[1] == "inf" || a[1] == "-inf")) {  // JSON has no infinity
+      v = a[1] == "inf" ? HUGE_VAL : -HUGE_VAL;
+    } else {
+      throw Failure{"request", r.source + ": " + a[0].get<std::string>() + " = " + a[1].dump() +
+                                   ": expected a number"};
+    }
+    assignments.emplace_back(a[0].get<std::string>(), v);
+  }
+  try {
+    r.text = io::set_numeric(r.text, assignments, r.source);
+  } catch (const io::ScenarioError& e) {
+    throw Failure{"scenario", e.what()};
+  }
+  return r;
+}
+
+io::Scenario parse(const Request& r) {
+  try {
+    return io::parse_scenario(r.text, r.source);
+  } catch (const io::ScenarioError& e) {
+    throw Failure{"scenario", e.what()};
+  } catch (const design::DesignError& e) {
+    throw Failure{"scenario", e.what()};
+  }
+}
+
+// Runs f, turning the library's errors into the stage's Failure.
+template <class F>
+auto stage(const char* name, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Failure&) {
+    throw;
+  } catch (const io::ScenarioError& e) {
+    throw Failure{name, e.what()};
+  } catch (const design::DesignError& e) {
+    throw Failure{name, e.what()};
+  } catch (const std::exception& e) {
+    throw Failure{name, std::string("unexpected: ") + e.what()};
+  }
+}
+
+template <class F>
+std::string reply(F&& f) {
+  try {
+    json j = f();
+    j["ok"] = true;
+    return j.dump();
+  } catch (const Failure& e) {
+    return reply_error(e.stage, e.message);
+  } catch (const std::exception& e) {
+    return reply_error("request", std::string("unexpected: ") + e.what());
+  } catch (...) {
+    return reply_error("request", "unexpected exception");
+  }
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The rows of Gamma that act: row i reaches u through column i of
+// Pi = (B_u'B_u)^-1 B_u' (eq. 7).
+std::vector<bool> acting_rows(const design::Matrix& Pi) {
+  std::vector<bool> acts(static_cast<std::size_t>(Pi.cols()));
+  const double scale = Pi.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < Pi.cols(); ++i)
+    acts[static_cast<std::size_t>(i)] = Pi.col(i).cwiseAbs().maxCoeff() > 1e-12 * scale;
+  return acts;
+}
+
+// The group of a control, or "" for a number the page does not offer.
+std::string group_of(const std::string& path) {
+  if (starts_with(path, "compensator.Gamma")) return "gamma";
+  if (starts_with(path, "observer.")) return "observer";
+  if (starts_with(path, "lq.")) return "lq";
+  if (starts_with(path, "sampling.")) return "sampling";
+  if (starts_with(path, "limits.")) return "limits";
+  if (starts_with(path, "plant.") && !starts_with(path, "plant.operating_point")) return "plant";
+  if (starts_with(path, "simulation.plant.")) return "plant";
+  if (starts_with(path, "simulation.disturbance")) {
+    const auto dot = path.rfind('.');
+    return path.compare(dot, std::string::npos, ".amp") == 0 ? "disturbance" : "";
+  }
+  if (starts_with(path, "simulation.reference")) {
+    const auto dot = path.rfind('.');
+    const std::string leaf = path.substr(dot + 1);
+    return leaf == "amp" || leaf == "slope" ? "reference" : "";
+  }
+  if (path == "simulation.T" || path == "simulation.h" || path == "simulation.input_delay") return "simulation";
+  return "";
+}
+
+// The Gamma entry's row from ".value[i][j]", or -1.
+int gamma_row(const std::string& path) {
+  const auto at = path.rfind(".value[");
+  if (at == std::string::npos) return -1;
+  return std::stoi(path.substr(at + 7));
+}
+
+// The string settings the page offers as a choice, where the file has them:
+// the values docs/scenarios.md lists (parse_scenario checks them).
+struct Choice {
+  const char* path;
+  std::vector<std::string> options;
+};
+const std::vector<Choice>& choices() {
+  static const std::vector<Choice> all = {
+      {"sampling.discretization", {"euler", "zoh", "matched"}},
+      {"sampling.form", {"predictor", "current"}},
+      {"simulation.integrator", {"rk4", "dopri5"}},
+      {"simulation.controller", {"auto", "continuous", "sampled"}},
+      {"compensator.acts_on", {"estimate", "measured"}},
+  };
+  return all;
+}
+
+json trace_json(const report::Cell& c, const io::Scenario& s, std::size_t n) {
+  const sim::Trace& tr = c.result.trace;
+  json y = json::array(), e = json::array(), u = json::array(), dhat = json::array(), sat = json::array();
+  for (std::size_t k = 0; k < tr.size(); ++k) {
+    y.push_back(number(tr.y_at(k, 0)));
+    e.push_back(number(tr.y_at(k, 0) - tr.v_at(k, 0)));
+    u.push_back(number(tr.u_at(k, 0)));
+    if (tr.ne > n) dhat.push_back(number(tr.ehat_at(k, n)));
+    sat.push_back(tr.saturated[k] != 0);
+  }
+  return json{{"Gamma", s.cases[c.gamma].name},
+              {"disturbance", s.simulation->disturbances[c.disturbance].name},
+              {"t", numbers(tr.t)},
+              {"y", y},
+              {"e", e},
+              {"u", u},
+              {"dhat", dhat},
+              {"saturated", sat}};
+}
+
+json loops_json(const std::vector<io::CaseAnalysis>& cases) {
+  json out = json::array();
+  for (const auto& c : cases)
+    for (const design::LoopAnalysis* a : {&c.continuous, c.sampled ? &*c.sampled : nullptr}) {
+      if (!a) continue;
+      json cols = json::object();
+      for (const auto& col : report::loop_columns(*a, report::figure_range(*a), true)) cols[col.name] = numbers(col.v);
+      out.push_back(json{{"case", c.name}, {"kind", report::loop_kind(*a)}, {"columns", cols}});
+    }
+  return out;
+}
+
+}  // namespace
+
+std::string version() { return ADRC_WEB_VERSION; }
+
+std::string controls(const std::string& request_json) {
+  return reply([&] {
+    const Request r = read_request(request_json);
+    const io::Scenario s = parse(r);
+    const std::vector<std::string> paths = stage("scenario", [&] { return io::numeric_paths(r.text, r.source); });
+    // Pi from the first case's design (Pi depends on B_u only); a refused
+    // design offers every Gamma entry.
+    std::vector<bool> acts;
+    try {
+      acts = acting_rows(io::design_case(s, s.cases.at(0)).Pi);
+    } catch (const std::exception&) {
+    }
+    json controls = json::array();
+    for (const std::string& p : paths) {
+      const std::string g = group_of(p);
+      if (g.empty()) continue;
+      if (g == "gamma") {
+        const int row = gamma_row(p);
+        if (row < 0 || (!acts.empty() && (static_cast<std::size_t>(row) >= acts.size() ||
+                                          !acts[static_cast<std::size_t>(row)])))
+          continue;
+      }
+      controls.push_back(json{{"path", p}, {"value", number(io::numeric_value(r.text, p, r.source))}, {"group", g}});
+    }
+    json text_controls = json::array();
+    const toml::table doc = toml::parse(r.text);
+    for (const Choice& c : choices())
+      if (const auto v = doc.at_path(c.path).value<std::string>())
+        text_controls.push_back(json{{"path", c.path}, {"value", *v}, {"options", c.options}});
+    json cases = json::array(), dist = json::array();
+    for (const auto& c : s.cases) cases.push_back(c.name);
+    if (s.simulation)
+      for (const auto& d : s.simulation->disturbances) dist.push_back(d.name);
+    return json{{"name", s.name},
+                {"description", s.description},
+                {"cases", cases},
+                {"disturbances", dist},
+                {"sampled", s.spec.Ts.has_value()},
+                {"controls", controls},
+                {"choices", text_controls}};
+  });
+}
+
+std::string evaluate(const std::string& request_json) {
+  return reply([&] {
+    const Request r = read_request(request_json);
+    io::Scenario s = parse(r);
+    const json& q = r.body;
+    json out;
+    out["resolved"] = r.text;
+    if (q.contains("cases")) {  // only these Gamma cases (the page recomputes the one a slider moved)
+      const auto names = stage("request", [&] { return q.at("cases").get<std::vector<std::string>>(); });
+      s = stage("request", [&] { return io::select_cases(s, names, {}); });
+    }
+    const std::vector<design::Design> designs = stage("design", [&] { return io::design_all(s); });
+    out["design"] = io::report_json(s, designs);
+    json warnings = json::array();
+    for (std::size_t i = 0; i < designs.size(); ++i)
+      for (const std::string& w : designs[i].warnings) warnings.push_back(s.cases[i].name + ": " + w);
+    out["warnings"] = warnings;
+    if (q.value("analyze", true)) {
+      try {
+        const auto cases = io::analyze_scenario(s);
+        out["analysis"] = io::analysis_json(s, cases);
+        out["loops"] = loops_json(cases);
+      } catch (const std::exception& e) {
+        out["analysis_error"] = e.what();
+      }
+    }
+    if (s.simulation && q.value("simulate", true)) {
+      if (q.contains("disturbance"))
+        s = stage("request", [&] { return io::select_cases(s, {}, {q.at("disturbance").get<std::string>()}); });
+      // Traces of at most `points` rows; the metrics are the run's own, on
+      // every grid step, whatever the decimation.
+      const double points = std::max(2.0, q.value("points", 1500.0));
+      sim::SimOptions& o = s.simulation->options;
+      const double steps = std::ceil(o.T / o.h);
+      o.record_every = static_cast<std::size_t>(std::max(1.0, std::ceil(steps / points)));
+      const report::ScenarioRun run = stage("simulation", [&] { return report::run_scenario(s, true); });
+      out["metrics"] = report::metrics_json(run);
+      const std::size_t n = static_cast<std::size_t>(s.spec.plant.A.rows());
+      json traces = json::array();
+      for (const auto& c : run.cells) traces.push_back(trace_json(c, s, n));
+      out["traces"] = traces;
+    }
+    return out;
+  });
+}
+
+std::string emit_header(const std::string& request_json) {
+  return reply([&] {
+    const Request r = read_request(request_json);
+    const io::Scenario s = parse(r);
+    const io::GammaCase& c = stage("header", [&]() -> const io::GammaCase& {
+      return io::find_case(s, r.body.value("case", std::string()));
+    });
+    const design::Design d = stage("design", [&] { return io::design_case(s, c); });
+    io::HeaderOptions opt;
+    opt.scalar = r.body.value("double", false) ? io::HeaderScalar::float64 : io::HeaderScalar::float32;
+    opt.generator = std::string("adrc ") + ADRC_WEB_VERSION + " (web tuner)";
+    const bool fixed = r.body.value("fixed_point", false);
+    const std::string header =
+        stage("header", [&] { return fixed ? io::emit_fixed_header(s, c, d, opt) : io::emit_header(s, c, d, opt); });
+    return json{{"header", header}, {"file_name", io::make_header_name(s, c) + ".h"}};
+  });
+}
+
+}  // namespace adrc::web

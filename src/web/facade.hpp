@@ -1,0 +1,52 @@
+// The web tuner's facade (issue 15): the library behind a few functions of
+// JSON text in and JSON text out, the same kind of thin layer as src/python/.
+// The WebAssembly module (bind.cpp) exports them to the page's Web Worker
+// (web/worker.js); the native twin adrc_web_eval (eval_main.cpp) runs the same
+// functions on the same requests, so the tests can compare the two builds.
+//
+// Every request is an object with the scenario's TOML "text", its "source"
+// (the name messages start with) and optional "set": [[path, value], ...],
+// numbers of the scenario replaced by io::set_numeric (scenario_paths.hpp)
+// before it is parsed, and "set_text": [[path, string], ...], strings replaced
+// by io::set_string (the discretization, the integrator). Every reply is an object with "ok": true, or "ok":
+// false with "error" (the message the CLI prints after "adrc: error: ") and
+// "stage" (request, scenario, design, simulation, analysis, header). No
+// function throws; numbers that are not finite are written as null.
+#pragma once
+
+#include <string>
+
+namespace adrc::web {
+
+// The scenario's numbers that the page offers as controls:
+//   {"ok", "name", "description", "cases": [Gamma case names],
+//    "disturbances": [names], "sampled": bool,
+//    "controls": [{"path", "value", "group"}],
+//    "choices": [{"path", "value", "options": [...]}]}  (the string settings the file has)
+// group: gamma (only the entries that act: row i of Gamma acts when column i
+// of (B_u'B_u)^-1 B_u' is not zero, eq. 7), observer, lq, sampling, limits,
+// plant, disturbance, reference, simulation.
+std::string controls(const std::string& request_json);
+
+// The scenario designed, simulated and analysed:
+//   {"ok", "resolved" (the TOML text with "set" applied: what `adrc design`
+//    reads back), "design" (`adrc design --json`), "metrics" (`adrc run
+//    --json`; absent without [simulation]), "analysis" (`adrc analyze --json`,
+//    or "analysis_error"), "loops": [{"case", "kind", "columns": {name: [...]}}]
+//    (the frequency responses of `adrc analyze --out`), "traces": [{"Gamma",
+//    "disturbance", "t", "y", "e", "u", "dhat", "saturated"}] (output 0,
+//    input 0 and the first disturbance estimate, at most "points" rows,
+//    default 1500), "warnings": [...]}
+// Optional request keys: "cases" (these Gamma cases only, by name),
+// "disturbance" (simulate that disturbance case only), "points",
+// "simulate" (default true), "analyze" (default true).
+std::string evaluate(const std::string& request_json);
+
+// `adrc design --emit-header` of one case: {"ok", "header", "file_name"}.
+// Optional: "case" (the Gamma case's name), "double" (bool), "fixed_point" (bool).
+std::string emit_header(const std::string& request_json);
+
+// The library's version ("0.1.0").
+std::string version();
+
+}  // namespace adrc::web
