@@ -129,8 +129,10 @@ Response evaluate(const LoopAnalysis& a, FrequencyRange range, bool bode = false
     Channel c;
     c.mag = r.add("|" + l + "| [1]");
     c.phase = r.add("phase " + l + " [deg]");
-    c.re = r.add("Re " + l + " [1]");
-    c.im = r.add("Im " + l + " [1]");
+    if (!bode) {
+      c.re = r.add("Re " + l + " [1]");
+      c.im = r.add("Im " + l + " [1]");
+    }
     r.l.push_back(c);
   }
   if (!bode) {
@@ -172,6 +174,7 @@ Response evaluate(const LoopAnalysis& a, FrequencyRange range, bool bode = false
     for (std::size_t k = 0; k < K; ++k) {
       r.cols[c.mag - 1].v[k] = std::abs(l[i][k]);
       r.cols[c.phase - 1].v[k] = phase[k];
+      if (bode) continue;
       r.cols[c.re - 1].v[k] = l[i][k].real();
       r.cols[c.im - 1].v[k] = l[i][k].imag();
     }

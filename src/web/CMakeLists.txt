@@ -2,8 +2,9 @@
 # (the wasm preset) it becomes the module adrc_web.js + adrc_web.wasm, and the
 # page of web/ is copied beside it into <build>/web/, ready for any static
 # server. In a native build with tests it is the twin adrc_web_eval, which the
-# tests run on the same requests as the module (tests/web/).
-if(NOT EMSCRIPTEN AND NOT ADRC_BUILD_TESTS)
+# tests run on the same requests as the module (tests/web/; not in the
+# sanitizer build, which does not run them).
+if(NOT EMSCRIPTEN AND (NOT ADRC_BUILD_TESTS OR ADRC_SANITIZE))
   return()
 endif()
 add_library(adrc_web_facade STATIC facade.cpp)

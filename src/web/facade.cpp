@@ -219,11 +219,13 @@ json trace_json(const report::Cell& c, const io::Scenario& s, std::size_t n) {
               {"saturated", sat}};
 }
 
-json loops_json(const std::vector<io::CaseAnalysis>& cases) {
+// The Bode data of each case: of the loop that runs (the sampled one when
+// the design has Ts), or of both kinds.
+json loops_json(const std::vector<io::CaseAnalysis>& cases, bool both) {
   json out = json::array();
   for (const auto& c : cases)
     for (const design::LoopAnalysis* a : {&c.continuous, c.sampled ? &*c.sampled : nullptr}) {
-      if (!a) continue;
+      if (!a || (!both && c.sampled && a == &c.continuous)) continue;
       json cols = json::object();
       for (const auto& col : report::loop_columns(*a, report::figure_range(*a), true)) cols[col.name] = numbers(col.v);
       out.push_back(json{{"case", c.name}, {"kind", report::loop_kind(*a)}, {"columns", cols}});
@@ -257,7 +259,9 @@ std::string controls(const std::string& request_json) {
                                           !acts[static_cast<std::size_t>(row)])))
           continue;
       }
-      controls.push_back(json{{"path", p}, {"value", number(io::numeric_value(r.text, p, r.source))}, {"group", g}});
+      const double v = io::numeric_value(r.text, p, r.source);  // +-inf as "inf", "-inf", as "set" takes them
+      controls.push_back(json{{"path", p}, {"value", std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : number(v)},
+                              {"group", g}});
     }
     json text_controls = json::array();
     const toml::table doc = toml::parse(r.text);
@@ -299,7 +303,7 @@ std::string evaluate(const std::string& request_json) {
       try {
         const auto cases = io::analyze_scenario(s);
         out["analysis"] = io::analysis_json(s, cases);
-        out["loops"] = loops_json(cases);
+        out["loops"] = loops_json(cases, q.value("loops", std::string("shown")) == "all");
       } catch (const std::exception& e) {
         out["analysis_error"] = e.what();
       }

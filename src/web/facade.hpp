@@ -21,7 +21,7 @@ namespace adrc::web {
 // The scenario's numbers that the page offers as controls:
 //   {"ok", "name", "description", "cases": [Gamma case names],
 //    "disturbances": [names], "sampled": bool,
-//    "controls": [{"path", "value", "group"}],
+//    "controls": [{"path", "value" (a number, or "inf" / "-inf"), "group"}],
 //    "choices": [{"path", "value", "options": [...]}]}  (the string settings the file has)
 // group: gamma (only the entries that act: row i of Gamma acts when column i
 // of (B_u'B_u)^-1 B_u' is not zero, eq. 7), observer, lq, sampling, limits,
@@ -33,7 +33,8 @@ std::string controls(const std::string& request_json);
 //    reads back), "design" (`adrc design --json`), "metrics" (`adrc run
 //    --json`; absent without [simulation]), "analysis" (`adrc analyze --json`,
 //    or "analysis_error"), "loops": [{"case", "kind", "columns": {name: [...]}}]
-//    (the frequency responses of `adrc analyze --out`), "traces": [{"Gamma",
+//    (the Bode data of `adrc analyze --out`: w, |L| and phase, of the loop that
+//    runs, or of both kinds with "loops": "all"), "traces": [{"Gamma",
 //    "disturbance", "t", "y", "e", "u", "dhat", "saturated"}] (output 0,
 //    input 0 and the first disturbance estimate, at most "points" rows,
 //    default 1500), "warnings": [...]}

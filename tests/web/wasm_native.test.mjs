@@ -275,7 +275,7 @@ test('random designs: wasm equals native', async (t) => {
       // Diagonal entries and scalars only: Q, R and Gamma stay symmetric and
       // Gamma >= 0 (an off-diagonal entry is refused, as both builds agree).
       const ij = /\[(\d+)\]\[(\d+)\]$/.exec(c.path);
-      if (c.value === null || (ij && ij[1] !== ij[2])) continue;
+      if (typeof c.value !== 'number' || (ij && ij[1] !== ij[2])) continue;
       const v = c.value === 0 ? 50 * next() : c.value * Math.pow(10, 2 * next() - 1);
       set.push([c.path, v]);
     }
@@ -347,6 +347,11 @@ test('bad requests: the same error, with the stage and the CLI wording, from bot
     assert.equal(w.stage, stage, `${req.slice(0, 80)}: ${w.error}`);
     assert.match(w.error, message);
   }
+  // Infinite limits travel as "inf" / "-inf" both ways.
+  const inf = { text, source: file, set: [['limits.u_min[0]', '-inf'], ['limits.u_max[0]', 'inf']] };
+  const ci = JSON.parse(M.controls(JSON.stringify(inf)));
+  assert.deepEqual(ci, JSON.parse(execFileSync(nativeEval, ['controls'], { input: JSON.stringify(inf) }).toString()));
+  assert.deepEqual(ci.controls.filter((c) => c.group === 'limits').map((c) => c.value), ['-inf', 'inf']);
   // The header: a continuous design is refused with the emitter's message.
   const continuous = fs.readFileSync(path.join(webDir, 'scenarios', 'paper_case_study.toml'), 'utf8');
   const h = JSON.parse(M.emit_header(JSON.stringify({ text: continuous, source: 'paper_case_study.toml', case: 'diag(1,10)' })));

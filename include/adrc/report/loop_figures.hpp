@@ -62,7 +62,8 @@ std::vector<double> figure_grid(const design::LoopAnalysis& a, FrequencyRange ra
 std::string loop_csv(const design::LoopAnalysis& a, FrequencyRange range);
 
 // The same columns at full precision (the web tuner's Bode plot, src/web/);
-// bode: only w and the loop's (L, and l_i for several inputs).
+// bode: only w, the magnitudes and the phases of the loop (L, and l_i for
+// several inputs).
 struct LoopColumn {
   std::string name;
   std::vector<double> v;

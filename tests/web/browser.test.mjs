@@ -1,0 +1,432 @@
+// The web tuner in a real browser (issue 15): the page of build/wasm/web, served
+// by a static server of its own, driven by playwright-core in Debian's
+// chromium. It checks that the page is interactive, that a slider's result
+// equals the native CLI's on the exported TOML, the warnings and the error
+// messages (the CLI's words), the exports, and takes the screenshot of
+// docs/web_tuner.md.
+//
+//   cd /work/main && node --test tests/web/browser.test.mjs
+//
+// Environment: ADRC_WEB_DIR (default build/wasm/web), ADRC_CLI (default
+// build/release/adrc), ADRC_ARTIFACTS (default build/wasm/artifacts; the
+// screenshot web_tuner.png goes there), relative to the repository root;
+// ADRC_WEB_LOAD_BUDGET_MS (default 10000), the bound on load to first metrics.
+// It prints its timings: "# web tuner timings: {...}".
+// Skipped, with the reason, without playwright-core (tests/web: npm ci),
+// /usr/bin/chromium or the built site.
+import { describe, it, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const WEB = path.resolve(root, process.env.ADRC_WEB_DIR || 'build/wasm/web');
+const CLI = path.resolve(root, process.env.ADRC_CLI || 'build/release/adrc');
+const ART = path.resolve(root, process.env.ADRC_ARTIFACTS || 'build/wasm/artifacts');
+const CHROMIUM = '/usr/bin/chromium';
+// The page's default scenario: the web's case study (h = Ts), or the sampled case study.
+const DEFAULTS = ['examples/web_case_study.toml', 'paper_case_study_sampled.toml'];
+let SCENARIO = null;
+const GAMMA = 'compensator.Gamma[diag(1,10)].value[1][1]';
+
+let chromium = null;
+let skip = false;
+try {
+  ({ chromium } = await import('playwright-core'));
+} catch (e) {
+  skip = `playwright-core is not installed (cd tests/web && npm ci): ${e.message}`;
+}
+if (!skip && !fs.existsSync(CHROMIUM)) skip = `${CHROMIUM} is missing (apt-get install chromium)`;
+if (!skip && !fs.existsSync(path.join(WEB, 'adrc_web.wasm')))
+  skip = `${WEB} has no adrc_web.wasm: build the site first (cmake --preset wasm && cmake --build --preset wasm)`;
+if (skip) console.log(`# web tuner browser test skipped: ${skip}`);
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.toml': 'text/plain; charset=utf-8',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+};
+
+// A static server of WEB on 127.0.0.1, a free port.
+function serve(dir) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://localhost');
+    let rel = decodeURIComponent(url.pathname);
+    if (rel.endsWith('/')) rel += 'index.html';
+    const file = path.join(dir, path.normalize(rel).replace(/^([/\\])+/, ''));
+    if (!file.startsWith(dir + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404, { 'Content-Type': 'text/plain' });
+      return res.end('not found');
+    }
+    res.writeHead(200, {
+      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
+      'Cache-Control': 'no-store',
+    });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+// The CLI on a scenario text, written as NAME in a temporary folder and run
+// from there, so that its messages start with the same source as the page's.
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'adrc-web-'));
+function cli(args, name, text) {
+  fs.mkdirSync(path.dirname(path.join(tmp, name)), { recursive: true });
+  fs.writeFileSync(path.join(tmp, name), text);
+  const r = spawnSync(CLI, [args[0], name, ...args.slice(1)], { cwd: tmp, encoding: 'utf8' });
+  const error = (r.stderr.match(/^adrc: error: ([\s\S]*?)\n?$/m) || [])[1] || null;
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr, error };
+}
+const rel = (a, b) => Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), 1e-300);
+
+// Two design JSONs agree: the same keys, texts (numbers in them aside) and
+// flags; every gain matrix (K_lq, L, F, G, Gamma) to 1e-12 relative to its
+// largest entry; poles and rates to 1e-7 relative to their set's largest
+// (a repeated pole is ill-conditioned: wasm's portable numerics and the
+// native SLICOT build round differently).
+function compareDesign(page, native, where = 'design') {
+  const gains = new Set(['K_lq', 'L', 'F', 'G', 'Gamma', 'Gamma_effective', 'A', 'B_u', 'B_f', 'C']);
+  const walk = (a, b, p, key, scale) => {
+    if (typeof a === 'number' || typeof b === 'number') {
+      assert.equal(typeof a, typeof b, `${p}: ${a} vs ${b}`);
+      const tol = gains.has(key) ? 1e-12 : 1e-7;
+      assert.ok(Math.abs(a - b) <= tol * Math.max(scale, Math.abs(a), Math.abs(b), 1e-300), `${p}: page ${a}, CLI ${b}`);
+    } else if (Array.isArray(a)) {
+      assert.ok(Array.isArray(b) && a.length === b.length, `${p}: array lengths`);
+      const s = Math.max(0, ...a.flat(3).filter((x) => typeof x === 'number').map(Math.abs));
+      a.forEach((x, i) => walk(x, b[i], `${p}[${i}]`, key, Math.max(s, scale)));
+    } else if (a && typeof a === 'object') {
+      assert.deepEqual(Object.keys(a), Object.keys(b), `${p}: keys`);
+      for (const k of Object.keys(a)) walk(a[k], b[k], `${p}.${k}`, k, 0);
+    } else if (typeof a === 'string') {
+      const mask = (s) => s.replace(/[-+]?\d+(\.\d+)?(e[-+]?\d+)?/gi, '#');
+      assert.equal(mask(a), mask(b), `${p}`);
+    } else assert.equal(a, b, p);
+  };
+  walk(page, native, where, '', 0);
+}
+
+// A skip is one skipped test (counted as such), not a silently empty suite.
+if (skip) it('web tuner in chromium', { skip }, () => {});
+else describe('web tuner in chromium', { timeout: 120000 }, () => {
+  let server, browser, page, base;
+  const pageErrors = [];
+  let original = null;
+  const timings = {};
+
+  before(async () => {
+    assert.ok(fs.existsSync(CLI), `${CLI} is missing: build it (cmake --build --preset release) or set ADRC_CLI`);
+    fs.mkdirSync(ART, { recursive: true });
+    server = await serve(WEB);
+    base = `http://127.0.0.1:${server.address().port}/`;
+    browser = await chromium.launch({
+      executablePath: CHROMIUM,
+      headless: true,
+      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync'],
+    });
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+    page = await context.newPage();
+    page.on('pageerror', (e) => pageErrors.push(String(e)));
+    page.on('console', (m) => m.type() === 'error' && pageErrors.push(m.text()));
+  });
+
+  after(async () => {
+    if (browser) await browser.close();
+    if (server) await new Promise((r) => server.close(r));
+    fs.rmSync(tmp, { recursive: true, force: true });
+    console.log(`# web tuner timings: ${JSON.stringify(timings)}`);
+  });
+
+  // Page helpers.
+  const counters = () => page.evaluate(() => ({ results: +(document.body.dataset.results || 0), good: +(document.body.dataset.good || 0) }));
+  const metricsHtml = () => page.$eval('#metrics', (t) => t.innerHTML);
+  const iae = (gamma, d) => page.$eval(`#metrics [data-iae][data-case="${gamma}"][data-disturbance="${d}"]`, (e) => Number(e.dataset.iae));
+  const visibleText = (sel) => page.$eval(sel, (e) => (e.hidden || e.offsetParent === null ? null : e.textContent));
+  // Waits until at least one more evaluate reply than `before` is applied and the worker is idle.
+  const settled = (before, key = 'results') =>
+    page.waitForFunction(([n, k]) => +(document.body.dataset[k] || 0) > n && document.body.dataset.state === 'idle', [before[key], key], { polling: 20 });
+  // Types a value into a control's number field (Enter applies it).
+  async function type(p, value) {
+    const field = page.locator(`input.num[data-path="${p}"]`);
+    await field.fill(String(value));
+    await field.press('Enter');
+  }
+  async function typeAndSettle(p, value) {
+    const c = await counters();
+    await type(p, value);
+    await settled(c);
+  }
+
+  it('loads the default scenario and is interactive', async () => {
+    const t0 = Date.now();
+    await page.goto(base, { waitUntil: 'commit' });
+    await page.waitForSelector('#metrics [data-iae]', { timeout: 20000 });
+    timings.load_to_metrics_ms = Date.now() - t0;
+    // Then the loop analysis (the page shows the run first, then everything).
+    await page.waitForFunction(() => window.adrcTuner.result && window.adrcTuner.result.analysis && document.body.dataset.state === 'idle');
+    timings.load_to_complete_ms = Date.now() - t0;
+    // The page's own milestones, from navigation start: the controls built, the first table, all drawn.
+    const T = await page.evaluate(() => window.adrcTuner.timings);
+    timings.page_controls_ms = Math.round(T.controls);
+    timings.page_first_metrics_ms = Math.round(T.firstResult);
+    timings.page_complete_ms = Math.round(T.firstComplete);
+    timings.library_first_ms = Number(await page.$eval('#timing', (e) => e.dataset.ms));
+    SCENARIO = await page.$eval('#scenario-select', (s) => s.value);
+    assert.ok(DEFAULTS.includes(SCENARIO), SCENARIO);
+    original = fs.readFileSync(path.join(WEB, 'scenarios', SCENARIO), 'utf8');
+    const options = await page.$$eval('#scenario-select option', (o) => o.map((x) => x.value));
+    assert.ok(options.includes('paper_case_study.toml') && options.includes('examples/dc_motor.toml'), options.join());
+    // one row per Γ case, the sliders of the acting Γ entries, Q, R, Ts, ...
+    const rows = await page.$$eval('#metrics tbody tr', (r) => r.length);
+    assert.equal(rows, 4);
+    for (const p of [GAMMA, 'lq.R[0][0]', 'lq.Q[0][0]', 'observer.poles[0]', 'sampling.Ts', 'limits.u_max[0]',
+      'simulation.plant.b', 'simulation.disturbance[sin].terms[0].amp'])
+      assert.equal(await page.locator(`input[type=range][data-path="${p}"]`).count(), 1, p);
+    assert.equal(await page.locator('input[type=range][data-path="compensator.Gamma[diag(1,10)].value[0][0]"]').count(), 0,
+      'a Γ entry that does not act is not offered');
+    assert.equal(await visibleText('#error'), null);
+    assert.equal(await visibleText('#warning'), null);
+    // The page aims at 1 s; the bound is loose for a loaded machine (ADRC_WEB_LOAD_BUDGET_MS).
+    const budget = Number(process.env.ADRC_WEB_LOAD_BUDGET_MS || 10000);
+    assert.ok(timings.load_to_metrics_ms < budget, `the first metrics after ${timings.load_to_metrics_ms} ms (budget ${budget} ms)`);
+  });
+
+  let exported = null, moved = null;
+  it('a slider move redraws, coalesced, and equals the native CLI on the exported TOML', async () => {
+    await page.click('#pin'); // compare mode: the file's design stays drawn
+    const range = page.locator(`input[type=range][data-path="${GAMMA}"]`);
+    // A burst of input events, as a drag makes: only the newest waiting one is computed.
+    let c = await counters();
+    const t0 = Date.now();
+    await range.evaluate((el) => {
+      for (const p of [520, 560, 600, 640, 680, 700]) {
+        el.value = p;
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }
+    });
+    await settled(c, 'good');
+    timings.slider_burst_ms = Date.now() - t0;
+    const after = await counters();
+    assert.ok(after.results - c.results <= 2, `6 input events computed ${after.results - c.results} times`);
+    moved = Number(await page.inputValue(`input.num[data-path="${GAMMA}"]`));
+    assert.ok(moved > 10 && moved < 100, `slider value ${moved}`);
+
+    // One more move, timed from the event to the redrawn table.
+    c = await counters();
+    const t1 = Date.now();
+    await range.evaluate((el) => {
+      el.value = 720;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await settled(c, 'good');
+    timings.slider_redraw_ms = Date.now() - t1;
+    timings.slider_library_ms = Number(await page.$eval('#timing', (e) => e.dataset.ms));
+    timings.slider_draw_ms = Number(await page.$eval('#timing', (e) => e.dataset.drawMs));
+    assert.ok(Number.isFinite(timings.slider_library_ms) && Number.isFinite(timings.slider_draw_ms), 'the compute time is shown');
+    moved = Number(await page.inputValue(`input.num[data-path="${GAMMA}"]`));
+    const shown = await iae('diag(1,10)', 'sin');
+    assert.equal(await page.$eval('#metrics [data-iae][data-case="diag(1,10)"]', (e) => e.closest('td').title), String(shown));
+    assert.ok(await page.locator('#metrics small.diff').count() > 0, 'the metrics diff against the pin');
+
+    // Download TOML: the file's text with the one number changed.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-toml')]);
+    assert.equal(download.suggestedFilename(), path.basename(SCENARIO));
+    exported = fs.readFileSync(await download.path(), 'utf8');
+    const a = original.split('\n'), b = exported.split('\n');
+    assert.equal(a.length, b.length);
+    const changed = a.map((l, i) => [l, b[i]]).filter(([x, y]) => x !== y);
+    assert.equal(changed.length, 1, JSON.stringify(changed));
+    const expectLine = changed[0][0].replace('[0.0, 10.0]]', `[0.0, ${Number.isInteger(moved) ? moved.toFixed(1) : moved}]]`);
+    assert.equal(changed[0][1], expectLine);
+
+    // adrc run --json on it: the same IAE to 1e-9.
+    const run = cli(['run', '--json'], SCENARIO, exported);
+    assert.equal(run.status, 0, run.stderr);
+    const row = JSON.parse(run.stdout).cases.find((x) => x.Gamma === 'diag(1,10)' && x.disturbance === 'sin');
+    timings.iae_page = shown;
+    timings.iae_cli = row.iae[0];
+    assert.ok(rel(shown, row.iae[0]) <= 1e-9, `IAE page ${shown}, CLI ${row.iae[0]}`);
+    // Every case of the table, too.
+    for (const g of ['conventional', 'diag(1,1)', 'diag(1,100)']) {
+      const r = JSON.parse(run.stdout).cases.find((x) => x.Gamma === g && x.disturbance === 'sin');
+      assert.ok(rel(await iae(g, 'sin'), r.iae[0]) <= 1e-9, g);
+    }
+    // adrc design --json on it: the page's design reply.
+    const design = cli(['design', '--json'], SCENARIO, exported);
+    assert.equal(design.status, 0, design.stderr);
+    const reply = await page.evaluate(() => window.adrcTuner.result);
+    assert.equal(reply.resolved, exported);
+    compareDesign(reply.design, JSON.parse(design.stdout));
+  });
+
+  it('takes the screenshot', async () => {
+    await page.evaluate(() => document.activeElement && document.activeElement.blur());
+    await page.mouse.move(640, 790);
+    await page.waitForTimeout(100);
+    await page.screenshot({ path: path.join(ART, 'web_tuner.png') });
+    assert.ok(fs.statSync(path.join(ART, 'web_tuner.png')).size > 10000);
+  });
+
+  it('warns of a sampled loop with spectral radius >= 1', async () => {
+    const before = await metricsHtml();
+    await typeAndSettle('sampling.Ts', 0.01);
+    await page.waitForSelector('#warning:not([hidden])', { timeout: 10000 });
+    const w = await visibleText('#warning');
+    assert.match(w, /spectral radius \S+ ≥ 1/);
+    // The run diverges: the CLI's message, and the last good table stays.
+    const native = cli(['run', '--json'], SCENARIO, original.replace('Ts = 0.001', 'Ts = 0.01'));
+    assert.notEqual(native.status, 0);
+    assert.equal(await visibleText('#error-text'), native.error);
+    assert.equal(await metricsHtml(), before);
+    await typeAndSettle('sampling.Ts', 0.001);
+    assert.equal(await visibleText('#warning'), null);
+    assert.equal(await visibleText('#error'), null);
+  });
+
+  it('switches the disturbance case', async () => {
+    let c = await counters();
+    await page.selectOption('#disturbance-select', 'pulse');
+    await settled(c, 'good');
+    const run = JSON.parse(cli(['run', '--json'], SCENARIO, exported).stdout);
+    const shown = await page.$$eval('#metrics [data-iae]', (e) => e.map((x) => [x.dataset.case, x.dataset.disturbance, Number(x.dataset.iae)]));
+    assert.equal(shown.length, 4);
+    for (const [g, d, v] of shown) {
+      assert.equal(d, 'pulse');
+      assert.ok(rel(v, run.cases.find((r) => r.Gamma === g && r.disturbance === d).iae[0]) <= 1e-9, g);
+    }
+    c = await counters();
+    await page.selectOption('#disturbance-select', 'sin');
+    await settled(c, 'good');
+  });
+
+  it('a string setting (set_text): a ZOH ESO makes the conventional sampled loop unstable', async () => {
+    const sel = 'select[data-path="sampling.discretization"]';
+    assert.equal(await page.locator(sel).count(), 1, 'the discretization is offered');
+    let c = await counters();
+    await page.selectOption(sel, 'zoh');
+    await settled(c, 'good');
+    const w = await visibleText('#warning');
+    assert.match(w || '', /conventional: the sampled loop is unstable \(spectral radius 1\.001\d* ≥ 1\)/);
+    // The CLI's analysis of the exported file: the same spectral radius.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-toml')]);
+    const text = fs.readFileSync(await download.path(), 'utf8');
+    assert.match(text, /discretization = "zoh"/);
+    const native = cli(['analyze', '--json'], SCENARIO, text);
+    assert.equal(native.status, 0, native.stderr);
+    const reply = await page.evaluate(() => window.adrcTuner.result);
+    const rho = (a) => a.cases.map((k) => k.sampled.spectral_radius);
+    rho(reply.analysis).forEach((r, i) => assert.ok(rel(r, rho(JSON.parse(native.stdout))[i]) <= 1e-9, `case ${i}: ${r}`));
+    c = await counters();
+    await page.selectOption(sel, 'euler');
+    await settled(c, 'good');
+    assert.equal(await visibleText('#warning'), null);
+  });
+
+  it('warns of a refused design with the CLI message', async () => {
+    const before = await metricsHtml();
+    await typeAndSettle('observer.poles[0]', 400);
+    const native = cli(['design'], SCENARIO, original.replace('poles = [-400.0,', 'poles = [400.0,'));
+    assert.notEqual(native.status, 0);
+    assert.match(native.error, /observer: poles must be stable/);
+    const w = await visibleText('#warning');
+    assert.ok(w && w.includes(native.error), `warning ${w}; CLI ${native.error}`);
+    assert.equal(await metricsHtml(), before);
+    await typeAndSettle('observer.poles[0]', -400);
+    assert.equal(await visibleText('#warning'), null);
+  });
+
+  it('names the field of a non-numeric value and sends nothing', async () => {
+    const before = await metricsHtml();
+    const c = await counters();
+    await type('lq.R[0][0]', 'abc');
+    await page.waitForSelector('#error:not([hidden])');
+    const e = await visibleText('#error-text');
+    assert.match(e, /lq\.R\[0\]\[0\]/);
+    assert.match(e, /"abc"/);
+    assert.match(e, /number is expected/);
+    await page.waitForTimeout(150);
+    assert.deepEqual(await counters(), c, 'nothing was sent');
+    assert.equal(await metricsHtml(), before);
+  });
+
+  it('shows the library message of an out-of-range value', async () => {
+    const before = await metricsHtml();
+    // R < 0: the design refuses it.
+    await typeAndSettle('lq.R[0][0]', -1);
+    let native = cli(['design'], SCENARIO, original.replace('R = [[100.0]]', 'R = [[-1.0]]'));
+    assert.match(native.error, /R must be symmetric positive definite/);
+    assert.ok((await visibleText('#warning')).includes(native.error));
+    assert.equal(await metricsHtml(), before);
+    await typeAndSettle('lq.R[0][0]', 100);
+    // Γ not PSD: the scenario check refuses it.
+    await typeAndSettle(GAMMA, -5);
+    native = cli(['design'], SCENARIO, original.replace('[0.0, 10.0]]', '[0.0, -5.0]]'));
+    assert.match(native.error, /Gamma \(symmetric part\) must be positive semidefinite/);
+    assert.equal(await visibleText('#error-text'), native.error);
+    assert.equal(await metricsHtml(), before);
+    await typeAndSettle(GAMMA, moved);
+    assert.equal(await visibleText('#error'), null);
+    assert.equal(await metricsHtml(), before.replace(/data-rev="\d+"/, ''), 'the same result again');
+  });
+
+  it('shows the parse error of a malformed file and keeps the scenario', async () => {
+    const before = await metricsHtml();
+    const broken = 'name = "broken"\n[plant\nbuiltin = "case_study"\n';
+    await page.setInputFiles('#file-input', { name: 'broken.toml', mimeType: 'text/plain', buffer: Buffer.from(broken) });
+    await page.waitForSelector('#error:not([hidden])');
+    const native = cli(['design'], 'broken.toml', broken);
+    assert.match(native.error, /line 2/);
+    assert.equal(await visibleText('#error-text'), native.error);
+    assert.equal(await metricsHtml(), before);
+    assert.equal(await page.$eval('#scenario-select', (s) => s.value), SCENARIO);
+  });
+
+  it('downloads a header, and shows why a continuous design has none', async () => {
+    await page.selectOption('#header-case', 'diag(1,10)');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-header')]);
+    assert.equal(download.suggestedFilename(), `${path.basename(SCENARIO, '.toml')}_diag_1_10.h`);
+    const header = fs.readFileSync(await download.path(), 'utf8');
+    assert.match(header, /Generated by adrc/);
+    // The continuous case study: the CLI's refusal.
+    const c = await counters();
+    await page.selectOption('#scenario-select', 'paper_case_study.toml');
+    await settled(c, 'good');
+    assert.equal(await page.$eval('#loop-kind', (s) => s.value), 'continuous');
+    await page.selectOption('#header-case', 'diag(1,10)');
+    await page.click('#export-header');
+    await page.waitForSelector('#error:not([hidden])');
+    const text = fs.readFileSync(path.join(WEB, 'scenarios', 'paper_case_study.toml'), 'utf8');
+    const native = cli(['design', '--emit-header', 'out.h', '--case', 'diag(1,10)'], 'paper_case_study.toml', text);
+    assert.match(native.error, /the design is continuous/);
+    assert.equal(await visibleText('#error-text'), native.error);
+  });
+
+  it('loads a file dropped on the page', async () => {
+    const text = fs.readFileSync(path.join(WEB, 'scenarios', 'paper_iwp.toml'), 'utf8');
+    const c = await counters();
+    const dt = await page.evaluateHandle((t) => {
+      const d = new DataTransfer();
+      d.items.add(new File([t], 'iwp.toml', { type: 'text/plain' }));
+      return d;
+    }, text);
+    await page.dispatchEvent('body', 'drop', { dataTransfer: dt });
+    await settled(c, 'good');
+    assert.equal(await page.$eval('#scenario-select', (s) => s.value), 'file:iwp.toml');
+    const run = JSON.parse(cli(['run', '--json'], 'iwp.toml', text).stdout);
+    const shown = await page.$$eval('#metrics [data-iae]', (e) => e.map((x) => [x.dataset.case, x.dataset.disturbance, Number(x.dataset.iae)]));
+    assert.equal(shown.length, run.cases.filter((r) => r.disturbance === shown[0][1]).length);
+    for (const [g, d, v] of shown) assert.ok(rel(v, run.cases.find((r) => r.Gamma === g && r.disturbance === d).iae[0]) <= 1e-9, g);
+    assert.deepEqual(pageErrors, []);
+  });
+});
