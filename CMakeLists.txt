@@ -44,7 +44,6 @@ if(ADRC_SANITIZE)
 endif()
 if(ADRC_FUZZ)  # coverage instrumentation for libFuzzer in everything; fuzz/ links the driver
   add_compile_options(-fsanitize=fuzzer-no-link)
-  list(APPEND ADRC_WARNINGS -Wno-error)  # clang warns where gcc does not; gcc's builds keep -Werror
 endif()
 
 if(EMSCRIPTEN)
