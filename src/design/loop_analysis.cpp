@@ -252,8 +252,19 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
     return margins([&](double w) { return 1.0 / CL(w)(row, col) - 1.0; }, a.grid, v, a.Ts);
   };
   if (m == 1) {
-    const FrequencyResponse Li(s.loop_input);
-    a.input.push_back(margins([&](double w) { return Li.scalar(w); }, a.grid, a.Ts));
+    // L = K(w) P_u(w), the factors' responses multiplied: orders n_K and n
+    // solved apart cost n_K^3 + n^3 against (n_K + n)^3 for L's series form.
+    const FrequencyResponse Kf(s.controller), Pf(subsystem(s.plant, range(0, nz), range(0, m)));
+    ComplexMatrix Kw, Pw;
+    const auto l = [&](double w) {
+      Kf.evaluate(w, Kw);
+      Pf.evaluate(w, Pw);
+      if (!Kw.allFinite() || !Pw.allFinite()) return std::complex<double>(kInf);  // at a pole, as L's own solve
+      std::complex<double> v = 0;
+      for (Eigen::Index j = 0; j < nz; ++j) v += Kw(0, j) * Pw(j, 0);
+      return v;
+    };
+    a.input.push_back(margins(l, a.grid, a.Ts));
   } else {
     for (Eigen::Index i = 0; i < m; ++i) a.input.push_back(sensitivity_margins(i, i));
   }
@@ -279,17 +290,26 @@ LoopAnalysis analyze_loop(const PlantModel& p, const Design& d, const LoopOption
       [&](const ComplexMatrix& G) { return max_singular_value(G.block(m, m, r, q)); },             // d -> y
       [&](const ComplexMatrix& G) { return max_singular_value(G.topLeftCorner(m, m) - 0.5 * Im); },  // S_i - I/2
   };
+  // One loop (m = nz = 1): S_o = 1/(1 + PK) is S_i = 1/(1 + KP), so blocks 2, 3 are blocks 0, 1.
+  const bool one_loop = m == 1 && nz == 1;
   std::vector<PeakGain> peaks(block.size());
   std::vector<double> values(K);
   for (std::size_t b = 0; b < block.size(); ++b) {
+    if (one_loop && (b == 2 || b == 3)) continue;
     for (std::size_t k = 0; k < K; ++k) values[k] = block[b](Gk[k]);
     peaks[b] = grid_peak([&](double w) { return block[b](cl(w)); }, a.grid, values);
   }
-  const StateSpace S = s.input_sensitivity(), Sout = s.output_sensitivity();
+  const StateSpace S = s.input_sensitivity();
   a.Ms = hinfnorm(S, peaks[0], a.poles);
   a.Mt = hinfnorm(complement(S), peaks[1], a.poles);
-  a.Ms_output = hinfnorm(Sout, peaks[2], a.poles);
-  a.Mt_output = hinfnorm(complement(Sout), peaks[3], a.poles);
+  if (one_loop) {
+    a.Ms_output = a.Ms;
+    a.Mt_output = a.Mt;
+  } else {
+    const StateSpace Sout = s.output_sensitivity();
+    a.Ms_output = hinfnorm(Sout, peaks[2], a.poles);
+    a.Mt_output = hinfnorm(complement(Sout), peaks[3], a.poles);
+  }
   const StateSpace nu = s.noise_to_u();
   a.noise_to_u = hinfnorm(nu, peaks[4], a.poles);
   a.noise_to_u_h2 = h2norm(nu);

@@ -100,6 +100,23 @@ std::complex<double> FrequencyResponse::variable(double w) const {
   return sys_.discrete() ? std::polar(1.0, w * sys_.Ts) : std::complex<double>(0.0, w);
 }
 
+namespace {
+
+// 1 / z by Smith's method (1962): two real divisions, no overflow of |z|^2;
+// libgcc's __divdc3 (what 1.0 / z calls, for C99 Annex G's infinities) was
+// an eighth of the loop analysis. z is finite and nonzero here.
+inline std::complex<double> reciprocal(std::complex<double> z) {
+  const double a = z.real(), b = z.imag();
+  if (std::abs(a) >= std::abs(b)) {
+    const double r = b / a, d = a + b * r;
+    return {1.0 / d, -r / d};
+  }
+  const double r = a / b, d = a * r + b;
+  return {r / d, -1.0 / d};
+}
+
+}  // namespace
+
 template <class Out>
 void FrequencyResponse::eval(double w, Out& G) const {
   using cd = std::complex<double>;
@@ -127,7 +144,7 @@ void FrequencyResponse::eval(double w, Out& G) const {
       for (Eigen::Index j = 0; j < n; ++j) std::swap(a[k + j * n], a[p + j * n]);
       for (Eigen::Index j = 0; j < m; ++j) std::swap(x[k + j * n], x[p + j * n]);
     }
-    const cd r = 1.0 / a[k + k * n];
+    const cd r = reciprocal(a[k + k * n]);
     inv_pivot_[k] = r;
     for (Eigen::Index i = k + 1; i < n; ++i) a[i + k * n] *= r;
     for (Eigen::Index j = k + 1; j < n; ++j) {
@@ -154,6 +171,11 @@ ComplexMatrix FrequencyResponse::operator()(double w) const {
   ComplexMatrix G = Dc_;
   eval(w, G);
   return G;
+}
+
+void FrequencyResponse::evaluate(double w, ComplexMatrix& G) const {
+  G = Dc_;
+  eval(w, G);
 }
 
 std::complex<double> FrequencyResponse::scalar(double w) const {

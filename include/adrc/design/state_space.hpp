@@ -67,6 +67,8 @@ class FrequencyResponse {
  public:
   explicit FrequencyResponse(const StateSpace& sys);
   ComplexMatrix operator()(double w) const;
+  // The same into G, which allocates only the first time (G takes D's size).
+  void evaluate(double w, ComplexMatrix& G) const;
   // G(w) of a 1 x 1 system, without allocating (throws DesignError otherwise).
   std::complex<double> scalar(double w) const;
   // The complex variable at w: jw, or e^{jwTs}.

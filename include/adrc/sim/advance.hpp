@@ -4,7 +4,6 @@
 // Dormand-Prince 5(4) with the step size carried over between intervals.
 #pragma once
 
-#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -34,12 +33,12 @@ struct Rk4Advance {
 
 // Error-controlled Dormand-Prince 5(4) from t0 to exactly t1; the step size
 // carries over between intervals. The FSAL derivative is dropped whenever the
-// right-hand side changed at t0 (a breakpoint or a new sample). What is left
-// of the interval is split into equal steps no longer than the proposed dt
-// (ceil(left / dt) of them), instead of full steps and a short last one: on a
-// grid a few dt wide that saves the short step (the case study's Monte Carlo:
-// 5 -> 4 steps per 10 ms at rtol 1e-6), and each step is only shorter than
-// the controller asked for, so no less accurate.
+// right-hand side changed at t0 (a breakpoint or a new sample). Full steps
+// of the proposed dt until at most 2 dt are left, then two halves, instead of
+// a full step and a short last one: the same ceil(left / dt) steps as equal
+// ones would take, which on a grid a few dt wide saves the short step (the
+// case study's Monte Carlo at rtol 1e-6: 5 -> 4 steps per 10 ms), and each
+// step is only shorter than the controller asked for, so no less accurate.
 template <class State>
 struct Dopri5Advance {
   using state_type = State;
@@ -59,10 +58,8 @@ struct Dopri5Advance {
     int rejects = 0;
     for (;;) {
       const double left = t1 - t;
-      // 1 - 1e-12: a span that is n dt up to rounding takes n steps, not n + 1
-      const double pieces = std::ceil(left / dt * (1 - 1e-12));
-      const bool last = !(pieces > 1);
-      double step = last ? left : left / pieces;
+      const bool last = dt >= left;
+      double step = last ? left : (2 * dt >= left ? 0.5 * left : dt);
       if (stepper.try_step(sys, s, t, step) == fail) {
         dt = step;
         if (++rejects > 10000 || !(dt > 1e-12 * span))
