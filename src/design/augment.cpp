@@ -21,6 +21,11 @@ void validate(const PlantModel& p) {
   detail::require_finite(where, "B_u", p.Bu);
   detail::require_finite(where, "B_f", p.Bf);
   detail::require_finite(where, "C", p.C);
+  if (p.Cm.size() > 0) {
+    if (p.Cm.cols() != n)
+      detail::fail(where, "Cm must have n = " + std::to_string(n) + " columns, got " + detail::shape(p.Cm));
+    detail::require_finite(where, "Cm", p.Cm);
+  }
 }
 
 // Eq. (3), with the identity block generalized to B_f.

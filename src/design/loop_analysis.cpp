@@ -63,6 +63,7 @@ StateSpace controller(const Design& d, const LoopOptions& opt) {
 // and the past inputs w_i = u_{k-i}, i = 1 .. j + [f > 0], are states after x.
 StateSpace plant_system(const PlantModel& p, bool measured, double Ts, double delay) {
   const auto n = p.A.rows(), r = p.C.rows(), m = p.Bu.cols(), q = p.Bf.cols();
+  const auto nm = p.Cm.size() > 0 ? p.Cm.rows() : n;  // the measured state's size
   if (delay > 0 && !(Ts > 0))
     throw DesignError("loop analysis: an input delay (" + std::to_string(delay) +
                       " s) needs the sampled loop: the continuous loop with a delay is not rational");
@@ -109,9 +110,14 @@ StateSpace plant_system(const PlantModel& p, bool measured, double Ts, double de
     P.A = p.A;
     P.B << p.Bu, p.Bf;
   }
-  P.C = Matrix::Zero(measured ? r + n : r, N);
+  P.C = Matrix::Zero(measured ? r + nm : r, N);
   P.C.topLeftCorner(r, n) = p.C;
-  if (measured) P.C.block(r, 0, n, n).setIdentity();
+  if (measured) {
+    if (p.Cm.size() > 0)
+      P.C.block(r, 0, nm, n) = p.Cm;
+    else
+      P.C.block(r, 0, n, n).setIdentity();
+  }
   P.D = Matrix::Zero(P.C.rows(), m + q);
   return P;
 }
@@ -123,9 +129,12 @@ std::string loop_refusal(const PlantModel& p, const Design& d) {
   if (p.Bu.cols() != d.aug.Bu.cols() || p.C.rows() != d.aug.C.rows())
     return "the plant has m = " + std::to_string(p.Bu.cols()) + " inputs and r = " + std::to_string(p.C.rows()) +
            " outputs, the design " + std::to_string(d.aug.Bu.cols()) + " and " + std::to_string(d.aug.C.rows());
-  if (d.G.size() > 0 && p.A.rows() != n_design)
-    return "the design feeds back the measured state (a G term, n = " + std::to_string(n_design) +
-           "), the plant has " + std::to_string(p.A.rows()) + " states: the loop needs a plant of the design's order";
+  const auto nm = p.Cm.size() > 0 ? p.Cm.rows() : p.A.rows();
+  if (d.G.size() > 0 && nm != n_design)
+    return "the design feeds back the measured state (a G term, n = " + std::to_string(n_design) + "), the plant " +
+           (p.Cm.size() > 0 ? "measures " + std::to_string(nm) + " states"
+                            : "has " + std::to_string(p.A.rows()) + " states and no measured-state map") +
+           ": the loop needs a measured state of the design's order";
   return "";
 }
 

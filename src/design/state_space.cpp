@@ -1,6 +1,7 @@
 #include "adrc/design/state_space.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -62,8 +63,12 @@ ComplexVector poles(const StateSpace& s) {
 bool is_stable(const StateSpace& s) { return is_stable(poles(s), s.discrete()); }
 
 bool is_stable(const ComplexVector& p, bool discrete) {
+  // A pole within 1e-10 of the boundary is a computed integrator (the IWP's
+  // wheel-speed level at z = 1 - 4e-14): marginal, and its gramian singular.
+  constexpr double tol = 1e-10;
   for (Eigen::Index i = 0; i < p.size(); ++i)
-    if (discrete ? !(std::abs(p[i]) < 1) : !(p[i].real() < 0)) return false;
+    if (discrete ? !(std::abs(p[i]) < 1 - tol) : !(p[i].real() < -tol * std::max(1.0, std::abs(p[i]))))
+      return false;
   return true;
 }
 

@@ -69,16 +69,19 @@ void bind_design(py::module_& m) {
   py::class_<design::PlantModel>(m, "PlantModel",
                                  "The plant model of eq. (1): x' = A x + B_u u + B_f f, y = C x "
                                  "(include/adrc/design/augment.hpp).")
-      .def(py::init([](const Matrix& A, const Matrix& Bu, const Matrix& Bf, const Matrix& C) {
-             design::PlantModel p{A, Bu, Bf, C};
+      .def(py::init([](const Matrix& A, const Matrix& Bu, const Matrix& Bf, const Matrix& C, const Matrix& Cm) {
+             design::PlantModel p{A, Bu, Bf, C, Cm};
              design::validate(p);
              return p;
            }),
-           py::arg("A"), py::arg("Bu"), py::arg("Bf"), py::arg("C"))
+           py::arg("A"), py::arg("Bu"), py::arg("Bf"), py::arg("C"), py::arg("Cm") = Matrix(),
+           "Cm: the measured state x_m = Cm x a G term feeds back, for a plant of another order "
+           "than the design model's; empty: x itself.")
       .def_property_readonly("A", [](const design::PlantModel& p) { return p.A; })
       .def_property_readonly("Bu", [](const design::PlantModel& p) { return p.Bu; })
       .def_property_readonly("Bf", [](const design::PlantModel& p) { return p.Bf; })
       .def_property_readonly("C", [](const design::PlantModel& p) { return p.C; })
+      .def_property_readonly("Cm", [](const design::PlantModel& p) { return p.Cm; })
       .def_property_readonly("n", [](const design::PlantModel& p) { return p.A.rows(); })
       .def_property_readonly("m", [](const design::PlantModel& p) { return p.Bu.cols(); })
       .def_property_readonly("q", [](const design::PlantModel& p) { return p.Bf.cols(); })

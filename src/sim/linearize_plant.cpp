@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace adrc::sim {
@@ -14,6 +16,17 @@ design::Linearization linearize_plant(const PlantSpec& plant, const design::Vect
   return design::linearize(
       [&](const double* xx, const double* uu, const double* dd, double* dx) { info.f(v, 0.0, xx, uu, dd, dx); },
       [&](const double* xx, double* y) { info.h(v, xx, y); }, x, u, d, info.r());
+}
+
+design::Linearization linearize_measured(const PlantSpec& plant, const design::Vector& x, const design::Vector& u,
+                                         const design::Vector& d) {
+  const PlantInfo& info = plant.plant();
+  if (!info.measured_state)
+    throw std::invalid_argument("plant \"" + info.name + "\" declares no measured-state map");
+  const ParameterValues& v = plant.values;
+  return design::linearize(
+      [&](const double* xx, const double* uu, const double* dd, double* dx) { info.f(v, 0.0, xx, uu, dd, dx); },
+      [&](const double* xx, double* xm) { info.measured_state(v, xx, xm); }, x, u, d, info.nm());
 }
 
 std::string linearization_refusal(const design::Linearization& lin, const std::string& what) {
@@ -37,7 +50,7 @@ design::Matrix input_channels(const design::Matrix& Bu) {
 }
 
 design::PlantModel linearized_model(const design::Linearization& lin, const design::Matrix& Bf) {
-  return {lin.A, lin.Bu, Bf.cols() > 0 ? Bf : input_channels(lin.Bu), lin.C};
+  return {lin.A, lin.Bu, Bf.cols() > 0 ? Bf : input_channels(lin.Bu), lin.C, design::Matrix()};
 }
 
 }  // namespace adrc::sim

@@ -14,6 +14,7 @@
 
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/scenario_paths.hpp"
+#include "adrc/design/loop_analysis.hpp"
 #include "adrc/io/true_model.hpp"
 #include "adrc/studies/robust_report.hpp"
 #include "adrc/studies/shard.hpp"
@@ -188,6 +189,99 @@ terms = []
   B << 0, 2.5;
   EXPECT_LT((q.A - A).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((q.Bu - B).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+// The IWP's designs feed back the measured theta and theta' (a G term) of a
+// 6-state truth: the loop takes the truth's measured-state map Cm.
+std::string iwp(const std::string& actuator) {
+  std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_iwp.toml");
+  std::stringstream s;
+  s << f.rdbuf();
+  return io::set_string(s.str(), "simulation.plant.actuator", actuator, "iwp.toml");
+}
+
+TEST(Robust, IwpTruthLoopWithAnIdealActuatorIsTheDesignModelsLoop) {
+  // With the ideal actuator (wheel acceleration = u) the body obeys
+  // theta'' = (gravity moment sin theta - C_b theta' + d - I_w u) / J, the
+  // analytic design model (design/paper_plants.cpp) once linearized; the
+  // wheel speed, its reference and the PI^2 integrals are integrators that
+  // theta never sees. So the truth's loop has the design model's loop gain,
+  // hence its margins, and its poles plus four at z = 1. Tolerances: the
+  // linearization's ~1e-10 through the loop (1e-8), and the margins' root
+  // finding on the grid (1e-8 relative).
+  const io::Scenario s = io::parse_scenario(iwp("ideal"), "iwp.toml");
+  const design::PlantModel truth = io::true_model(s);
+  ASSERT_EQ(truth.A.rows(), 6);
+  ASSERT_EQ(truth.Cm.rows(), 2);
+  design::Matrix sel = design::Matrix::Zero(2, 6);
+  sel(0, 0) = sel(1, 1) = 1;
+  EXPECT_LT((truth.Cm - sel).cwiseAbs().maxCoeff(), 1e-9);
+  const std::vector<design::Design> designs = io::design_all(s);
+  design::LoopOptions o;
+  o.sampled = true;
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    ASSERT_EQ(design::loop_refusal(truth, designs[i]), "");
+    const design::LoopAnalysis a = design::analyze_loop(truth, designs[i], o),
+                               b = design::analyze_loop(s.spec.plant, designs[i], o);
+    const design::StabilityMargins &ma = a.input.at(0), &mb = b.input.at(0);
+    EXPECT_NEAR(ma.phase_margin, mb.phase_margin, 1e-8 * std::abs(mb.phase_margin)) << s.cases[i].name;
+    EXPECT_NEAR(ma.pm_frequency, mb.pm_frequency, 1e-8 * mb.pm_frequency) << s.cases[i].name;
+    EXPECT_NEAR(ma.delay_margin, mb.delay_margin, 1e-8 * mb.delay_margin) << s.cases[i].name;
+    ASSERT_TRUE(std::isfinite(mb.gain_margin));
+    EXPECT_NEAR(ma.gain_margin, mb.gain_margin, 1e-8 * mb.gain_margin) << s.cases[i].name;
+    // poles: b's, and four at 1 (the integrators theta does not see)
+    ASSERT_EQ(a.poles.size(), b.poles.size() + 4);
+    std::vector<bool> used(static_cast<std::size_t>(a.poles.size()), false);
+    for (Eigen::Index k = 0; k < b.poles.size(); ++k) {
+      Eigen::Index best = -1;
+      for (Eigen::Index j = 0; j < a.poles.size(); ++j)
+        if (!used[static_cast<std::size_t>(j)] &&
+            (best < 0 || std::abs(a.poles[j] - b.poles[k]) < std::abs(a.poles[best] - b.poles[k])))
+          best = j;
+      used[static_cast<std::size_t>(best)] = true;
+      EXPECT_LT(std::abs(a.poles[best] - b.poles[k]), 1e-8) << s.cases[i].name << ": pole " << b.poles[k];
+    }
+    for (Eigen::Index j = 0; j < a.poles.size(); ++j)
+      if (!used[static_cast<std::size_t>(j)]) {
+        EXPECT_LT(std::abs(a.poles[j] - 1.0), 1e-6) << a.poles[j];
+      }
+    EXPECT_TRUE(b.stable);
+    EXPECT_FALSE(a.stable);  // the wheel speed drifts: nothing in this loop holds it
+  }
+}
+
+TEST(Robust, IwpTruthLoopWithItsMotorLosesPhase) {
+  // The shipped truth: the PI^2 speed loop and motor of Fig. 4 between u and
+  // the wheel. The actuator's lag costs phase margin against the design
+  // model's loop. One pole stays at z = 1: at rest with theta = 0 and u = 0
+  // any wheel speed c is an equilibrium (omega = omega_ref = c, z2 holding
+  // the current against the friction C_w c), which theta and theta' do not
+  // see, so no feedback of them moves it. The loop is marginal, not stable.
+  const io::Scenario s = io::parse_scenario(iwp("pi2_motor"), "iwp.toml");
+  const design::PlantModel truth = io::true_model(s);
+  const std::vector<design::Design> designs = io::design_all(s);
+  design::LoopOptions o;
+  o.sampled = true;
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    const design::LoopAnalysis a = design::analyze_loop(truth, designs[i], o),
+                               b = design::analyze_loop(s.spec.plant, designs[i], o);
+    EXPECT_FALSE(a.stable) << s.cases[i].name;
+    int at_one = 0;
+    for (Eigen::Index j = 0; j < a.poles.size(); ++j)
+      if (std::abs(a.poles[j] - 1.0) < 1e-9)
+        ++at_one;
+      else
+        EXPECT_LT(std::abs(a.poles[j]), 1 - 1e-6) << s.cases[i].name << ": pole " << a.poles[j];
+    EXPECT_EQ(at_one, 1) << s.cases[i].name;
+    EXPECT_LT(a.input.at(0).phase_margin, b.input.at(0).phase_margin) << s.cases[i].name;
+    EXPECT_GT(a.input.at(0).phase_margin, 0) << s.cases[i].name;
+  }
+  // and `adrc robust` analyses its Monte Carlo: no "no loop analysis" note
+  std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/examples/robust_iwp.toml");
+  std::stringstream text;
+  text << f.rdbuf();
+  const PointSet ps = robust_points(text.str(), "robust_iwp.toml", robust_spec(text.str(), "robust_iwp.toml"));
+  EXPECT_EQ(ps.no_analysis, "");
 }
 
 TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {

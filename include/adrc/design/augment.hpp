@@ -15,6 +15,10 @@ struct PlantModel {
   Matrix Bu;  // n x m
   Matrix Bf;  // n x q, the extended channels
   Matrix C;   // r x n
+  // The measured state x_m = Cm x (n_m x n) that a G term feeds back, for a
+  // plant of another order than the design model's (the linearized truth
+  // of a plant with actuator states: the IWP's); empty: x itself.
+  Matrix Cm;
 };
 
 struct AugmentedModel {

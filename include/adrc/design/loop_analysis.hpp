@@ -58,8 +58,8 @@ struct LoopSystems {
 
 // Why the loop of d cannot be closed on this plant, or "": the plant needs
 // the design's m inputs and r outputs, and, for a measured-state design (a
-// G term), its order n; a plant of another order (a truth with actuator
-// dynamics) is fine otherwise.
+// G term), a measured state of the design's order n (x itself, or Cm x for
+// a plant of another order: a truth with actuator dynamics).
 std::string loop_refusal(const PlantModel& plant, const Design& d);
 
 LoopSystems loop_systems(const PlantModel& plant, const Design& d, const LoopOptions& opt);

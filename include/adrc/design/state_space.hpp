@@ -37,7 +37,9 @@ StateSpace complement(const StateSpace& sys);
 // sys + c I, for a square sys (S - I/2 for the disk margin).
 StateSpace shifted(const StateSpace& sys, double c);
 
-// Poles: eig(A). Stable: all Re < 0 (continuous) or all |z| < 1 (discrete).
+// Poles: eig(A). Stable: all Re < -1e-10 max(1, |p|) (continuous) or all
+// |z| < 1 - 1e-10 (discrete): a pole closer to the boundary is a computed
+// integrator, marginal.
 ComplexVector poles(const StateSpace& sys);
 bool is_stable(const StateSpace& sys);
 // The same test on poles already computed.

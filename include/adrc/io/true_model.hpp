@@ -8,8 +8,9 @@
 // study's b0, not its b). B_f is the design model's (the channels the ESO's
 // extended state stands for) when the truth has the design model's order n;
 // a truth of another order (the IWP's, with its wheel-speed loop and motor)
-// keeps its own disturbance inputs, and only a measured-state design (a G
-// term, which feeds back n states) then refuses the analysis.
+// keeps its own disturbance inputs and gets the linearized map to its
+// measured state (Cm), which a measured-state design (a G term) feeds back:
+// a design of order n then needs the truth to measure n states.
 // Without [simulation], the design model itself.
 #pragma once
 

@@ -82,6 +82,13 @@ PlantInfo declare(PlantInfo info, P (*make)(const ParameterValues&)) {
     p.output(xx, out);
     for (unsigned i = 0; i < P::NY; ++i) y[i] = out[i];
   };
+  info.measured_state = [make](const ParameterValues& v, const double* x, double* xm) {
+    const P p = make(v);
+    double xx[P::N], out[P::NM];
+    for (unsigned i = 0; i < P::N; ++i) xx[i] = x[i];
+    p.measured_state(xx, out);
+    for (unsigned i = 0; i < P::NM; ++i) xm[i] = out[i];
+  };
   return info;
 }
 

@@ -15,6 +15,11 @@ namespace adrc::sim {
 design::Linearization linearize_plant(const PlantSpec& plant, const design::Vector& x, const design::Vector& u,
                                       const design::Vector& d);
 
+// The same with the measured state x_m = measured_state(x) for h (its C is
+// the map Cm); throws std::invalid_argument if the plant has none.
+design::Linearization linearize_measured(const PlantSpec& plant, const design::Vector& x, const design::Vector& u,
+                                         const design::Vector& d);
+
 // The largest accepted estimated error of a linearization, relative to its
 // largest Jacobian entry (or 1): smooth dynamics give ~1e-10, a kink at the
 // point (sign, abs or min of a zero) one of the order of the entries.

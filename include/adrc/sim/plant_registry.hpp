@@ -114,6 +114,8 @@ struct PlantInfo {
                      double* dx)>
       f;
   std::function<void(const ParameterValues&, const double* x, double* y)> h;
+  // x_m = measured_state(x) (n -> nm); empty: x itself (nm = n).
+  std::function<void(const ParameterValues&, const double* x, double* xm)> measured_state;
   // The analytic design model (A, B_u, B_f, C), if the plant has one.
   std::function<design::PlantModel(const ParameterValues&)> design_model;
 
