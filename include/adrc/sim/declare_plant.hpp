@@ -38,6 +38,15 @@ Result simulate_q(const P& plant, unsigned q, const design::Design& d, const Sim
   }
 }
 
+// out = g(x) for a plant map g(const double (&)[NIn], double (&)[NOut]) given pointers.
+template <unsigned NIn, unsigned NOut, class G>
+void map_arrays(const double* x, double* out, G g) {
+  double xx[NIn], yy[NOut];
+  for (unsigned i = 0; i < NIn; ++i) xx[i] = x[i];
+  g(xx, yy);
+  for (unsigned i = 0; i < NOut; ++i) out[i] = yy[i];
+}
+
 }  // namespace detail
 
 template <class P>
@@ -77,17 +86,11 @@ PlantInfo declare(PlantInfo info, P (*make)(const ParameterValues&)) {
   };
   info.h = [make](const ParameterValues& v, const double* x, double* y) {
     const P p = make(v);
-    double xx[P::N], out[P::NY];
-    for (unsigned i = 0; i < P::N; ++i) xx[i] = x[i];
-    p.output(xx, out);
-    for (unsigned i = 0; i < P::NY; ++i) y[i] = out[i];
+    detail::map_arrays<P::N, P::NY>(x, y, [&](const auto& a, auto& b) { p.output(a, b); });
   };
   info.measured_state = [make](const ParameterValues& v, const double* x, double* xm) {
     const P p = make(v);
-    double xx[P::N], out[P::NM];
-    for (unsigned i = 0; i < P::N; ++i) xx[i] = x[i];
-    p.measured_state(xx, out);
-    for (unsigned i = 0; i < P::NM; ++i) xm[i] = out[i];
+    detail::map_arrays<P::N, P::NM>(x, xm, [&](const auto& a, auto& b) { p.measured_state(a, b); });
   };
   return info;
 }
