@@ -4,19 +4,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "adrc/design/text.hpp"
+
 namespace adrc::design::detail {
 namespace {
 
 // Relative tolerance for symmetry and semidefiniteness: a few hundred ulps of
 // the matrix's scale, so that a matrix symmetric to rounding passes.
 constexpr double kSymRtol = 1e-12;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 double scale(const Matrix& M) { return M.size() ? M.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -40,7 +35,7 @@ void require_symmetric(const std::string& where, const std::string& name, const 
   const double asym = (M - M.transpose()).cwiseAbs().maxCoeff();
   if (asym > kSymRtol * scale(M))
     fail(where, name + " must be symmetric, got " + name + " = " + format(M) +
-                    " (max |M - M'| = " + num(asym) + ")");
+                    " (max |M - M'| = " + text::general(asym) + ")");
 }
 
 std::string shape(const Matrix& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
@@ -50,7 +45,7 @@ std::string format(const Matrix& M) {
   std::string s = "[";
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
     s += i ? ", [" : "[";
-    for (Eigen::Index j = 0; j < M.cols(); ++j) s += (j ? ", " : "") + num(M(i, j));
+    for (Eigen::Index j = 0; j < M.cols(); ++j) s += (j ? ", " : "") + text::general(M(i, j));
     s += "]";
   }
   return s + "]";
@@ -61,7 +56,7 @@ std::string format(const ComplexVector& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     s += i ? ", " : "";
     const double re = v(i).real(), im = v(i).imag();
-    s += im == 0 ? num(re) : num(re) + (im < 0 ? "-" : "+") + num(std::abs(im)) + "j";
+    s += im == 0 ? text::general(re) : text::general(re) + (im < 0 ? "-" : "+") + text::general(std::abs(im)) + "j";
   }
   return s + "]";
 }
@@ -73,7 +68,7 @@ void require_finite(const std::string& where, const std::string& name, const Mat
     for (Eigen::Index j = 0; j < M.cols(); ++j)
       if (!std::isfinite(M(i, j)))
         fail(where, name + " must be finite, got " + name + "(" + std::to_string(i) + "," +
-                        std::to_string(j) + ") = " + num(M(i, j)));
+                        std::to_string(j) + ") = " + text::general(M(i, j)));
 }
 
 void require_shape(const std::string& where, const std::string& name, const Matrix& M,
@@ -94,7 +89,7 @@ void require_psd(const std::string& where, const std::string& name, const Matrix
   require_symmetric(where, name, M);
   if (!is_psd(M)) {
     const double lmin = min_sym_eigenvalue(M);
-    fail(where, name + " must be positive semidefinite, got smallest eigenvalue " + num(lmin) +
+    fail(where, name + " must be positive semidefinite, got smallest eigenvalue " + text::general(lmin) +
                     " (" + name + " = " + format(M) + ")");
   }
 }
@@ -104,7 +99,7 @@ void require_pd(const std::string& where, const std::string& name, const Matrix&
   const double lmin = min_sym_eigenvalue(M);
   if (!(lmin > kSymRtol * scale(M)))
     fail(where, name + " must be symmetric positive definite, got smallest eigenvalue " +
-                    num(lmin) + " (" + name + " = " + format(M) + ")");
+                    text::general(lmin) + " (" + name + " = " + format(M) + ")");
 }
 
 }  // namespace adrc::design::detail

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "adrc/design/error.hpp"
+#include "adrc/design/text.hpp"
 
 namespace adrc::design {
 namespace {
@@ -18,16 +19,9 @@ const double kC = std::cbrt(DBL_EPSILON);
 // the function wrote more values than its size.
 constexpr double kGuard = -1.2345678901234567e-300;
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 std::string list(const double* v, Eigen::Index size) {
   std::string s = "[";
-  for (Eigen::Index k = 0; k < size; ++k) s += (k ? ", " : "") + num(v[k]);
+  for (Eigen::Index k = 0; k < size; ++k) s += (k ? ", " : "") + text::precise(v[k]);
   return s + "]";
 }
 
@@ -37,7 +31,7 @@ void require_finite(const char* name, const Vector& v) {
   for (Eigen::Index k = 0; k < v.size(); ++k)
     if (!std::isfinite(v(k)))
       fail("the operating point must be finite, got " + std::string(name) + "[" + std::to_string(k) +
-           "] = " + num(v(k)));
+           "] = " + text::precise(v(k)));
 }
 
 // The evaluation points and the functions' values at them. x, u, d hold the
@@ -70,7 +64,7 @@ struct Evaluator {
               where);
     for (Eigen::Index i = 0; i < rows; ++i)
       if (!std::isfinite(out[i]))
-        fail_at(fn, "gave " + std::string(var) + "[" + std::to_string(i) + "] = " + num(out[i]) +
+        fail_at(fn, "gave " + std::string(var) + "[" + std::to_string(i) + "] = " + text::precise(out[i]) +
                         " (non-finite, or not written)",
                 where);
     return out.data();
@@ -89,10 +83,10 @@ void column(Evaluator& ev, Vector& v, const char* vname, Eigen::Index j, bool ou
     const double s = level == 0 ? step : step / 2;
     const double zp = z + s, zm = z - s;
     v(j) = zp;
-    const double* a = ev.eval(output, rows, name + " + " + num(zp - z) + ", for " + jacobian);
+    const double* a = ev.eval(output, rows, name + " + " + text::precise(zp - z) + ", for " + jacobian);
     std::copy(a, a + rows, fp.begin());
     v(j) = zm;
-    const double* b = ev.eval(output, rows, name + " - " + num(z - zm) + ", for " + jacobian);
+    const double* b = ev.eval(output, rows, name + " - " + text::precise(z - zm) + ", for " + jacobian);
     v(j) = z;
     const double width = (zp - z) + (z - zm);  // the exact differences (Sterbenz)
     for (Eigen::Index i = 0; i < rows; ++i) {

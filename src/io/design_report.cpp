@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "adrc/design/text.hpp"
+#include "adrc/io/option_names.hpp"
+
 namespace adrc::io {
 namespace {
 
@@ -50,15 +53,6 @@ void check_counts(const Scenario& s, const std::vector<design::Design>& designs)
                                 std::to_string(s.cases.size()) + " Gamma cases");
 }
 
-const char* discretization_name(design::EsoDiscretization d) {
-  switch (d) {
-    case design::EsoDiscretization::euler: return "euler";
-    case design::EsoDiscretization::zoh: return "zoh";
-    case design::EsoDiscretization::matched: return "matched";
-  }
-  return "?";
-}
-
 // One "  label = value" line, labels aligned.
 void line(std::string& out, const std::string& label, const std::string& value) {
   out += fmt::format("  {:<25} = {}\n", label, value);
@@ -71,10 +65,7 @@ void field(std::string& out, const std::string& label, const std::string& value)
 
 }  // namespace
 
-std::string format_number(double v) {
-  if (v == 0) v = 0;  // -0 -> 0
-  return fmt::format("{:.6g}", v);
-}
+std::string format_number(double v) { return text::general(v); }
 
 std::string format_matrix(const Matrix& M) {
   std::string s = "[";
@@ -126,8 +117,7 @@ std::string render_text(const Scenario& s, const std::vector<design::Design>& de
                       format_matrix(s.model.f0.transpose()), format_number(s.model.error_estimate)));
   field(out, "controller",
        sp.Ts ? fmt::format("sampled, Ts = {} s, ESO {} discretization, {} form", format_number(*sp.Ts),
-                           discretization_name(sp.discretization),
-                           sp.form == core::EsoForm::predictor ? "predictor" : "current")
+                           option_name(kEsoDiscretizations, sp.discretization), option_name(kEsoForms, sp.form))
              : std::string("continuous"));
   field(out, "control law",
        measured ? "u = -F e^ - G x, F = [K_LQ, Pi B_f], G = Pi Gamma on the measured x (eq. 23)"

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "adrc/io/design_report.hpp"
+#include "adrc/io/option_names.hpp"
 #include "header_checks.hpp"
 
 namespace adrc::io {
@@ -362,7 +363,7 @@ std::string emit_fixed_header(const Scenario& s, const GammaCase& c, const desig
        "\", Gamma = " + format_matrix(d.Gamma) + "\n";
   h += "   F = " + format_matrix(d.F) + (measured ? ", G = " + format_matrix(d.G) : std::string()) + "\n";
   h += fmt::format("   Sampling:   Ts = {} s ({} Hz), {} form; sampled spectral radius {}\n", format_number(e.Ts),
-                   format_number(1.0 / e.Ts), current ? "current" : "predictor", format_number(d.sampled->spectral_radius));
+                   format_number(1.0 / e.Ts), option_name(kEsoForms, e.form), format_number(d.sampled->spectral_radius));
   h += "\n   Q formats (a real v is the int32 round(v 2^Q); docs/fixed_point.md):\n";
   h += qline("y (input, range check)", qy);
   if (measured) h += qline("x (input, range check)", qx);

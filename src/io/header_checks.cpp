@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "adrc/io/option_names.hpp"
+
 namespace adrc::io::detail {
 
 bool is_identifier(const std::string& n) {
@@ -21,14 +23,6 @@ std::string comment_safe(std::string t) {
   return t;
 }
 
-const char* discretization_name(design::EsoDiscretization d) {
-  switch (d) {
-    case design::EsoDiscretization::euler: return "forward Euler";
-    case design::EsoDiscretization::zoh: return "zoh";
-    case design::EsoDiscretization::matched: return "matched";
-  }
-  return "?";
-}
 
 std::string emit_refusal(const design::Design& d, const std::string& name) {
   if (!is_identifier(name))
@@ -41,7 +35,7 @@ std::string emit_refusal(const design::Design& d, const std::string& name) {
   if (!(rho < 1))
     return fmt::format("the sampled closed loop is not stable: spectral radius {} at Ts = {} s ({} ESO); expected "
                        "< 1 (try another discretization or a shorter Ts)",
-                       rho, d.eso->Ts, discretization_name(d.eso->method));
+                       rho, d.eso->Ts, option_of(kEsoDiscretizations, d.eso->method).description);
   const auto NU = d.lq.K.rows();
   if (d.u_min.size() != NU || d.u_max.size() != NU)
     return "limits.u_min / limits.u_max are not set; expected finite input limits (" + std::to_string(NU) +

@@ -15,7 +15,6 @@ bool is_identifier(const std::string& n);
 // Comment text that cannot close the comment or hide a line break.
 std::string comment_safe(std::string t);
 
-const char* discretization_name(design::EsoDiscretization d);
 
 // The refusals every emitted header shares, as the message (empty when d can
 // be emitted under the namespace `name`): a name that is not a C++

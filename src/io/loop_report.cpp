@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "adrc/design/loop_outputs.hpp"
+#include "adrc/design/text.hpp"
 #include "adrc/io/design_report.hpp"
 #include "adrc/io/emit_header.hpp"
 #include "adrc/sim/error.hpp"
@@ -16,11 +18,6 @@ using design::LoopAnalysis;
 using design::StabilityMargins;
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-std::string text(double v) {
-  if (std::isnan(v)) return "-";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return format_number(v);
-}
 json numbers(const std::vector<double>& v) {
   json a = json::array();
   for (double x : v) a.push_back(number(x));
@@ -31,23 +28,19 @@ json margins_json(const StabilityMargins& m) {
   return json{{"gain_margin", number(m.gain_margin)},
               {"gain_margin_dB", number(20 * std::log10(m.gain_margin))},
               {"gm_frequency", number(m.gm_frequency)},
-              {"phase_margin_deg", number(m.phase_margin)},
+              {"phase_margin", number(m.phase_margin)},
               {"pm_frequency", number(m.pm_frequency)},
               {"delay_margin", number(m.delay_margin)},
               {"dm_frequency", number(m.dm_frequency)},
               {"disk_margin", number(m.disk_margin)},
               {"disk_gain_margin", number(m.disk_gain_margin)},
-              {"disk_phase_margin_deg", number(m.disk_phase_margin)},
+              {"disk_phase_margin", number(m.disk_phase_margin)},
               {"disk_frequency", number(m.disk_frequency)},
               {"all", json{{"gain_margins", numbers(m.gain_margins)},
                            {"gm_frequencies", numbers(m.gm_frequencies)},
-                           {"phase_margins_deg", numbers(m.phase_margins)},
+                           {"phase_margins", numbers(m.phase_margins)},
                            {"pm_frequencies", numbers(m.pm_frequencies)},
                            {"delay_margins", numbers(m.delay_margins)}}}};
-}
-
-json peak_json(const design::PeakGain& p) {
-  return json{{"value", number(p.value)}, {"frequency", number(p.frequency)}};
 }
 
 json loop_json(const LoopAnalysis& a) {
@@ -58,24 +51,29 @@ json loop_json(const LoopAnalysis& a) {
     j["one_sample_delay"] = a.one_sample_delay;
     j["input_delay"] = a.input_delay;
   }
-  j["stable"] = a.stable;
-  j["slowest_rate"] = number(a.slowest_rate);
-  if (a.sampled) j["spectral_radius"] = a.spectral_radius;
-  json in = json::array(), out = json::array();
-  for (const auto& m : a.input) in.push_back(margins_json(m));
-  for (const auto& m : a.output) out.push_back(margins_json(m));
-  j["input_margins"] = in;
-  j["output_margins"] = out;
-  j["disk_margin_multiloop"] = number(a.disk_margin);
-  j["Ms"] = peak_json(a.Ms);
-  j["Mt"] = peak_json(a.Mt);
-  j["Ms_output"] = peak_json(a.Ms_output);
-  j["Mt_output"] = peak_json(a.Mt_output);
-  j["noise_to_u_hinf"] = peak_json(a.noise_to_u);
-  j["noise_to_u_h2"] = number(a.noise_to_u_h2);
-  j["disturbance_to_y_dc"] = number(a.disturbance_dc);
-  j["disturbance_to_y_peak"] = peak_json(a.disturbance_peak);
-  j["bandwidth"] = number(a.bandwidth);
+  // The loop's outputs by their descriptors (design/loop_outputs.hpp), the
+  // per-input group as input_margins (with the output's) where it stands.
+  bool margins = false;
+  for (const design::LoopOutputInfo& o : design::kLoopOutputs) {
+    if (o.sampled_only && !a.sampled) continue;
+    if (o.of == design::LoopOutputOf::input) {
+      if (margins) continue;
+      margins = true;
+      json in = json::array(), out = json::array();
+      for (const auto& m : a.input) in.push_back(margins_json(m));
+      for (const auto& m : a.output) out.push_back(margins_json(m));
+      j["input_margins"] = in;
+      j["output_margins"] = out;
+      continue;
+    }
+    const std::string key(o.name);
+    if (o.flag)
+      j[key] = o.value(a, 0) != 0;
+    else if (o.frequency)
+      j[key] = json{{"value", number(o.value(a, 0))}, {"frequency", number(o.frequency(a, 0))}};
+    else
+      j[key] = number(o.value(a, 0));
+  }
   json poles = json::array();
   const design::ComplexVector p = a.sampled ? sorted_sampled_poles(a.poles) : sorted_continuous_poles(a.poles);
   for (Eigen::Index i = 0; i < p.size(); ++i) poles.push_back(json::array({p[i].real(), p[i].imag()}));
@@ -84,28 +82,28 @@ json loop_json(const LoopAnalysis& a) {
 }
 
 void margins_text(std::ostringstream& o, const char* where, std::size_t i, const StabilityMargins& m) {
-  o << "    " << where << " " << i << ": GM " << text(20 * std::log10(m.gain_margin)) << " dB at "
-    << text(m.gm_frequency) << " rad/s, PM " << text(m.phase_margin) << " deg at " << text(m.pm_frequency)
-    << " rad/s, DM " << text(m.delay_margin) << " s; disk margin " << text(m.disk_margin) << " (gain x"
-    << text(m.disk_gain_margin) << ", phase +-" << text(m.disk_phase_margin) << " deg)\n";
+  o << "    " << where << " " << i << ": GM " << text::or_dash(20 * std::log10(m.gain_margin)) << " dB at "
+    << text::or_dash(m.gm_frequency) << " rad/s, PM " << text::or_dash(m.phase_margin) << " deg at " << text::or_dash(m.pm_frequency)
+    << " rad/s, DM " << text::or_dash(m.delay_margin) << " s; disk margin " << text::or_dash(m.disk_margin) << " (gain x"
+    << text::or_dash(m.disk_gain_margin) << ", phase +-" << text::or_dash(m.disk_phase_margin) << " deg)\n";
 }
 
 void loop_text(std::ostringstream& o, const LoopAnalysis& a) {
-  o << "  " << (a.sampled ? "sampled, Ts = " + text(a.Ts) + " s" + (a.one_sample_delay ? ", one sample of delay" : "") +
-                              (a.input_delay > 0 ? ", input delay " + text(a.input_delay) + " s" : "")
+  o << "  " << (a.sampled ? "sampled, Ts = " + text::or_dash(a.Ts) + " s" + (a.one_sample_delay ? ", one sample of delay" : "") +
+                              (a.input_delay > 0 ? ", input delay " + text::or_dash(a.input_delay) + " s" : "")
                           : std::string("continuous"))
-    << ": " << (a.stable ? "stable" : "UNSTABLE") << ", slowest mode " << text(a.slowest_rate) << " 1/s";
-  if (a.sampled) o << ", spectral radius " << text(a.spectral_radius);
+    << ": " << (a.stable ? "stable" : "UNSTABLE") << ", slowest mode " << text::or_dash(a.slowest_rate) << " 1/s";
+  if (a.sampled) o << ", spectral radius " << text::or_dash(a.spectral_radius);
   o << "\n";
   for (std::size_t i = 0; i < a.input.size(); ++i) margins_text(o, "input", i, a.input[i]);
   for (std::size_t i = 0; i < a.output.size(); ++i) margins_text(o, "output", i, a.output[i]);
-  o << "    Ms " << text(a.Ms.value) << " at " << text(a.Ms.frequency) << " rad/s, Mt " << text(a.Mt.value)
-    << " at " << text(a.Mt.frequency) << " rad/s (plant input); multiloop disk margin " << text(a.disk_margin)
+  o << "    Ms " << text::or_dash(a.Ms.value) << " at " << text::or_dash(a.Ms.frequency) << " rad/s, Mt " << text::or_dash(a.Mt.value)
+    << " at " << text::or_dash(a.Mt.frequency) << " rad/s (plant input); multiloop disk margin " << text::or_dash(a.disk_margin)
     << "\n";
-  o << "    noise -> u: " << text(a.noise_to_u.value) << " peak at " << text(a.noise_to_u.frequency)
-    << " rad/s, H2 " << text(a.noise_to_u_h2) << "; d -> y: DC " << text(a.disturbance_dc) << ", peak "
-    << text(a.disturbance_peak.value) << " at " << text(a.disturbance_peak.frequency) << " rad/s; bandwidth "
-    << text(a.bandwidth) << " rad/s\n";
+  o << "    noise -> u: " << text::or_dash(a.noise_to_u.value) << " peak at " << text::or_dash(a.noise_to_u.frequency)
+    << " rad/s, H2 " << text::or_dash(a.noise_to_u_h2) << "; d -> y: DC " << text::or_dash(a.disturbance_dc) << ", peak "
+    << text::or_dash(a.disturbance_peak.value) << " at " << text::or_dash(a.disturbance_peak.frequency) << " rad/s; bandwidth "
+    << text::or_dash(a.bandwidth) << " rad/s\n";
 }
 
 }  // namespace

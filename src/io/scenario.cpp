@@ -205,14 +205,9 @@ void parse_sampling(Context& c, const toml::node& node) {
   in.check_keys(t, path, {"Ts", "discretization", "form"});
   c.s.spec.Ts = in.positive(in.required(t, "Ts", path, "the sample period in seconds, > 0"), "[sampling] Ts");
   if (const toml::node* d = t.get("discretization"))
-    c.s.spec.discretization = in.enumeration<design::EsoDiscretization>(
-        *d, "[sampling] discretization",
-        {{"euler", design::EsoDiscretization::euler},
-         {"zoh", design::EsoDiscretization::zoh},
-         {"matched", design::EsoDiscretization::matched}});
+    c.s.spec.discretization = in.enumeration(*d, "[sampling] discretization", kEsoDiscretizations);
   if (const toml::node* f = t.get("form"))
-    c.s.spec.form = in.enumeration<core::EsoForm>(
-        *f, "[sampling] form", {{"predictor", core::EsoForm::predictor}, {"current", core::EsoForm::current}});
+    c.s.spec.form = in.enumeration(*f, "[sampling] form", kEsoForms);
 }
 
 // The known top-level keys, parsed in this order. Add a table here.

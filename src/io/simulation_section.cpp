@@ -210,15 +210,11 @@ void parse_simulation(Context& c, const toml::node& node) {
                 " steps, more than max_steps = " + number_text(o.max_steps) +
                 " (raise max_steps, or h, if the run is meant to be that long)");
   if (const toml::node* v = t.get("integrator"))
-    o.integrator = in.enumeration<sim::Integrator>(*v, path + " integrator",
-                                                   {{"rk4", sim::Integrator::rk4}, {"dopri5", sim::Integrator::dopri5}});
+    o.integrator = in.enumeration(*v, path + " integrator", kIntegrators);
   if (const toml::node* v = t.get("rtol")) o.rtol = in.positive(*v, path + " rtol");
   if (const toml::node* v = t.get("atol")) o.atol = in.positive(*v, path + " atol");
   if (const toml::node* v = t.get("controller")) {
-    o.mode = in.enumeration<sim::ControllerMode>(*v, path + " controller",
-                                                 {{"auto", sim::ControllerMode::automatic},
-                                                  {"continuous", sim::ControllerMode::continuous},
-                                                  {"sampled", sim::ControllerMode::sampled}});
+    o.mode = in.enumeration(*v, path + " controller", kControllerModes);
     if (o.mode == sim::ControllerMode::sampled && !c.s.spec.Ts)
       in.fail(path + " controller", v, "\"sampled\" needs a [sampling] table with Ts");
   }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -16,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include "adrc/design/types.hpp"
+#include "adrc/io/option_names.hpp"
 #include "adrc/io/scenario.hpp"
 
 namespace adrc::io::detail {
@@ -150,6 +152,13 @@ class Reader {
       names += (names.empty() ? "\"" : ", \"") + std::string(name) + "\"";
     }
     fail(path, &n, "expected one of " + names + ", got \"" + s + "\"");
+  }
+  // One of an option table's spellings (option_names.hpp).
+  template <class E, std::size_t N>
+  E enumeration(const toml::node& n, const std::string& path, const OptionName<E> (&table)[N]) const {
+    const std::string s = string(n, path);
+    if (const std::optional<E> v = parse_option(table, s)) return *v;
+    fail(path, &n, "expected one of " + option_list(table) + ", got \"" + s + "\"");
   }
 
   // A number (integer or float). allow_inf: +-inf accepted (limits); nan never.

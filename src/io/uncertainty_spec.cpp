@@ -167,10 +167,7 @@ UncertaintySpec read_uncertainty(const detail::Reader& in, const toml::node& nod
     in.fail(path + " samples", at.samples, kSamples + ", got " + describe(*at.samples));
   spec.samples = static_cast<std::size_t>(n->get());
   if (const toml::node* m = t.get("method"))
-    spec.method = in.enumeration<UncertaintySpec::Method>(*m, path + " method",
-                                                          {{"random", UncertaintySpec::Method::random},
-                                                           {"lhs", UncertaintySpec::Method::lhs},
-                                                           {"sobol", UncertaintySpec::Method::sobol}});
+    spec.method = in.enumeration(*m, path + " method", kSamplingMethods);
   if (const toml::node* s = t.get("seed")) {
     const auto* i = s->as_integer();
     if (!i || i->get() < 0) in.fail(path + " seed", s, "expected an integer >= 0, got " + describe(*s));

@@ -1,3 +1,4 @@
+#include "adrc/design/text.hpp"
 #include "adrc/sim/equations.hpp"
 
 #include <muParser.h>
@@ -40,13 +41,6 @@ bool is_identifier(const std::string& s) {
   auto digit = [](char c) { return c >= '0' && c <= '9'; };
   if (s.empty() || !alpha(s[0])) return false;
   return std::all_of(s.begin(), s.end(), [&](char c) { return alpha(c) || digit(c); });
-}
-
-std::string number(double v) {
-  if (std::isnan(v)) return "nan";  // not "-nan"
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
 }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
@@ -237,7 +231,7 @@ void EquationSystem::Impl::check_symbols() const {
     check("parameters", k, name);
     const std::string field = "parameters[" + std::to_string(k) + "] " + quoted(name);
     if (std::isnan(value)) fail(field + ": no value given");
-    if (!std::isfinite(value)) fail(field + ": expected a finite value, got " + number(value));
+    if (!std::isfinite(value)) fail(field + ": expected a finite value, got " + text::precise(value));
   }
 }
 
@@ -340,7 +334,7 @@ void EquationSystem::Impl::compile_all(mu::Parser& parser, const std::vector<std
 std::string EquationSystem::Impl::values_text(bool with_time_and_inputs) const {
   std::string s;
   auto add = [&](const std::vector<std::string>& names, const double* v) {
-    for (std::size_t k = 0; k < names.size(); ++k) s += (s.empty() ? "" : ", ") + names[k] + " = " + number(v[k]);
+    for (std::size_t k = 0; k < names.size(); ++k) s += (s.empty() ? "" : ", ") + names[k] + " = " + text::precise(v[k]);
   };
   add(spec.states, x());
   if (with_time_and_inputs) {
@@ -352,8 +346,8 @@ std::string EquationSystem::Impl::values_text(bool with_time_and_inputs) const {
 
 void EquationSystem::Impl::fail_nonfinite(const std::string& label, const std::string& text, double value,
                                           bool with_time_and_inputs) const {
-  fail(label + " = " + quoted(text) + " gave " + number(value) +
-       (with_time_and_inputs ? " at t = " + number(*t()) : std::string()) + ": " + values_text(with_time_and_inputs));
+  fail(label + " = " + quoted(text) + " gave " + text::precise(value) +
+       (with_time_and_inputs ? " at t = " + text::precise(*t()) : std::string()) + ": " + values_text(with_time_and_inputs));
 }
 
 EquationSystem::EquationSystem(const EquationSpec& spec) : impl_(std::make_unique<Impl>(spec, false)) {}
@@ -382,7 +376,7 @@ void EquationSystem::set_parameter(std::string_view name, double value) {
     if (params[k].first != name) continue;
     if (!std::isfinite(value))
       impl_->fail("set_parameter: parameter " + quoted(params[k].first) + ": expected a finite value, got " +
-                  number(value));
+                  text::precise(value));
     params[k].second = value;
     impl_->par()[k] = value;
     return;

@@ -1,3 +1,4 @@
+#include "adrc/design/text.hpp"
 #include "adrc/sim/reference.hpp"
 
 #include <algorithm>
@@ -7,12 +8,6 @@
 
 namespace adrc::sim {
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 double binomial(unsigned n, unsigned k) {
   double b = 1;
@@ -158,10 +153,10 @@ void ReferenceSignal::validate(const std::string& what) const {
     for (double v : {k.amp, k.t0, k.omega, k.phase})
       if (!std::isfinite(v)) bad("reference parameters must be finite");
     if (k.kind == ReferenceTerm::Kind::ramp && !(k.t1 > k.t0))
-      bad("the ramp must end after it starts, got t0 = " + num(k.t0) + ", t1 = " + num(k.t1));
+      bad("the ramp must end after it starts, got t0 = " + text::precise(k.t0) + ", t1 = " + text::precise(k.t1));
     if (k.kind == ReferenceTerm::Kind::move) {
       if (!(std::isfinite(k.t1) && k.t1 > k.t0))
-        bad("the move's duration must be finite and > 0, got " + num(k.t1 - k.t0));
+        bad("the move's duration must be finite and > 0, got " + text::precise(k.t1 - k.t0));
       if (k.smoothness > kMaxMoveSmoothness)
         bad("the move's smoothness must be <= " + std::to_string(kMaxMoveSmoothness) + ", got " +
             std::to_string(k.smoothness));
@@ -171,9 +166,9 @@ void ReferenceSignal::validate(const std::string& what) const {
     bad("a setpoint weight needs a prefilter (it is the share of each step passed unfiltered)");
   if (filter_.order > 0) {
     if (!(std::isfinite(filter_.bandwidth) && filter_.bandwidth > 0))
-      bad("the prefilter's bandwidth must be finite and > 0, got " + num(filter_.bandwidth));
+      bad("the prefilter's bandwidth must be finite and > 0, got " + text::precise(filter_.bandwidth));
     if (!(filter_.weight >= 0 && filter_.weight <= 1))
-      bad("the setpoint weight must be in [0, 1], got " + num(filter_.weight));
+      bad("the setpoint weight must be in [0, 1], got " + text::precise(filter_.weight));
   }
 }
 

@@ -9,9 +9,12 @@
 #include <variant>
 
 #include "adrc/design/loop_analysis.hpp"
+#include "adrc/design/loop_outputs.hpp"
+#include "adrc/io/option_names.hpp"
 #include "adrc/io/scenario.hpp"
 #include "adrc/io/scenario_paths.hpp"
 #include "adrc/io/true_model.hpp"
+#include "adrc/sim/metrics.hpp"
 #include "adrc/studies/sampler.hpp"
 
 namespace adrc::studies {
@@ -63,14 +66,6 @@ nlohmann::ordered_json distribution_json(const io::Distribution& d) {
       },
       d);
   return j;
-}
-
-const char* method_name(io::UncertaintySpec::Method m) {
-  switch (m) {
-    case io::UncertaintySpec::Method::lhs: return "lhs";
-    case io::UncertaintySpec::Method::sobol: return "sobol";
-    default: return "random";
-  }
 }
 
 // numpy.percentile's "linear": x[(n-1) p] interpolated; an infinite end wins.
@@ -146,9 +141,8 @@ ColumnStats stats(const Column& c, const std::vector<std::size_t>& rows, const C
   const Sense sense = sense_of(c.name);
   if (sense != Sense::none) {
     std::size_t w = 0;
-    const auto key = [&](double x) { return sense == Sense::higher ? -x : sense == Sense::magnitude ? std::abs(x) : x; };
     for (std::size_t i = 1; i < v.size(); ++i)
-      if (key(v[i]) > key(v[w])) w = i;
+      if (design::badness(sense, v[i]) > design::badness(sense, v[w])) w = i;
     s.worst = v[w];
     s.worst_sample = index.numbers[known[w]];
   } else {
@@ -172,10 +166,10 @@ io::UncertaintySpec robust_spec(std::string_view text, const std::string& source
                                      "entries (docs/robustness.md)");
   if (o.samples) spec.samples = o.samples;
   if (!o.method.empty()) {
-    if (o.method == "random") spec.method = io::UncertaintySpec::Method::random;
-    else if (o.method == "lhs") spec.method = io::UncertaintySpec::Method::lhs;
-    else if (o.method == "sobol") spec.method = io::UncertaintySpec::Method::sobol;
-    else throw io::ScenarioError("--method \"" + o.method + "\": expected \"random\", \"lhs\" or \"sobol\"");
+    const auto m = io::parse_option(io::kSamplingMethods, o.method);
+    if (!m)
+      throw io::ScenarioError("--method \"" + o.method + "\": expected " + io::option_list(io::kSamplingMethods));
+    spec.method = *m;
   }
   if (o.seed_given) spec.seed = o.seed;
   return spec;
@@ -210,7 +204,7 @@ nlohmann::ordered_json robust_meta(const io::UncertaintySpec& spec) {
     j.update(distribution_json(p.distribution));
     params.push_back(j);
   }
-  return {{"uncertainty", params}, {"method", method_name(spec.method)}, {"seed", spec.seed}};
+  return {{"uncertainty", params}, {"method", io::option_name(io::kSamplingMethods, spec.method)}, {"seed", spec.seed}};
 }
 
 void check_robust_table(const ResultTable& t, const io::UncertaintySpec& spec, const std::string& table_source) {
@@ -233,13 +227,12 @@ ResultTable run_robust(std::string_view text, const std::string& source, const i
 
 Sense sense_of(const std::string& column) {
   const std::string base = column.substr(0, column.find('['));
-  for (const char* c : {"stable", "stable_continuous", "gain_margin", "phase_margin", "delay_margin", "disk_margin",
-                        "settled"})
-    if (base == c) return Sense::higher;
-  for (const char* c : {"gm_frequency", "pm_frequency", "bandwidth", "settle_band", "steps"})
-    if (base == c) return Sense::none;
-  if (base == "steady_state_error") return Sense::magnitude;
-  return Sense::lower;
+  if (const design::LoopOutputInfo* o = design::loop_output(base)) return o->better;
+  const std::size_t k = sim::metric_index(base);
+  if (k < sim::kMetricCount) return sim::kMetrics[k].better;
+  if (base == "stable_continuous") return Sense::higher;  // the sweep's verdict on a fixed design's continuous loop
+  if (base == "steps") return Sense::none;
+  return Sense::lower;  // a sampled parameter
 }
 
 RobustSummary summarize(const ResultTable& t) {

@@ -1,3 +1,4 @@
+#include "adrc/design/text.hpp"
 #include "adrc/studies/robust_report.hpp"
 
 #include <fmt/format.h>
@@ -5,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "adrc/design/loop_outputs.hpp"
+#include "adrc/sim/metrics.hpp"
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/pareto.hpp"
 
@@ -13,19 +16,20 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr const char* kDefaultColumns[] = {"iae",         "peak_abs_e",   "max_abs_u",    "int_u2",
-                                           "saturated_fraction", "disk_margin", "gain_margin", "phase_margin",
-                                           "delay_margin", "Ms"};
-
 std::string base_name(const std::string& c) { return c.substr(0, c.find('[')); }
+
+// Shown by default: the descriptor tables' summary entries.
+bool summary_column(const std::string& base) {
+  if (const design::LoopOutputInfo* o = design::loop_output(base)) return o->summary;
+  const std::size_t k = sim::metric_index(base);
+  return k < sim::kMetricCount && sim::kMetrics[k].summary;
+}
 
 const ColumnStats* find_stats(const RobustGroup& g, const std::string& column) {
   for (const ColumnStats& c : g.columns)
     if (c.column == column) return &c;
   return nullptr;
 }
-
-std::string num(double v) { return std::isnan(v) ? "-" : fmt::format("{:.4g}", v); }
 
 std::string probability(double p) { return std::isnan(p) ? "-" : fmt::format("{:.4g}", p); }
 
@@ -35,8 +39,7 @@ std::vector<std::string> default_robust_columns(const ResultTable& t) {
   std::vector<std::string> out;
   for (const Column& c : t.all())
     if (c.kind == Column::Kind::number)
-      for (const char* d : kDefaultColumns)
-        if (base_name(c.name) == d) out.push_back(c.name);
+      if (summary_column(base_name(c.name))) out.push_back(c.name);
   return out;
 }
 
@@ -153,8 +156,8 @@ std::string robust_text(const ResultTable& t, const RobustSummary& s, const std:
       if (!st || st->n == 0) continue;
       double rho = 0;
       const std::string inf = most_influential(s, *st, &rho);
-      body += fmt::format("  {:<{}}  {:>10} {:>10} {:>10} {:>10} {:>10} {:>7}  {}\n", c, width, num(st->mean),
-                          num(st->p5), num(st->p50), num(st->p95), num(st->worst),
+      body += fmt::format("  {:<{}}  {:>10} {:>10} {:>10} {:>10} {:>10} {:>7}  {}\n", c, width, text::or_dash(st->mean, 4),
+                          text::or_dash(st->p5, 4), text::or_dash(st->p50, 4), text::or_dash(st->p95, 4), text::or_dash(st->worst, 4),
                           st->worst_sample < 0 ? "-" : fmt::format("{}", st->worst_sample),
                           inf.empty() ? "-" : fmt::format("{} ({:+.2f})", inf, rho));
     }

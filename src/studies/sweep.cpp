@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "adrc/design/loop_analysis.hpp"
+#include "adrc/design/loop_outputs.hpp"
 #include "adrc/io/emit_header.hpp"
 #include "adrc/io/loop_report.hpp"
 #include "adrc/io/scenario.hpp"
@@ -21,13 +22,6 @@ namespace adrc::studies {
 namespace {
 
 using Kind = Column::Kind;
-
-// The loop columns of one loop-at-a-time margin set, in order.
-constexpr const char* kMarginColumns[] = {"gain_margin", "gm_frequency", "phase_margin", "pm_frequency",
-                                          "delay_margin"};
-constexpr const char* kPeakColumns[] = {"Ms",         "Mt",           "Ms_output",      "Mt_output",
-                                        "noise_to_u", "noise_to_u_h2", "disturbance_dc", "disturbance_peak",
-                                        "bandwidth"};
 
 std::string indexed(const std::string& name, std::size_t i, std::size_t n) {
   return n == 1 ? name : name + "[" + std::to_string(i) + "]";
@@ -92,13 +86,11 @@ Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions
   t.add_column("reason", Kind::text);
   l.col_loop = t.columns();
   if (l.analysis) {
-    t.add_column("stable", Kind::number);
-    if (l.fixed) t.add_column("stable_continuous", Kind::number);
-    for (const char* c : {"slowest_rate", "spectral_radius"}) t.add_column(c, Kind::number);
-    for (std::size_t j = 0; j < l.inputs; ++j)
-      for (const char* c : kMarginColumns) t.add_column(indexed(c, j, l.inputs), Kind::number);
-    t.add_column("disk_margin", Kind::number);
-    for (const char* c : kPeakColumns) t.add_column(c, Kind::number);
+    design::loop_output_columns(l.inputs, [&](const design::LoopOutputInfo& out, std::size_t i) {
+      t.add_column(indexed(std::string(out.name), i, out.of == design::LoopOutputOf::input ? l.inputs : 1),
+                   Kind::number);
+      if (l.fixed && out.name == "stable") t.add_column("stable_continuous", Kind::number);
+    });
   }
   l.col_metric = t.columns();
   if (l.simulation) {
@@ -126,18 +118,10 @@ Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions
 void fill_loop(ResultTable& t, std::size_t row, const Layout& l, const design::LoopAnalysis& a,
                bool stable_continuous) {
   std::size_t c = l.col_loop;
-  t.set(row, c++, a.stable ? 1.0 : 0.0);
-  if (l.fixed) t.set(row, c++, stable_continuous ? 1.0 : 0.0);
-  t.set(row, c++, a.slowest_rate);
-  t.set(row, c++, a.sampled ? a.spectral_radius : std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t j = 0; j < l.inputs; ++j) {
-    const design::StabilityMargins& m = a.input.at(j);
-    for (double v : {m.gain_margin, m.gm_frequency, m.phase_margin, m.pm_frequency, m.delay_margin}) t.set(row, c++, v);
-  }
-  t.set(row, c++, a.disk_margin);
-  for (double v : {a.Ms.value, a.Mt.value, a.Ms_output.value, a.Mt_output.value, a.noise_to_u.value,
-                   a.noise_to_u_h2, a.disturbance_dc, a.disturbance_peak.value, a.bandwidth})
-    t.set(row, c++, v);
+  design::loop_output_columns(l.inputs, [&](const design::LoopOutputInfo& o, std::size_t i) {
+    t.set(row, c++, o.value(a, i));
+    if (l.fixed && o.name == "stable") t.set(row, c++, stable_continuous ? 1.0 : 0.0);
+  });
 }
 
 void fill_metrics(ResultTable& t, std::size_t row, const Layout& l, const sim::Metrics& m) {

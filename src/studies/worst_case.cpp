@@ -36,8 +36,7 @@ std::pair<double, double> unit_bounds(const io::Distribution& dist) {
   return {lo > n->min ? io::normal_mass(below) / mass : 0.0, hi < n->max ? 1 - io::normal_mass(above) / mass : 1.0};
 }
 
-// How bad a value is: larger is worse.
-double badness(Sense s, double v) { return s == Sense::higher ? -v : s == Sense::magnitude ? std::abs(v) : v; }
+using design::badness;
 
 struct Evaluation {
   std::vector<double> unit;

@@ -459,8 +459,8 @@ def check_analyze():
             for loop in [c["continuous"]] + ([c["sampled"]] if sampled else []):
                 m = loop["input_margins"][0]
                 # Both plants are open-loop unstable: a gain margin may be a lower one (< 1).
-                expect(loop["stable"] and m["phase_margin_deg"] > 0 and abs(math.log(m["gain_margin"])) > 0.1,
-                       f"{path} {c['name']}: {m['phase_margin_deg']} deg, GM {m['gain_margin']}")
+                expect(loop["stable"] and m["phase_margin"] > 0 and abs(math.log(m["gain_margin"])) > 0.1,
+                       f"{path} {c['name']}: {m['phase_margin']} deg, GM {m['gain_margin']}")
                 expect(0 < m["disk_margin"] < 2, f"{path} {c['name']}: disk margin {m['disk_margin']}")
     p = run("analyze", CASE_STUDY, "--case", "diag(1,10)")
     expect_ok(p)

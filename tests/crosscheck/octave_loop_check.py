@@ -203,7 +203,7 @@ def compare(label, d, model, loop, Ts, form, out):
     al = im["all"]
     # Our crossings are crossings: |L| = 1 and the same phase margin at ours
     # (1e-9: the refinement's tolerance, relative); L real negative at ours.
-    for (w, mag, pm), our_pm in zip(rows.get("at_pm", []), al["phase_margins_deg"]):
+    for (w, mag, pm), our_pm in zip(rows.get("at_pm", []), al["phase_margins"]):
         expect(abs(mag - 1) <= 1e-9, f"{label}: |L| = {mag} at our gain crossover {w}")
         expect(abs((pm - our_pm + 180) % 360 - 180) <= 1e-7, f"{label}: PM {our_pm} vs Octave's {pm} at {w}")
         checks += 1
@@ -233,8 +233,8 @@ def compare(label, d, model, loop, Ts, form, out):
             expect(any(abs(w - wpm) <= 1e-6 * wpm for w in al["pm_frequencies"]),
                    f"{label}: Octave's PM {pm} at {wpm} not among ours at {al['pm_frequencies']}")
             checks += 1
-    for key, ref in (("Ms", vals["Ms"][0]), ("Mt", vals["Mt"][0]), ("noise_to_u_hinf", vals["noise"][0]),
-                     ("disturbance_to_y_peak", vals["dist"][0])):
+    for key, ref in (("Ms", vals["Ms"][0]), ("Mt", vals["Mt"][0]), ("noise_to_u", vals["noise"][0]),
+                     ("disturbance_peak", vals["dist"][0])):
         v = ours[key]["value"]
         # Below the grid by at most 1e-7: a peak of a nearly unstable loop
         # (Ms ~ 300) is evaluated with a relative error ~ Ms kappa eps in both codes.

@@ -75,7 +75,7 @@ struct Dopri5Advance {
       if (stepper.try_step(sys, s, t, step) == fail) {
         dt = step;
         if (++rejects > 10000 || !(dt > 1e-12 * span))
-          throw SimError("dopri5: step size underflow at t = " + num(t) + " (dt = " + num(dt) + ")");
+          throw SimError("dopri5: step size underflow at t = " + text::precise(t) + " (dt = " + text::precise(dt) + ")");
         continue;
       }
       planned -= 1;

@@ -5,9 +5,10 @@
 // returns a table with NaN in it.
 #pragma once
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include "adrc/design/text.hpp"
 
 namespace adrc::sim {
 
@@ -17,12 +18,7 @@ class SimError : public std::invalid_argument {
 };
 
 namespace detail {
-// A number in an error message, to 9 significant digits.
-inline std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+inline std::string num(double v) { return text::precise(v); }  // the bindings' spelling (src/python)
 }  // namespace detail
 
 }  // namespace adrc::sim

@@ -103,17 +103,17 @@ inline std::string fault_problem(const Fault& f, unsigned ny, unsigned nm, unsig
   if (f.channel >= n)
     return "channel = " + std::to_string(f.channel) + " is out of range; expected 0 <= channel < " + std::to_string(n) +
            " for " + fault_on_name(f.on);
-  if (!(std::isfinite(f.start) && f.start >= 0)) return "start = " + detail::num(f.start) + " s; expected a finite time >= 0";
-  if (!(f.end > f.start)) return "end = " + detail::num(f.end) + " s; expected end > start = " + detail::num(f.start);
+  if (!(std::isfinite(f.start) && f.start >= 0)) return "start = " + text::precise(f.start) + " s; expected a finite time >= 0";
+  if (!(f.end > f.start)) return "end = " + text::precise(f.end) + " s; expected end > start = " + text::precise(f.start);
   const bool has = !std::isnan(f.value);
-  if (has && !std::isfinite(f.value)) return "value = " + detail::num(f.value) + "; expected a finite number";
+  if (has && !std::isfinite(f.value)) return "value = " + text::precise(f.value) + "; expected a finite number";
   const std::string kind = std::string("kind = \"") + fault_kind_name(f.kind) + "\"";
   switch (f.kind) {
     case FaultKind::nan:
     case FaultKind::inf:
     case FaultKind::neg_inf:
     case FaultKind::dropout:
-      if (has) return kind + " takes no value, got value = " + detail::num(f.value);
+      if (has) return kind + " takes no value, got value = " + text::precise(f.value);
       break;
     case FaultKind::stuck:
       if (!has && !on_u) return kind + " on a sensor needs value, the stuck reading";
@@ -126,13 +126,13 @@ inline std::string fault_problem(const Fault& f, unsigned ny, unsigned nm, unsig
       break;
     case FaultKind::effectiveness:
       if (!(has && f.value >= 0 && f.value <= 1))
-        return "value = " + detail::num(f.value) + "; " + kind + " expects the remaining effectiveness in [0, 1]";
+        return "value = " + text::precise(f.value) + "; " + kind + " expects the remaining effectiveness in [0, 1]";
       break;
     case FaultKind::limit:
-      if (!(has && f.value > 0)) return "value = " + detail::num(f.value) + "; " + kind + " expects the new limit |u| <= value, > 0";
+      if (!(has && f.value > 0)) return "value = " + text::precise(f.value) + "; " + kind + " expects the new limit |u| <= value, > 0";
       break;
   }
-  if (!(std::isfinite(f.every) && f.every >= 0)) return "every = " + detail::num(f.every) + " s; expected >= 0";
+  if (!(std::isfinite(f.every) && f.every >= 0)) return "every = " + text::precise(f.every) + " s; expected >= 0";
   if (f.every > 0 && f.kind != FaultKind::spike) return "every is for kind = \"spike\" only";
   return "";
 }

@@ -22,6 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "adrc/design/sense.hpp"
+
 namespace adrc::sim {
 
 enum class MetricOf {
@@ -57,6 +59,8 @@ struct MetricInfo {
   MetricMethod method;
   double (*integrand)(double t, double v);  // integral only
   MetricFormat format;
+  design::Sense better = design::Sense::lower;  // which way is better (robust's worst sample)
+  bool summary = false;                         // shown by default in adrc robust's report
 };
 
 namespace metric_fn {
@@ -67,19 +71,19 @@ inline double time_abs(double t, double v) { return t * std::abs(v); }
 
 inline constexpr MetricInfo kMetrics[] = {
     {"iae", "IAE", "[e] s", "integral of |e| dt, eq. (19)", MetricOf::output, MetricMethod::integral,
-     &metric_fn::abs, MetricFormat::sci},
+     &metric_fn::abs, MetricFormat::sci, design::Sense::lower, true},
     {"ise", "ISE", "[e]^2 s", "integral of e^2 dt", MetricOf::output, MetricMethod::integral, &metric_fn::square,
      MetricFormat::sci},
     {"itae", "ITAE", "[e] s^2", "integral of t |e| dt", MetricOf::output, MetricMethod::integral,
      &metric_fn::time_abs, MetricFormat::sci},
     {"peak_abs_e", "peak|e|", "[e]", "max |e| over the grid", MetricOf::output, MetricMethod::grid_max, nullptr,
-     MetricFormat::sci},
+     MetricFormat::sci, design::Sense::lower, true},
     {"settling_time", "settle [s]", "s", "when |e| last entered the settling band (T if outside at T)",
      MetricOf::output, MetricMethod::settling_time, nullptr, MetricFormat::seconds},
     {"settled", "settled", "", "1 if |e(T)| is within the settling band", MetricOf::output, MetricMethod::settled,
-     nullptr, MetricFormat::flag},
+     nullptr, MetricFormat::flag, design::Sense::higher},
     {"settle_band", "band", "[e]", "the settling band used", MetricOf::output, MetricMethod::settle_band, nullptr,
-     MetricFormat::flag},
+     MetricFormat::flag, design::Sense::none},
     {"rise_time", "rise [s]", "s", "10-90% rise time of the last setpoint change", MetricOf::output,
      MetricMethod::rise_time, nullptr, MetricFormat::seconds},
     {"overshoot", "overshoot [%]", "", "overshoot past the final setpoint, in % of the change", MetricOf::output,
@@ -88,15 +92,15 @@ inline constexpr MetricInfo kMetrics[] = {
      "time from the last setpoint change until |y - v(T)| stays within the band of the change", MetricOf::output,
      MetricMethod::setpoint_settling, nullptr, MetricFormat::seconds},
     {"steady_state_error", "e(T)", "[e]", "the tracking error y - v at T", MetricOf::output,
-     MetricMethod::final_error, nullptr, MetricFormat::sci},
+     MetricMethod::final_error, nullptr, MetricFormat::sci, design::Sense::magnitude},
     {"int_abs_u", "int|u|", "[u] s", "integral of |u| dt", MetricOf::input, MetricMethod::integral, &metric_fn::abs,
      MetricFormat::sci},
     {"int_u2", "int u^2", "[u]^2 s", "integral of u^2 dt", MetricOf::input, MetricMethod::integral,
-     &metric_fn::square, MetricFormat::sci},
+     &metric_fn::square, MetricFormat::sci, design::Sense::lower, true},
     {"max_abs_u", "max|u|", "[u]", "max |u| over the grid", MetricOf::input, MetricMethod::grid_max, nullptr,
-     MetricFormat::sci},
+     MetricFormat::sci, design::Sense::lower, true},
     {"saturated_fraction", "sat [%]", "", "fraction of the time with an input at its limit", MetricOf::run,
-     MetricMethod::time_fraction, nullptr, MetricFormat::percent},
+     MetricMethod::time_fraction, nullptr, MetricFormat::percent, design::Sense::lower, true},
     // Faults ([[simulation.fault]], fault.hpp); NaN for a run without faults.
     {"input_fault_time", "in-fault [s]", "s", "time the controller held u on a bad measurement (kInputFault)",
      MetricOf::run, MetricMethod::input_fault_time, nullptr, MetricFormat::seconds},

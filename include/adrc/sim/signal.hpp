@@ -126,15 +126,15 @@ class Signal {
         if (!std::isfinite(v)) bad("signal parameters must be finite");
       if (k.kind == Term::Kind::pulse) {
         if (!(k.t1 > k.t0))
-          bad("pulse must end after it starts, got [" + num(k.t0) + ", " + num(k.t1) + ")");
+          bad("pulse must end after it starts, got [" + text::precise(k.t0) + ", " + text::precise(k.t1) + ")");
         if (k.t1 - k.t0 < h)
-          bad("step larger than the pulse width: h = " + num(h) + " > width " + num(k.t1 - k.t0) +
-              " of the pulse [" + num(k.t0) + ", " + num(k.t1) + ")");
+          bad("step larger than the pulse width: h = " + text::precise(h) + " > width " + text::precise(k.t1 - k.t0) +
+              " of the pulse [" + text::precise(k.t0) + ", " + text::precise(k.t1) + ")");
       }
       if (k.kind == Term::Kind::noise) {
-        if (!(k.period > 0)) bad("noise period must be > 0, got " + num(k.period));
+        if (!(k.period > 0)) bad("noise period must be > 0, got " + text::precise(k.period));
         if (k.period < h)
-          bad("step larger than the noise period: h = " + num(h) + " > period " + num(k.period));
+          bad("step larger than the noise period: h = " + text::precise(h) + " > period " + text::precise(k.period));
       }
     }
   }
@@ -163,11 +163,6 @@ class Signal {
     Signal s;
     s.terms_.push_back(k);
     return s;
-  }
-  static std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
   }
   static double term_value(const Term& k, double t, double t_mid) {
     switch (k.kind) {

@@ -19,12 +19,12 @@ namespace adrc::sim {
 // h, T, divergence_bound and the dopri5 tolerances.
 inline void check_options(const SimOptions& o) {
   const auto bad = [](const std::string& m) { throw SimError("simulation: " + m); };
-  if (!(std::isfinite(o.h) && o.h > 0)) bad("h must be finite and > 0, got " + detail::num(o.h));
-  if (!(std::isfinite(o.T) && o.T > 0)) bad("T must be finite and > 0, got " + detail::num(o.T));
+  if (!(std::isfinite(o.h) && o.h > 0)) bad("h must be finite and > 0, got " + text::precise(o.h));
+  if (!(std::isfinite(o.T) && o.T > 0)) bad("T must be finite and > 0, got " + text::precise(o.T));
   if (!(o.divergence_bound > 0)) bad("divergence_bound must be > 0");
-  if (!(o.max_steps >= 1)) bad("max_steps must be >= 1, got " + detail::num(o.max_steps));
+  if (!(o.max_steps >= 1)) bad("max_steps must be >= 1, got " + text::precise(o.max_steps));
   if (!(std::isfinite(o.input_delay) && o.input_delay >= 0))
-    bad("input_delay must be finite and >= 0 [s], got " + detail::num(o.input_delay));
+    bad("input_delay must be finite and >= 0 [s], got " + text::precise(o.input_delay));
   if (o.integrator == Integrator::dopri5 && !(o.rtol > 0 && o.atol > 0)) bad("dopri5 needs rtol > 0 and atol > 0");
 }
 

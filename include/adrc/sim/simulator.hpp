@@ -100,7 +100,7 @@ class Simulator {
       const double r = Ts_ / o.h;
       const double k = std::round(r);
       if (!(k >= 1) || std::abs(r - k) > 1e-9 * r)
-        bad("Ts = " + detail::num(Ts_) + " is not an integer multiple of h = " + detail::num(o.h));
+        bad("Ts = " + text::precise(Ts_) + " is not an integer multiple of h = " + text::precise(o.h));
       ks_ = static_cast<std::uint64_t>(k);
     }
     cg_ = design::to_continuous_gains<double, NX, NQ, NU, NY>(d);
@@ -110,7 +110,7 @@ class Simulator {
           ", the plant measures " + std::to_string(NM) + " states");
 
     if (o.input_delay > 0 && !sampled_)
-      bad("input_delay = " + detail::num(o.input_delay) +
+      bad("input_delay = " + text::precise(o.input_delay) +
           " s needs the sampled controller (a design with Ts); the continuous ESO has no delay line");
     in_ = Inputs(o, sampled_);
     if (!o.faults.empty()) {
@@ -135,8 +135,8 @@ class Simulator {
     }
     const double steps = grid_steps(o.h, o.T, in_.breakpoints.size(), in_.periods);
     if (!(steps <= o.max_steps))
-      bad("T = " + detail::num(o.T) + " s at h = " + detail::num(o.h) + " s is " + detail::num(steps) +
-          " grid steps, more than max_steps = " + detail::num(o.max_steps) +
+      bad("T = " + text::precise(o.T) + " s at h = " + text::precise(o.h) + " s is " + text::precise(steps) +
+          " grid steps, more than max_steps = " + text::precise(o.max_steps) +
           " (raise [simulation] max_steps, or h, if the run is meant to be that long)");
     track_ = Track(o, d, in_.breakpoints);
     in_.smooth_signals = in_.smooth_signals && track_.smooth;
@@ -290,8 +290,8 @@ class Simulator {
   }
   // Out of line, so that check() stays small enough to inline in the loops.
   [[noreturn]] void diverged(double v, unsigned i, const char* what, double t) const {
-    throw SimError("simulation diverged at t = " + detail::num(t) + ": " + what + "[" + std::to_string(i) +
-                   "] = " + detail::num(v) + " (bound " + detail::num(opt_.divergence_bound) + ")");
+    throw SimError("simulation diverged at t = " + text::precise(t) + ": " + what + "[" + std::to_string(i) +
+                   "] = " + text::precise(v) + " (bound " + text::precise(opt_.divergence_bound) + ")");
   }
 
   // v: the reference at t (zero under regulation).
@@ -350,7 +350,7 @@ class Simulator {
       adv(ContSys<State>{this, 0.5 * (t0 + g.t), &sg}, z, t0, g.t, changed);
       ++steps;
       if (sg.fault)
-        throw SimError("simulation diverged at t = " + detail::num(g.t) +
+        throw SimError("simulation diverged at t = " + text::precise(g.t) +
                        ": the control law became non-finite");
       if constexpr (!in_state) {
         // odeint's final RK4 combination (runge_kutta4_classic::do_step_impl:
@@ -420,7 +420,7 @@ class Simulator {
       }
       st_last = st;
       if (core::is_fault(st) && faults.empty())
-        throw SimError("simulation diverged at t = " + detail::num(t) +
+        throw SimError("simulation diverged at t = " + text::precise(t) +
                        ": the sampled controller reported a fault (status " + std::to_string(st) + ")");
       double eh[NE], u[NU];
       for (unsigned i = 0; i < NE; ++i) eh[i] = static_cast<double>(ctl.state()[i]);

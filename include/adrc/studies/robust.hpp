@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "adrc/design/sense.hpp"
 #include "adrc/io/uncertainty_spec.hpp"
 #include "adrc/studies/result_table.hpp"
 #include "adrc/studies/sweep.hpp"
@@ -61,8 +62,11 @@ ResultTable run_robust(std::string_view scenario_text, const std::string& source
 // How a column's worst sample is chosen: its largest value (lower is
 // better: IAE, Ms, ...), its smallest (higher is better: margins, stable),
 // its largest magnitude (a signed error), or none (frequencies, counts).
-enum class Sense { lower, higher, magnitude, none };
-Sense sense_of(const std::string& column);  // by its name before any "[i]"
+// By its name before any "[i]": the descriptor tables' (design::kLoopOutputs,
+// sim::kMetrics), higher for stable_continuous, none for steps, and lower
+// for anything else (a sampled parameter).
+using Sense = design::Sense;
+Sense sense_of(const std::string& column);
 
 // The statistics of one numeric column over one group's rows where it is
 // known (NaN rows left out; +-inf kept): the mean, the 5/50/95 percentiles

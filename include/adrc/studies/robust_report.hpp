@@ -13,10 +13,11 @@
 
 namespace adrc::studies {
 
-// The columns the text report and the figures show by default: those of
-// iae, peak_abs_e, max_abs_u, int_u2, saturated_fraction, disk_margin,
-// gain_margin, phase_margin, delay_margin and Ms that the table has (every
-// channel), in the table's order.
+// The columns the text report and the figures show by default: the table's
+// columns (every channel, in its order) of the descriptor tables' summary
+// entries (sim::kMetrics, design::kLoopOutputs): iae, peak_abs_e, int_u2,
+// max_abs_u, saturated_fraction, gain_margin, phase_margin, delay_margin,
+// disk_margin and Ms.
 std::vector<std::string> default_robust_columns(const ResultTable& t);
 
 // The columns named in a list ("iae, Ms", constraints.hpp lookup_column: exact,
