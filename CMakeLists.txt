@@ -66,15 +66,17 @@ add_library(adrc_core INTERFACE)
 target_include_directories(adrc_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
 add_library(adrc::core ALIAS adrc_core)
 
+# The layers, each on the ones before it (docs/architecture.md).
 add_subdirectory(src/design)
 add_subdirectory(src/sim)
-add_subdirectory(src/io)
+add_subdirectory(src/scenario)
+add_subdirectory(src/codegen)
+add_subdirectory(src/studies)
 add_subdirectory(src/report)
 add_subdirectory(src/web)  # the web tuner's facade: the wasm module, or its native twin
 if(EMSCRIPTEN)
   return()
 endif()
-add_subdirectory(src/studies)
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 

@@ -18,10 +18,9 @@
 #include <string>
 
 #include "adrc/design/loop_analysis.hpp"
-#include "adrc/io/emit_header.hpp"  // find_case
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/loop_options.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "sweep_setup.hpp"
@@ -31,11 +30,11 @@ namespace {
 using namespace adrc;
 
 const std::string& scenario() { return bench::sweep_scenario(); }
-io::SweepSpec spec() { return bench::sweep_spec(); }
+scenario::SweepSpec spec() { return bench::sweep_spec(); }
 studies::SweepOptions options(std::size_t jobs) { return bench::sweep_options(jobs); }
 
 void BM_sweep(benchmark::State& st) {
-  const io::SweepSpec sp = spec();
+  const scenario::SweepSpec sp = spec();
   const studies::SweepOptions o = options(static_cast<std::size_t>(st.range(0)));
   const studies::ResultTable check = studies::run_sweep(scenario(), "bench.toml", sp, o);
   if (check.rows() != 1000 || !studies::failures(check).empty()) throw std::runtime_error("bench_sweep: rows failed");
@@ -44,13 +43,13 @@ void BM_sweep(benchmark::State& st) {
 }
 
 void BM_direct(benchmark::State& st) {
-  const io::SweepSpec sp = spec();
+  const scenario::SweepSpec sp = spec();
   for (auto _ : st) {
     for (std::size_t i = 0; i < 1000; ++i) {
-      const io::Scenario s = io::parse_scenario(io::set_numeric(scenario(), io::sweep_point(sp, i)), "bench.toml");
-      const design::Design d = io::design_case(s, io::find_case(s, "diag(1,10)"));
-      benchmark::DoNotOptimize(design::analyze_loop(s.spec.plant, d, io::loop_options(s, d, false)));
-      benchmark::DoNotOptimize(sim::simulate(s.simulation->plant, d, io::simulation_options(s, 0)));
+      const scenario::Scenario s = scenario::parse_scenario(scenario::set_numeric(scenario(), scenario::sweep_point(sp, i)), "bench.toml");
+      const design::Design d = scenario::design_case(s, scenario::find_case(s, "diag(1,10)"));
+      benchmark::DoNotOptimize(design::analyze_loop(s.spec.plant, d, scenario::loop_options(s, d, false)));
+      benchmark::DoNotOptimize(sim::simulate(s.simulation->plant, d, scenario::simulation_options(s, 0)));
     }
   }
   st.counters["points/s"] = benchmark::Counter(1000.0, benchmark::Counter::kIsIterationInvariantRate);
@@ -59,17 +58,17 @@ void BM_direct(benchmark::State& st) {
 // The middle point of the box, its pieces.
 void BM_point(benchmark::State& st) {
   const std::string text =
-      io::set_numeric(scenario(), {{"compensator.Gamma[diag(1,10)].value[1][1]", 50.0}, {"observer.bandwidth", 316.0}});
+      scenario::set_numeric(scenario(), {{"compensator.Gamma[diag(1,10)].value[1][1]", 50.0}, {"observer.bandwidth", 316.0}});
   const int part = static_cast<int>(st.range(0));
-  const io::Scenario s0 = io::parse_scenario(text, "bench.toml");
-  const design::Design d0 = io::design_case(s0, io::find_case(s0, "diag(1,10)"));
+  const scenario::Scenario s0 = scenario::parse_scenario(text, "bench.toml");
+  const design::Design d0 = scenario::design_case(s0, scenario::find_case(s0, "diag(1,10)"));
   for (auto _ : st) {
     if (part == 0) {
-      const io::Scenario s = io::parse_scenario(text, "bench.toml");
-      benchmark::DoNotOptimize(io::design_case(s, io::find_case(s, "diag(1,10)")));
+      const scenario::Scenario s = scenario::parse_scenario(text, "bench.toml");
+      benchmark::DoNotOptimize(scenario::design_case(s, scenario::find_case(s, "diag(1,10)")));
     }
-    if (part == 1) benchmark::DoNotOptimize(design::analyze_loop(s0.spec.plant, d0, io::loop_options(s0, d0, false)));
-    if (part == 2) benchmark::DoNotOptimize(sim::simulate(s0.simulation->plant, d0, io::simulation_options(s0, 0)));
+    if (part == 1) benchmark::DoNotOptimize(design::analyze_loop(s0.spec.plant, d0, scenario::loop_options(s0, d0, false)));
+    if (part == 2) benchmark::DoNotOptimize(sim::simulate(s0.simulation->plant, d0, scenario::simulation_options(s0, 0)));
   }
 }
 

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "adrc/io/uncertainty_spec.hpp"
+#include "adrc/scenario/uncertainty_spec.hpp"
 #include "adrc/studies/robust.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "sweep_setup.hpp"
@@ -50,7 +50,7 @@ inline const std::string& robust_scenario() {
 
 // The scenario's [uncertainty] table; samples != 0 overrides N (a quick check;
 // LHS strata then follow the smaller N).
-inline io::UncertaintySpec robust_spec(std::size_t samples = 0) {
+inline scenario::UncertaintySpec robust_spec(std::size_t samples = 0) {
   studies::RobustOverrides o;
   o.samples = samples;
   return studies::robust_spec(robust_scenario(), "robust.toml", o);

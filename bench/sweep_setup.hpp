@@ -11,8 +11,8 @@
 #include <string>
 #include <utility>
 
-#include "adrc/io/scenario_paths.hpp"
-#include "adrc/io/sweep_spec.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
+#include "adrc/scenario/sweep_spec.hpp"
 #include "adrc/studies/sweep.hpp"
 
 namespace adrc::bench {
@@ -31,15 +31,15 @@ inline const std::string& sweep_scenario() {
       if (at == std::string::npos) throw std::runtime_error("sweep_setup: the case study changed: no " + from);
       t.replace(at, from.size(), to);
     }
-    return io::set_numeric(t, {{"simulation.h", 1e-2}});
+    return scenario::set_numeric(t, {{"simulation.h", 1e-2}});
   }();
   return text;
 }
 
-inline io::SweepSpec sweep_spec() {
-  io::SweepSpec s;
-  s.axes = {io::parse_vary("compensator.Gamma[diag(1,10)].value[1][1]=0..100:25"),
-            io::parse_vary("observer.bandwidth=100..1000:40:log")};
+inline scenario::SweepSpec sweep_spec() {
+  scenario::SweepSpec s;
+  s.axes = {scenario::parse_vary("compensator.Gamma[diag(1,10)].value[1][1]=0..100:25"),
+            scenario::parse_vary("observer.bandwidth=100..1000:40:log")};
   return s;
 }
 

@@ -12,13 +12,13 @@
 #include <string_view>
 #include <vector>
 
-#include "adrc/io/emit_fixed_header.hpp"
-#include "adrc/io/emit_header.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/codegen/emit_fixed_header.hpp"
+#include "adrc/codegen/emit_header.hpp"
+#include "adrc/scenario/scenario.hpp"
 
 namespace {
 
-using adrc::io::HeaderOptions;
+using adrc::codegen::HeaderOptions;
 
 struct Range {
   double lo = -10, hi = 10;
@@ -36,8 +36,8 @@ Range read_range(std::string_view text) {
   return r;
 }
 
-void emit(const adrc::io::Scenario& s, const adrc::io::GammaCase& c, Range r) {
-  const adrc::design::Design d = adrc::io::design_case(s, c);
+void emit(const adrc::scenario::Scenario& s, const adrc::scenario::GammaCase& c, Range r) {
+  const adrc::design::Design d = adrc::scenario::design_case(s, c);
   const auto ny = static_cast<std::size_t>(d.aug.C.rows()), nx = static_cast<std::size_t>(d.lq.K.cols());
   HeaderOptions ranged;
   ranged.y_min.assign(ny, r.lo);
@@ -47,17 +47,17 @@ void emit(const adrc::io::Scenario& s, const adrc::io::GammaCase& c, Range r) {
   ranged.generator = "fuzz";
   HeaderOptions plain;
   for (HeaderOptions* o : {&plain, &ranged})
-    for (const auto scalar : {adrc::io::HeaderScalar::float32, adrc::io::HeaderScalar::float64}) {
+    for (const auto scalar : {adrc::codegen::HeaderScalar::float32, adrc::codegen::HeaderScalar::float64}) {
       o->scalar = scalar;
       try {
-        (void)adrc::io::emit_header(s, c, d, *o);
-      } catch (const adrc::io::ScenarioError&) {
+        (void)adrc::codegen::emit_header(s, c, d, *o);
+      } catch (const adrc::scenario::ScenarioError&) {
       }
     }
   for (const HeaderOptions* o : {&plain, &ranged}) {
     try {
-      (void)adrc::io::emit_fixed_header(s, c, d, *o);
-    } catch (const adrc::io::ScenarioError&) {
+      (void)adrc::codegen::emit_fixed_header(s, c, d, *o);
+    } catch (const adrc::scenario::ScenarioError&) {
     }
   }
 }
@@ -67,21 +67,21 @@ void emit(const adrc::io::Scenario& s, const adrc::io::GammaCase& c, Range r) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const adrc::io::Scenario s = adrc::io::parse_scenario(text, "fuzz.toml");
-    (void)adrc::io::make_header_name(s, s.cases.front());
+    const adrc::scenario::Scenario s = adrc::scenario::parse_scenario(text, "fuzz.toml");
+    (void)adrc::codegen::make_header_name(s, s.cases.front());
     try {
-      (void)adrc::io::find_case(s, "");  // an error with several cases
-    } catch (const adrc::io::ScenarioError&) {
+      (void)adrc::scenario::find_case(s, "");  // an error with several cases
+    } catch (const adrc::scenario::ScenarioError&) {
     }
     std::vector<std::size_t> which{0};
     if (s.cases.size() > 1) which.push_back(s.cases.size() - 1);
     for (const std::size_t k : which) {
       try {
-        emit(s, adrc::io::find_case(s, s.cases[k].name), read_range(text));
-      } catch (const adrc::io::ScenarioError&) {
+        emit(s, adrc::scenario::find_case(s, s.cases[k].name), read_range(text));
+      } catch (const adrc::scenario::ScenarioError&) {
       }
     }
-  } catch (const adrc::io::ScenarioError&) {
+  } catch (const adrc::scenario::ScenarioError&) {
   }
   return 0;
 }

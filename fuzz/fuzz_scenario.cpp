@@ -4,15 +4,15 @@
 #include <cstdint>
 #include <string_view>
 
-#include "adrc/io/scenario.hpp"
+#include "adrc/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const adrc::io::Scenario s = adrc::io::parse_scenario(text, "fuzz.toml");
+    const adrc::scenario::Scenario s = adrc::scenario::parse_scenario(text, "fuzz.toml");
     if (s.simulation)
-      for (std::size_t k = 0; k < s.simulation->disturbances.size(); ++k) (void)adrc::io::simulation_options(s, k);
-  } catch (const adrc::io::ScenarioError&) {
+      for (std::size_t k = 0; k < s.simulation->disturbances.size(); ++k) (void)adrc::scenario::simulation_options(s, k);
+  } catch (const adrc::scenario::ScenarioError&) {
   }
   return 0;
 }

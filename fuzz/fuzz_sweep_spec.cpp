@@ -8,17 +8,17 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/sweep_spec.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/sweep_spec.hpp"
 
 namespace {
 
-void points(const adrc::io::SweepSpec& spec) {
-  const std::size_t n = adrc::io::point_count(spec);
+void points(const adrc::scenario::SweepSpec& spec) {
+  const std::size_t n = adrc::scenario::point_count(spec);
   for (const std::size_t i : {std::size_t{0}, n / 2, n - 1})
-    if (adrc::io::sweep_point(spec, i).size() != spec.axes.size()) std::abort();
+    if (adrc::scenario::sweep_point(spec, i).size() != spec.axes.size()) std::abort();
   try {
-    (void)adrc::io::sweep_point(spec, n);
+    (void)adrc::scenario::sweep_point(spec, n);
     std::abort();  // past the end must throw
   } catch (const std::out_of_range&) {
   }
@@ -29,16 +29,16 @@ void points(const adrc::io::SweepSpec& spec) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    adrc::io::SweepSpec spec;
-    spec.axes.push_back(adrc::io::parse_vary(text));
+    adrc::scenario::SweepSpec spec;
+    spec.axes.push_back(adrc::scenario::parse_vary(text));
     points(spec);
-  } catch (const adrc::io::ScenarioError&) {
+  } catch (const adrc::scenario::ScenarioError&) {
   }
   try {
-    const adrc::io::SweepSpec spec = adrc::io::parse_sweep_table(text, "fuzz.toml");
-    adrc::io::check_keys(spec, text, "fuzz.toml");
+    const adrc::scenario::SweepSpec spec = adrc::scenario::parse_sweep_table(text, "fuzz.toml");
+    adrc::scenario::check_keys(spec, text, "fuzz.toml");
     points(spec);
-  } catch (const adrc::io::ScenarioError&) {
+  } catch (const adrc::scenario::ScenarioError&) {
   }
   return 0;
 }

@@ -31,7 +31,7 @@ for target in scenario emit_header sweep_spec uncertainty_spec equations constra
 for f in "$root"/scenarios/*.toml "$root"/scenarios/examples/*.toml; do
   for target in scenario emit_header sweep_spec uncertainty_spec; do add "$target" "$f"; done
 done
-while IFS= read -r s; do add_text sweep_spec "$s"; done < <(literals "$root/tests/io/sweep_spec_test.cpp" parse_vary vary_error)
+while IFS= read -r s; do add_text sweep_spec "$s"; done < <(literals "$root/tests/scenario/sweep_spec_test.cpp" parse_vary vary_error)
 while IFS= read -r s; do add_text constraints "$s"; done < <(literals "$root/tests/studies/constraints_test.cpp" parse_constraints error_of)
 for dir in "$root"/fuzz/seeds/*/; do
   for f in "$dir"*; do add "$(basename "$dir")" "$f"; done

@@ -17,12 +17,17 @@ endfunction()
 
 adrc_test_binary(test_core core adrc::core)
 adrc_test_binary(test_design design adrc::design)
-adrc_test_binary(test_io io adrc::io)
+adrc_test_binary(test_scenario scenario adrc::scenario)
+adrc_test_binary(test_codegen codegen adrc::codegen adrc::report)
 # emit_header_test.cpp compiles the generated header with the host compiler.
-target_compile_definitions(test_io PRIVATE ADRC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+target_compile_definitions(test_codegen PRIVATE ADRC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 adrc_test_binary(test_sim sim adrc::sim)
 adrc_test_binary(test_report report adrc::report)
-adrc_test_binary(test_studies studies adrc::studies)
+adrc_test_binary(test_studies studies adrc::studies adrc::report)
+
+# The include graph keeps the layers (docs/architecture.md).
+add_test(NAME Architecture.Layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+         ${PROJECT_SOURCE_DIR})
 
 if(ADRC_EMBEDDED_CHECKS)
   add_subdirectory(embedded)

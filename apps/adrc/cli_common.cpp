@@ -6,7 +6,7 @@
 #include <iostream>
 #include <utility>
 
-#include "adrc/io/text_file.hpp"
+#include "adrc/scenario/text_file.hpp"
 #include "adrc/studies/shard.hpp"
 
 namespace cli {
@@ -31,7 +31,7 @@ std::string write_table(const adrc::studies::ResultTable& t, const std::string& 
     if (path == "-")
       out += body;
     else
-      adrc::io::write_text_file(path, body);
+      adrc::scenario::write_text_file(path, body);
   }
   return out;
 }

@@ -19,17 +19,17 @@
 #include <string>
 
 #include "adrc/design/error.hpp"
-#include "adrc/io/design_report.hpp"
-#include "adrc/io/emit_fixed_header.hpp"
-#include "adrc/io/emit_header.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/plant_table.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/text_file.hpp"
+#include "adrc/report/design_report.hpp"
+#include "adrc/codegen/emit_fixed_header.hpp"
+#include "adrc/codegen/emit_header.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/report/plant_table.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/text_file.hpp"
 #include "adrc/report/reproduce.hpp"
 #include "adrc/report/figures.hpp"
 #include "adrc/report/loop_figures.hpp"
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/report/tables.hpp"
 #include "adrc/report/traces.hpp"
@@ -58,17 +58,17 @@ struct EmitArgs {
   std::string out, case_name;
   bool use_double = false;
   bool fixed_point = false;  // the fixed-point core (emit_fixed_header.hpp)
-  adrc::io::HeaderOptions opt;
+  adrc::codegen::HeaderOptions opt;
 };
 
 int run_emit_header(const std::string& file, EmitArgs& a) {
-  const adrc::io::Scenario s = adrc::io::load_scenario(file);
-  const adrc::io::GammaCase& c = adrc::io::find_case(s, a.case_name);
-  const adrc::design::Design d = adrc::io::design_case(s, c);
-  a.opt.scalar = a.use_double ? adrc::io::HeaderScalar::float64 : adrc::io::HeaderScalar::float32;
+  const adrc::scenario::Scenario s = adrc::scenario::load_scenario(file);
+  const adrc::scenario::GammaCase& c = adrc::scenario::find_case(s, a.case_name);
+  const adrc::design::Design d = adrc::scenario::design_case(s, c);
+  a.opt.scalar = a.use_double ? adrc::codegen::HeaderScalar::float64 : adrc::codegen::HeaderScalar::float32;
   a.opt.generator = std::string("adrc ") + ADRC_VERSION;
-  adrc::io::write_text_file(a.out, a.fixed_point ? adrc::io::emit_fixed_header(s, c, d, a.opt)
-                                                 : adrc::io::emit_header(s, c, d, a.opt));
+  adrc::scenario::write_text_file(a.out, a.fixed_point ? adrc::codegen::emit_fixed_header(s, c, d, a.opt)
+                                                 : adrc::codegen::emit_header(s, c, d, a.opt));
   std::cout << "wrote " << a.out << ": Gamma case \"" << c.name << "\", Ts = " << d.eso->Ts
             << " s, sampled spectral radius " << d.sampled->spectral_radius << "\n"
             << std::flush;
@@ -76,10 +76,10 @@ int run_emit_header(const std::string& file, EmitArgs& a) {
 }
 
 int run_design(const std::string& file, bool json) {
-  const adrc::io::Scenario s = adrc::io::load_scenario(file);
-  const auto designs = adrc::io::design_all(s);
+  const adrc::scenario::Scenario s = adrc::scenario::load_scenario(file);
+  const auto designs = adrc::scenario::design_all(s);
   const std::string out =
-      json ? adrc::io::render_json(s, designs) + "\n" : adrc::io::render_text(s, designs);
+      json ? adrc::report::render_json(s, designs) + "\n" : adrc::report::render_text(s, designs);
   std::cout << out << std::flush;
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
@@ -96,13 +96,13 @@ void progress(std::size_t done, std::size_t total, const std::string& what) {
 // disturbance case. --out writes the traces and one figure per disturbance
 // case (output 0 and input 0, one curve per Gamma case).
 int run_run(const std::string& file, const std::string& csv_dir, const std::string& out_dir, bool json) {
-  adrc::io::Scenario s = adrc::io::load_scenario(file);
+  adrc::scenario::Scenario s = adrc::scenario::load_scenario(file);
   const bool record = !csv_dir.empty() || !out_dir.empty();
   if (record && s.simulation && s.simulation->options.record_every == 0) s.simulation->options.record_every = 1;
   std::optional<adrc::report::StagedDir> csv, out;  // checked before the runs
   if (!csv_dir.empty()) csv.emplace(csv_dir);
   if (!out_dir.empty()) out.emplace(out_dir);
-  const adrc::report::ScenarioRun run = adrc::report::run_scenario(s, record, progress);
+  const adrc::studies::ScenarioRun run = adrc::studies::run_scenario(s, record, progress);
   for (auto* dir : {csv ? &*csv : nullptr, out ? &*out : nullptr})
     if (dir)
       for (const auto& c : run.cells) dir->write(adrc::report::trace_path(run, c), adrc::report::trace_csv(c.result.trace));
@@ -142,16 +142,16 @@ int run_reproduce(const adrc::report::ReproduceOptions& o, bool json) {
 // writes the frequency responses (CSV) and the Bode, Nyquist and sensitivity
 // figures into DIR, atomically (report/loop_figures.hpp).
 int run_analyze(const std::string& file, const std::string& case_name, bool json, const std::string& out_dir) {
-  const adrc::io::Scenario s = adrc::io::load_scenario(file);
+  const adrc::scenario::Scenario s = adrc::scenario::load_scenario(file);
   std::optional<adrc::report::StagedDir> dir;  // checked before the analysis
   if (!out_dir.empty()) dir.emplace(out_dir);
-  const auto cases = adrc::io::analyze_scenario(s, case_name);
+  const auto cases = adrc::studies::analyze_scenario(s, case_name);
   if (dir) {
     adrc::report::write_loop_figures(*dir, s, cases);
     dir->commit();
   }
   std::string out =
-      json ? adrc::io::analysis_json(s, cases).dump(2) + "\n" : adrc::io::analysis_text(s, cases);
+      json ? adrc::report::analysis_json(s, cases).dump(2) + "\n" : adrc::report::analysis_text(s, cases);
   if (dir && !json) out += "figures and data written to " + out_dir + "\n";
   std::cout << out << std::flush;
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
@@ -171,21 +171,21 @@ struct SweepArgs {
 
 
 int run_sweep(const std::string& file, SweepArgs& a) {
-  const std::string text = adrc::io::read_text_file(file);
-  adrc::io::SweepSpec spec;
+  const std::string text = adrc::scenario::read_text_file(file);
+  adrc::scenario::SweepSpec spec;
   if (a.vary.empty()) {
-    spec = adrc::io::parse_sweep_table(text, file);
+    spec = adrc::scenario::parse_sweep_table(text, file);
   } else {
-    for (const std::string& v : a.vary) spec.axes.push_back(adrc::io::parse_vary(v));
+    for (const std::string& v : a.vary) spec.axes.push_back(adrc::scenario::parse_vary(v));
   }
   if (a.combine != "product" && a.combine != "zip")
     return error("--combine \"" + a.combine + "\": expected \"product\" or \"zip\"", kBadInput);
-  if (!a.vary.empty()) spec.combine = a.combine == "zip" ? adrc::io::SweepSpec::Combine::zip
-                                                          : adrc::io::SweepSpec::Combine::product;
+  if (!a.vary.empty()) spec.combine = a.combine == "zip" ? adrc::scenario::SweepSpec::Combine::zip
+                                                          : adrc::scenario::SweepSpec::Combine::product;
   adrc::studies::ResultTable t;
   int code = 0;
   const cli::StudyRun how{"sweep", "points", a.shard, !a.no_analysis, !a.no_simulation, a.quiet};
-  if (!cli::run_study(how, adrc::io::point_count(spec), a.opt,
+  if (!cli::run_study(how, adrc::scenario::point_count(spec), a.opt,
                       [&](const adrc::studies::SweepOptions& o) { return adrc::studies::run_sweep(text, file, spec, o); },
                       t, code))
     return code;
@@ -215,7 +215,7 @@ int run_sweep(const std::string& file, SweepArgs& a) {
 int run_merge(const std::vector<std::string>& files, const std::string& csv, const std::string& json_out,
               std::size_t points) {
   std::vector<adrc::studies::ResultTable> tables;
-  for (const std::string& f : files) tables.push_back(adrc::studies::read_table(adrc::io::read_text_file(f, "result table"), f));
+  for (const std::string& f : files) tables.push_back(adrc::studies::read_table(adrc::scenario::read_text_file(f, "result table"), f));
   const adrc::studies::ResultTable t = adrc::studies::merge_tables(tables, files, points);
   std::string out = write_table(t, csv, json_out);
   if (csv != "-" && json_out != "-") {
@@ -229,7 +229,7 @@ int run_merge(const std::vector<std::string>& files, const std::string& csv, con
 
 // `plants [--json]`: the builtin plants of the registry (docs/scenarios.md holds the same text).
 int run_plants(bool json) {
-  const std::string out = json ? adrc::io::plants_json().dump(2) + "\n" : adrc::io::plants_markdown();
+  const std::string out = json ? adrc::report::plants_json().dump(2) + "\n" : adrc::report::plants_markdown();
   std::cout << out << std::flush;
   return std::cout ? 0 : error("cannot write to stdout", kUnexpected);
 }
@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
       return run_reproduce(repro, repro_json);
     }
     return error("no subcommand given", kBadInput);
-  } catch (const adrc::io::ScenarioError& e) {
+  } catch (const adrc::scenario::ScenarioError& e) {
     return error(e.what(), kBadInput);
   } catch (const adrc::design::DesignError& e) {
     return error(e.what(), kBadInput);

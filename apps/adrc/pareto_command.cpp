@@ -7,10 +7,10 @@
 #include <list>
 #include <set>
 
-#include "adrc/io/text_file.hpp"
+#include "adrc/scenario/text_file.hpp"
 #include "adrc/report/pareto_figure.hpp"
 #include "adrc/studies/pareto.hpp"
-#include "adrc/studies/pareto_report.hpp"
+#include "adrc/report/pareto_report.hpp"
 
 namespace {
 
@@ -179,11 +179,11 @@ int run_pareto_command(ParetoCommand& c) {
   opt.objectives = adrc::studies::parse_objectives(c.minimize, "--minimize");
   if (c.app->count("--where")) opt.where = adrc::studies::parse_constraints(c.where, "--where");
   if (c.app->count("--subject-to")) opt.subject_to = adrc::studies::parse_constraints(c.subject_to, "--subject-to");
-  const ResultTable t = adrc::studies::read_table(adrc::io::read_text_file(c.results, "result table"), c.results);
+  const ResultTable t = adrc::studies::read_table(adrc::scenario::read_text_file(c.results, "result table"), c.results);
   const ParetoResult r = adrc::studies::pareto_front(t, std::move(opt));
   if (r.front.empty()) throw adrc::studies::TableError(c.results + ": no candidate row: " + r.rejection_summary());
   if (!c.out.empty()) adrc::report::write_pareto_figure(c.out, plot(t, r, c));
-  const std::string out = c.json ? adrc::studies::pareto_json(t, r, c.results, c.out).dump(2) + "\n" : text_report(t, r, c);
+  const std::string out = c.json ? adrc::report::pareto_json(t, r, c.results, c.out).dump(2) + "\n" : text_report(t, r, c);
   std::cout << out << std::flush;
   if (!std::cout) throw std::runtime_error("cannot write to stdout");
   return 0;

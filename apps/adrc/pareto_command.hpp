@@ -20,6 +20,6 @@ ParetoCommand& add_pareto_command(CLI::App& app);
 bool pareto_parsed(const ParetoCommand& c);
 // Runs it and prints the report to stdout in one piece; returns the exit code.
 // Throws adrc::studies::TableError (bad table, objective, constraint; no
-// candidate row), adrc::io::ScenarioError (the file cannot be read),
+// candidate row), adrc::scenario::ScenarioError (the file cannot be read),
 // adrc::report::OutputError (the figure).
 int run_pareto_command(ParetoCommand& c);

@@ -9,11 +9,11 @@
 #include <list>
 #include <optional>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/text_file.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/text_file.hpp"
 #include "adrc/report/robust_figures.hpp"
 #include "adrc/report/traces.hpp"
-#include "adrc/studies/robust_report.hpp"
+#include "adrc/report/robust_report.hpp"
 #include "adrc/studies/shard.hpp"
 #include "cli_common.hpp"
 
@@ -28,7 +28,7 @@ RobustCommand& add_robust_command(CLI::App& app) {
   c.app->add_option("FILE", c.file, "scenario file with an [uncertainty] table (TOML, see docs/scenarios.md)")
       ->required();
   c.app->add_option("--samples", c.samples, "the number of samples (default: the file's)")
-      ->check(CLI::Range(std::size_t{1}, adrc::io::kMaxSweepPoints));
+      ->check(CLI::Range(std::size_t{1}, adrc::scenario::kMaxSweepPoints));
   c.app->add_option("--method", c.method, "random, lhs or sobol (default: the file's)");
   c.seed_option = c.app->add_option("--seed", c.seed, "the seed (default: the file's)");
   c.app->add_option("--case", c.options.case_name, "only this Gamma case");
@@ -134,7 +134,7 @@ std::vector<adrc::report::RobustFigure> figures(const adrc::studies::ResultTable
 
 int run_robust_command(RobustCommand& c) {
   namespace st = adrc::studies;
-  const std::string text = adrc::io::read_text_file(c.file, "scenario");
+  const std::string text = adrc::scenario::read_text_file(c.file, "scenario");
   std::optional<adrc::report::StagedDir> dir;  // checked before the runs
   if (!c.out.empty()) dir.emplace(c.out);
   st::RobustOverrides ov;
@@ -142,7 +142,7 @@ int run_robust_command(RobustCommand& c) {
   ov.method = c.method;
   ov.seed_given = c.seed_option->count() > 0;
   ov.seed = c.seed;
-  const adrc::io::UncertaintySpec spec = st::robust_spec(text, c.file, ov);
+  const adrc::scenario::UncertaintySpec spec = st::robust_spec(text, c.file, ov);
   st::WorstCaseOptions wo;  // checked before the Monte Carlo
   if (!c.worst.empty()) {
     wo.column = c.worst;
@@ -156,7 +156,7 @@ int run_robust_command(RobustCommand& c) {
   }
   st::ResultTable t;
   if (!c.from.empty()) {
-    t = st::read_table(adrc::io::read_text_file(c.from, "result table"), c.from);
+    t = st::read_table(adrc::scenario::read_text_file(c.from, "result table"), c.from);
     st::check_robust_table(t, spec, c.from);
   } else {
     int code = 0;
@@ -169,7 +169,7 @@ int run_robust_command(RobustCommand& c) {
   if (!c.worst.empty()) worst = st::worst_case(text, c.file, spec, wo, &t);
   const st::RobustSummary s = st::summarize(t);
   const std::vector<std::string> columns =
-      c.metrics.empty() ? st::default_robust_columns(t) : st::robust_columns(t, c.metrics);
+      c.metrics.empty() ? adrc::report::default_robust_columns(t) : adrc::report::robust_columns(t, c.metrics);
   if (dir) {
     adrc::report::write_robust_figures(*dir, figures(t, s, columns));
     dir->write("samples.csv", st::to_csv(t));
@@ -179,12 +179,12 @@ int run_robust_command(RobustCommand& c) {
   const bool table_on_stdout = c.csv == "-" || c.table == "-";
   std::string report;
   if (c.json) {
-    nlohmann::ordered_json j = st::robust_json(t, s);
-    if (worst) j["worst_case"] = st::worst_case_json(*worst, spec);
+    nlohmann::ordered_json j = adrc::report::robust_json(t, s);
+    if (worst) j["worst_case"] = adrc::report::worst_case_json(*worst, spec);
     report = j.dump(2) + "\n";
   } else {
-    report = st::robust_text(t, s, columns);
-    if (worst) report += st::worst_case_text(*worst, spec);
+    report = adrc::report::robust_text(t, s, columns);
+    if (worst) report += adrc::report::worst_case_text(*worst, spec);
   }
   if (!c.json)
     for (const std::string* p : {&c.csv, &c.table})

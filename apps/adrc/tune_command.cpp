@@ -5,10 +5,10 @@
 #include <iostream>
 #include <list>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/text_file.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/text_file.hpp"
 #include "adrc/studies/constraints.hpp"
-#include "adrc/studies/tune_report.hpp"
+#include "adrc/report/tune_report.hpp"
 
 TuneCommand& add_tune_command(CLI::App& app) {
   static std::list<TuneCommand> commands;  // stable addresses for CLI11's bindings
@@ -42,23 +42,23 @@ bool tune_parsed(const TuneCommand& c) { return c.app->parsed(); }
 int run_tune_command(TuneCommand& c) {
   namespace st = adrc::studies;
   if (c.minimize.empty() && c.maximize.empty())
-    throw adrc::io::ScenarioError("tune: give the objective: --minimize METRIC or --maximize METRIC");
+    throw adrc::scenario::ScenarioError("tune: give the objective: --minimize METRIC or --maximize METRIC");
   st::TuneOptions& o = c.options;
   o.objective = c.minimize.empty() ? c.maximize : c.minimize;
   o.maximize = !c.maximize.empty();
   o.variables.clear();
   for (const std::string& v : c.vary) o.variables.push_back(st::parse_tune_variable(v));
-  const std::string text = adrc::io::read_text_file(c.file, "scenario");
+  const std::string text = adrc::scenario::read_text_file(c.file, "scenario");
   const st::TuneResult r = st::tune(text, c.file, o);
   if (!c.history.empty()) {
     const bool js = c.history.size() > 5 && c.history.substr(c.history.size() - 5) == ".json";
-    adrc::io::write_text_file(c.history, js ? st::to_json(r.history).dump(2) + "\n" : st::to_csv(r.history));
+    adrc::scenario::write_text_file(c.history, js ? st::to_json(r.history).dump(2) + "\n" : st::to_csv(r.history));
   }
-  if (r.feasible && !c.out.empty()) adrc::io::write_text_file(c.out, r.tuned_toml);
-  const std::string method = st::tune_local_method(o);
+  if (r.feasible && !c.out.empty()) adrc::scenario::write_text_file(c.out, r.tuned_toml);
+  const std::string method = adrc::report::tune_local_method(o);
   std::string out;
   if (c.json) {
-    out = st::tune_json(o, r, r.feasible ? c.out : "").dump(2) + "\n";
+    out = adrc::report::tune_json(o, r, r.feasible ? c.out : "").dump(2) + "\n";
   } else {
     out += fmt::format("{}: {} {} over {} parameter{}{}\n", r.history.meta.value("scenario", c.file),
                        o.maximize ? "maximize" : "minimize", r.objective_column, o.variables.size(),

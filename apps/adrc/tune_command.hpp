@@ -23,6 +23,6 @@ struct TuneCommand {
 TuneCommand& add_tune_command(CLI::App& app);
 bool tune_parsed(const TuneCommand& c);
 // Runs it and prints the report to stdout in one piece; returns the exit code
-// (3 when no evaluated point is feasible). Throws adrc::io::ScenarioError and
+// (3 when no evaluated point is feasible). Throws adrc::scenario::ScenarioError and
 // adrc::studies::TableError for bad input (main maps them to exit 2).
 int run_tune_command(TuneCommand& c);

@@ -1112,7 +1112,7 @@ def parse_scenario(text, source="<string>"):
 def run_scenario(scenario, record=True, progress=False):
     """Every Gamma case under every disturbance case of a scenario.
 
-    C++ ``adrc::report::run_scenario`` (include/adrc/report/run.hpp), the
+    C++ ``adrc::report::run_scenario`` (include/adrc/studies/run.hpp), the
     same runs as ``adrc run FILE``. The GIL is released while it runs.
 
     Parameters

@@ -1,6 +1,6 @@
 """Loop analysis: state-space systems, frequency responses, norms, margins and
 ``adrc analyze`` (C++ include/adrc/design/state_space.hpp, norms.hpp,
-margins.hpp, ss_margins.hpp, loop_analysis.hpp; src/io/loop_report.cpp).
+margins.hpp, ss_margins.hpp, loop_analysis.hpp; src/report/loop_report.cpp).
 Re-exported by the package: use ``adrc.StateSpace``, ``adrc.analyze``, ...
 """
 
@@ -173,7 +173,7 @@ def margins(sys, grid=None):
 def analyze(scenario, case=None):
     """The loop analysis of a scenario's Gamma cases, as ``adrc analyze FILE [--case NAME]``.
 
-    C++ ``adrc::io::analyze_scenario`` (include/adrc/io/loop_report.hpp):
+    C++ ``adrc::io::analyze_scenario`` (include/adrc/report/loop_report.hpp):
     each case's design model under its design, continuous, and sampled when
     the scenario has ``[sampling] Ts`` (with ``[simulation] one_sample_delay`` and ``input_delay``).
     The linear loop: saturation is left out. The GIL is released while it runs.

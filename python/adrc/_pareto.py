@@ -1,7 +1,7 @@
 """Pareto fronts of result tables (``adrc pareto``).
 
 C++ ``adrc::studies::pareto_front`` (include/adrc/studies/pareto.hpp) and
-``pareto_json`` (include/adrc/studies/pareto_report.hpp); docs/pareto.md.
+``pareto_json`` (include/adrc/report/pareto_report.hpp); docs/pareto.md.
 """
 import json as _json
 import os as _os

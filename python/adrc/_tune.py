@@ -1,7 +1,7 @@
 """Tuning a box of scenario numbers (``adrc tune``).
 
 C++ ``adrc::studies::tune`` (include/adrc/studies/tune.hpp) and ``tune_json``
-(include/adrc/studies/tune_report.hpp); docs/tuning.md.
+(include/adrc/report/tune_report.hpp); docs/tuning.md.
 """
 import json as _json
 import numbers as _numbers

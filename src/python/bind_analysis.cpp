@@ -1,9 +1,9 @@
 // Bindings of the loop analysis: state-space systems and their frequency
 // response, norms and margins (include/adrc/design/state_space.hpp,
 // norms.hpp, margins.hpp, ss_margins.hpp), the loop of a design
-// (loop_analysis.hpp) and `adrc analyze` (io/loop_report.hpp). The Python
+// (loop_analysis.hpp) and `adrc analyze` (report/loop_report.hpp). The Python
 // layer (python/adrc/_analysis.py) normalizes the arrays; to_dict() is the
-// CLI's JSON (io::analysis_json), parsed by Python's json module.
+// CLI's JSON (report::analysis_json), parsed by Python's json module.
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -22,8 +22,8 @@
 #include "adrc/design/norms.hpp"
 #include "adrc/design/ss_margins.hpp"
 #include "adrc/design/state_space.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "bindings.hpp"
 
 namespace adrc::python {
@@ -58,13 +58,13 @@ py::tuple peak(const design::PeakGain& g) { return py::make_tuple(g.value, g.fre
 
 // A case of `adrc analyze`, with the scenario it came from (for to_dict).
 struct CaseResult {
-  io::CaseAnalysis analysis;
-  std::shared_ptr<const io::Scenario> scenario;
+  studies::CaseAnalysis analysis;
+  std::shared_ptr<const scenario::Scenario> scenario;
 };
 
 // The JSON object of one case in `adrc analyze --json`, as a Python dict.
-py::object case_dict(const io::Scenario& s, const io::CaseAnalysis& c) {
-  const std::string text = io::analysis_json(s, {c})["cases"][0].dump();
+py::object case_dict(const scenario::Scenario& s, const studies::CaseAnalysis& c) {
+  const std::string text = report::analysis_json(s, {c})["cases"][0].dump();
   return py::module_::import("json").attr("loads")(text);
 }
 
@@ -191,7 +191,7 @@ void bind_analysis(py::module_& m) {
       .def("to_dict", [](const LoopAnalysis& a) {
         // The loop's object of the CLI's JSON: a case holding it as its continuous
         // loop (analysis_json reads only the scenario's name, not used here).
-        const py::object d = case_dict(io::Scenario{}, io::CaseAnalysis{"", a, std::nullopt});
+        const py::object d = case_dict(scenario::Scenario{}, studies::CaseAnalysis{"", a, std::nullopt});
         return py::object(d["continuous"]);
       })
       .def("__repr__", [](const LoopAnalysis& a) {
@@ -200,7 +200,7 @@ void bind_analysis(py::module_& m) {
                format(a.disk_margin) + ")";
       });
 
-  py::class_<CaseResult>(m, "CaseAnalysis", "One Gamma case of `adrc analyze` (include/adrc/io/loop_report.hpp).")
+  py::class_<CaseResult>(m, "CaseAnalysis", "One Gamma case of `adrc analyze` (include/adrc/report/loop_report.hpp).")
       .def_property_readonly("name", [](const CaseResult& c) { return c.analysis.name; })
       .def_property_readonly("scenario", [](const CaseResult& c) { return c.scenario->name; })
       .def_property_readonly("continuous", [](const CaseResult& c) { return &c.analysis.continuous; },
@@ -213,13 +213,13 @@ void bind_analysis(py::module_& m) {
         return "CaseAnalysis('" + c.analysis.name + "', continuous" + (c.analysis.sampled ? ", sampled" : "") + ")";
       });
 
-  m.def("analyze", [](const io::Scenario& s, const std::string& case_name) {
-    std::vector<io::CaseAnalysis> cases;
+  m.def("analyze", [](const scenario::Scenario& s, const std::string& case_name) {
+    std::vector<studies::CaseAnalysis> cases;
     {
       py::gil_scoped_release release;
-      cases = io::analyze_scenario(s, case_name);
+      cases = studies::analyze_scenario(s, case_name);
     }
-    const auto scenario = std::make_shared<const io::Scenario>(s);
+    const auto scenario = std::make_shared<const scenario::Scenario>(s);
     std::vector<CaseResult> out;
     for (auto& c : cases) out.push_back(CaseResult{std::move(c), scenario});
     return out;

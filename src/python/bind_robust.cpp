@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "adrc/studies/robust.hpp"
-#include "adrc/studies/robust_report.hpp"
+#include "adrc/report/robust_report.hpp"
 #include "adrc/studies/worst_case.hpp"
 #include "bindings.hpp"
 
@@ -56,7 +56,7 @@ studies::SweepOptions study_options(const std::string& case_name, const std::str
 
 namespace {
 
-io::UncertaintySpec spec_of(const std::string& text, const std::string& source, std::size_t samples,
+scenario::UncertaintySpec spec_of(const std::string& text, const std::string& source, std::size_t samples,
                             const std::string& method, std::optional<std::uint64_t> seed) {
   studies::RobustOverrides ov;
   ov.samples = samples;
@@ -75,7 +75,7 @@ void bind_robust(py::module_& m) {
          std::optional<std::uint64_t> seed, const std::string& case_name, const std::string& disturbance,
          bool analysis, bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
          const std::string& cache) {
-        const io::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
+        const scenario::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
         studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
         return run_interruptible(o, [&](const studies::SweepOptions& so) {
           return studies::run_robust(text, source, spec, so);
@@ -89,7 +89,7 @@ void bind_robust(py::module_& m) {
       "robust_report",
       [](const studies::ResultTable& t) {
         py::gil_scoped_release release;
-        return studies::robust_json(t, studies::summarize(t)).dump();
+        return report::robust_json(t, studies::summarize(t)).dump();
       },
       py::arg("table"));
   m.def(
@@ -98,7 +98,7 @@ void bind_robust(py::module_& m) {
          std::optional<std::uint64_t> seed, const std::string& column, const std::string& case_name,
          const std::string& disturbance, bool analysis, bool simulation, std::size_t global_evaluations,
          std::size_t local_evaluations, const std::optional<studies::ResultTable>& table) {
-        const io::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
+        const scenario::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
         studies::WorstCaseOptions o;
         o.column = column;
         o.case_name = case_name;
@@ -109,7 +109,7 @@ void bind_robust(py::module_& m) {
         o.local_evaluations = local_evaluations;
         py::gil_scoped_release release;
         const studies::WorstCaseResult r = studies::worst_case(text, source, spec, o, table ? &*table : nullptr);
-        return studies::worst_case_json(r, spec).dump();
+        return report::worst_case_json(r, spec).dump();
       },
       py::arg("text"), py::arg("source"), py::arg("samples"), py::arg("method"), py::arg("seed"), py::arg("column"),
       py::arg("case_name"), py::arg("disturbance"), py::arg("analysis"), py::arg("simulation"),

@@ -1,6 +1,6 @@
 // Bindings of the simulator
-// (sim::simulate), scenario files (io::load_scenario), scenario runs
-// (report::run_scenario) and `adrc reproduce` (report::reproduce). The GIL is
+// (sim::simulate), scenario files (scenario::load_scenario), scenario runs
+// (studies::run_scenario) and `adrc reproduce` (report::reproduce). The GIL is
 // released while C++ simulates.
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
@@ -17,9 +17,9 @@
 
 #include "adrc/core/controller.hpp"
 #include "adrc/design/to_gains.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/report/reproduce.hpp"
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "bindings.hpp"
 
@@ -49,7 +49,7 @@ std::string mode_name(sim::ControllerMode m) {
   }
 }
 
-py::dict run_to_dict(report::ScenarioRun&& run) {
+py::dict run_to_dict(studies::ScenarioRun&& run) {
   py::dict out;
   out["name"] = run.scenario.name;
   py::list designs;
@@ -209,7 +209,7 @@ void bind_sim(py::module_& m) {
     return result_to_dict(std::move(r));
   });
 
-  using io::Scenario;
+  using scenario::Scenario;
   py::class_<Scenario>(m, "Scenario")
       .def_readonly("name", &Scenario::name)
       .def_readonly("description", &Scenario::description)
@@ -238,23 +238,23 @@ void bind_sim(py::module_& m) {
                       return py::cast(s.simulation->options);
                     },
                     [](Scenario& s, const sim::SimOptions& o) {
-                      if (!s.simulation) throw io::ScenarioError(s.source + ": no [simulation] table");
+                      if (!s.simulation) throw scenario::ScenarioError(s.source + ": no [simulation] table");
                       s.simulation->options = o;
                     })
       .def_property_readonly("reference", [](const Scenario& s) { return s.reference.values; })
-      .def("designs", [](const Scenario& s) { return io::design_all(s); })
-      .def("select", &io::select_cases, py::arg("gamma") = std::vector<std::string>(),
+      .def("designs", [](const Scenario& s) { return scenario::design_all(s); })
+      .def("select", &scenario::select_cases, py::arg("gamma") = std::vector<std::string>(),
            py::arg("disturbance") = std::vector<std::string>())
       .def("__repr__", [](const Scenario& s) { return "Scenario('" + s.name + "', " + s.source + ")"; });
 
-  m.def("load_scenario", &io::load_scenario, py::arg("path"));
-  m.def("parse_scenario", &io::parse_scenario, py::arg("text"), py::arg("source") = "<string>");
+  m.def("load_scenario", &scenario::load_scenario, py::arg("path"));
+  m.def("parse_scenario", &scenario::parse_scenario, py::arg("text"), py::arg("source") = "<string>");
 
   m.def("run_scenario", [](const Scenario& s, bool record, bool progress) {
-    report::ScenarioRun run;
+    studies::ScenarioRun run;
     {
       py::gil_scoped_release release;
-      run = report::run_scenario(s, record, progress ? report::Progress(print_progress) : report::Progress());
+      run = studies::run_scenario(s, record, progress ? studies::Progress(print_progress) : studies::Progress());
     }
     return run_to_dict(std::move(run));
   }, py::arg("scenario"), py::arg("record"), py::arg("progress") = false);

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "adrc/studies/pareto.hpp"
-#include "adrc/studies/pareto_report.hpp"
+#include "adrc/report/pareto_report.hpp"
 #include "adrc/studies/shard.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "adrc/studies/tune.hpp"
-#include "adrc/studies/tune_report.hpp"
+#include "adrc/report/tune_report.hpp"
 #include "bindings.hpp"
 
 namespace adrc::python {
@@ -40,13 +40,13 @@ ResultTable sweep(const std::string& text, const std::string& source,
                   const std::string& combine, const std::string& case_name, const std::string& disturbance,
                   bool analysis, bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
                   const std::string& cache) {
-  io::SweepSpec spec;
+  scenario::SweepSpec spec;
   if (axes.empty()) {
-    spec = io::parse_sweep_table(text, source);
+    spec = scenario::parse_sweep_table(text, source);
   } else {
     for (const auto& [key, values, s] : axes) spec.axes.push_back({key, values, s});
     if (combine != "product" && combine != "zip") bad_choice("combine", combine, "'product', 'zip'");
-    spec.combine = combine == "zip" ? io::SweepSpec::Combine::zip : io::SweepSpec::Combine::product;
+    spec.combine = combine == "zip" ? scenario::SweepSpec::Combine::zip : scenario::SweepSpec::Combine::product;
   }
   studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
   return run_interruptible(o, [&](const studies::SweepOptions& so) {
@@ -69,7 +69,7 @@ py::dict pareto(const ResultTable& t, const std::string& minimize, const std::op
   {
     py::gil_scoped_release release;
     r = studies::pareto_front(t, std::move(opt));
-    if (!r.front.empty()) json = studies::pareto_json(t, r, source).dump();
+    if (!r.front.empty()) json = report::pareto_json(t, r, source).dump();
   }
   if (r.front.empty()) throw studies::TableError(source + ": no candidate row: " + r.rejection_summary());
   py::list rejected;
@@ -101,7 +101,7 @@ py::dict tune(const std::string& text, const std::string& source, const std::vec
   {
     py::gil_scoped_release release;
     r = studies::tune(text, source, o);
-    json = studies::tune_json(o, r).dump();
+    json = report::tune_json(o, r).dump();
   }
   return py::dict(py::arg("json") = json, py::arg("objective") = r.objective, py::arg("row") = std::move(r.row),
                   py::arg("tuned_toml") = r.tuned_toml, py::arg("history") = std::move(r.history));
@@ -132,7 +132,7 @@ void bind_studies(py::module_& m) {
       });
   m.def("read_table", &studies::read_table, py::arg("text"), py::arg("source") = "<string>");
   m.def("parse_vary", [](const std::string& s) {
-    const io::SweepAxis a = io::parse_vary(s);
+    const scenario::SweepAxis a = scenario::parse_vary(s);
     return py::make_tuple(a.key, a.values, a.spec);
   });
   m.def("sweep", &sweep, py::arg("text"), py::arg("source"), py::arg("axes"), py::arg("combine"),

@@ -3,7 +3,7 @@
 #include <pybind11/numpy.h>
 
 #include "adrc/design/error.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/sim/equations.hpp"
 #include "adrc/sim/error.hpp"
@@ -90,7 +90,7 @@ PYBIND11_MODULE(_adrc, m) {
       PyErr_NewException("adrc._adrc.Error", PyExc_ValueError, nullptr));
   m.attr("Error") = base;
   py::register_exception<adrc::design::DesignError>(m, "DesignError", base);
-  py::register_exception<adrc::io::ScenarioError>(m, "ScenarioError", base);
+  py::register_exception<adrc::scenario::ScenarioError>(m, "ScenarioError", base);
   py::register_exception<adrc::sim::SimError>(m, "SimError", base);
   py::register_exception<adrc::report::OutputError>(m, "OutputError", base);
   py::register_exception<adrc::sim::EquationError>(m, "EquationError", base);

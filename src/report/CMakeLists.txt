@@ -1,11 +1,16 @@
-# report: scenario runs, comparison tables, traces, figures and the atomic
-# report folder behind `adrc run` and `adrc reproduce`.
+# report: every rendering, as text, JSON and figures (gnuplot): the design and
+# the loop analysis, runs and comparison tables, traces, the studies' reports,
+# and the atomic report folder behind `adrc run` and `adrc reproduce`.
 file(GLOB ADRC_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(EMSCRIPTEN)  # the web tuner runs no robust, tune or Pareto study
+  list(REMOVE_ITEM ADRC_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/robust_report.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/tune_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pareto_report.cpp)
+endif()
 add_library(adrc_report STATIC ${ADRC_REPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/paper_scenarios.cpp)
 add_library(adrc::report ALIAS adrc_report)
 target_include_directories(adrc_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(adrc_report PUBLIC adrc::io adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(adrc_report PUBLIC adrc::studies adrc::scenario adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(adrc_report PRIVATE ${ADRC_WARNINGS})
 
 # The paper's scenarios are compiled in, so `adrc reproduce` runs from any

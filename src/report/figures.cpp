@@ -42,7 +42,7 @@ std::string channel_label(const std::vector<sim::Channel>& channels, std::size_t
 // labels of f when the loop has one of each (the paper's figures), else one
 // panel per output, then one per input, each labelled with its channel.
 std::string figure_block(const FigureSpec& f) {
-  const ScenarioRun& run = *f.run;
+  const studies::ScenarioRun& run = *f.run;
   const auto& ds = run.scenario.simulation->disturbances;
   std::size_t k = 0;
   while (k < ds.size() && ds[k].name != f.disturbance) ++k;

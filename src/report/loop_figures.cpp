@@ -8,7 +8,7 @@
 #include <limits>
 #include <utility>
 
-#include "adrc/io/design_report.hpp"
+#include "adrc/report/design_report.hpp"
 #include "adrc/report/figures.hpp"
 #include "adrc/report/traces.hpp"
 #include "gnuplot.hpp"
@@ -410,15 +410,15 @@ gnuplot::Figure sensitivity(const Kind& k) {
   return {file, s + "unset multiplot\nset output\n"};
 }
 
-std::string kind_title(const io::Scenario& s, const LoopAnalysis& a) {
+std::string kind_title(const scenario::Scenario& s, const LoopAnalysis& a) {
   std::string t = plain_text(s.name) + ": ";
   if (!a.sampled) return t + "continuous loop";
-  return t + "sampled loop, T_s = " + io::format_number(a.Ts) + " s" +
+  return t + "sampled loop, T_s = " + text::format_number(a.Ts) + " s" +
          (a.one_sample_delay ? ", one sample of delay" : "") +
-         (a.input_delay > 0 ? ", input delay " + io::format_number(a.input_delay) + " s" : "");
+         (a.input_delay > 0 ? ", input delay " + text::format_number(a.input_delay) + " s" : "");
 }
 
-std::vector<std::string> input_labels(const io::Scenario& s, Eigen::Index m) {
+std::vector<std::string> input_labels(const scenario::Scenario& s, Eigen::Index m) {
   std::vector<std::string> v;
   if (m < 2) return v;
   for (Eigen::Index i = 0; i < m; ++i) {
@@ -497,14 +497,14 @@ std::string loop_csv_path(const std::string& case_name, const LoopAnalysis& a) {
   return slug(case_name) + "_" + loop_kind(a) + ".csv";
 }
 
-std::vector<std::string> write_loop_figures(const StagedDir& dir, const io::Scenario& s,
-                                            const std::vector<io::CaseAnalysis>& cases) {
+std::vector<std::string> write_loop_figures(const StagedDir& dir, const scenario::Scenario& s,
+                                            const std::vector<studies::CaseAnalysis>& cases) {
   std::vector<std::string> files;
   std::vector<gnuplot::Figure> figures;
   for (const bool sampled : {false, true}) {
     std::vector<std::pair<std::string, const LoopAnalysis*>> loops;
     FrequencyRange range;
-    for (const io::CaseAnalysis& c : cases) {
+    for (const studies::CaseAnalysis& c : cases) {
       const LoopAnalysis* a = sampled ? (c.sampled ? &*c.sampled : nullptr) : &c.continuous;
       if (a && !a->grid.empty()) {
         loops.emplace_back(c.name, a);

@@ -14,17 +14,17 @@
 namespace adrc::report {
 namespace {
 
-io::Scenario load(const ReproduceOptions& o, const std::string& name) {
+scenario::Scenario load(const ReproduceOptions& o, const std::string& name) {
   if (!o.scenario_dir.empty())
-    return io::load_scenario((std::filesystem::path(o.scenario_dir) / (name + ".toml")).string());
+    return scenario::load_scenario((std::filesystem::path(o.scenario_dir) / (name + ".toml")).string());
   for (const EmbeddedScenario& e : paper_scenarios())
-    if (e.name == name) return io::parse_scenario(e.text, "scenarios/" + name + ".toml");
-  throw io::ScenarioError("the compiled-in scenario " + name + " is missing (build error)");
+    if (e.name == name) return scenario::parse_scenario(e.text, "scenarios/" + name + ".toml");
+  throw scenario::ScenarioError("the compiled-in scenario " + name + " is missing (build error)");
 }
 
 // Table 3 is keyed by row name only (one disturbance case); the peak tilt of
 // Fig. 5 goes with each row.
-nlohmann::json table3(const ScenarioRun& iwp) {
+nlohmann::json table3(const studies::ScenarioRun& iwp) {
   nlohmann::json j = nlohmann::json::object();
   const nlohmann::json iae = comparison_json(iwp, "iae"), peak = comparison_json(iwp, "peak_abs_e");
   for (const auto& [dist, rows] : iae.items())
@@ -40,8 +40,8 @@ std::string section(const std::string& title, const std::string& body) { return 
 }  // namespace
 
 Reproduction reproduce(const ReproduceOptions& o) {
-  const io::Scenario cs = load(o, "paper_case_study"), iwp = load(o, "paper_iwp");
-  const std::size_t total = simulation_count(cs) + simulation_count(iwp);
+  const scenario::Scenario cs = load(o, "paper_case_study"), iwp = load(o, "paper_iwp");
+  const std::size_t total = studies::simulation_count(cs) + studies::simulation_count(iwp);
   std::size_t done = 0;
   const auto step = [&](std::size_t, std::size_t, const std::string& what) {
     if (o.progress) o.progress(done, total, what);
@@ -52,8 +52,8 @@ Reproduction reproduce(const ReproduceOptions& o) {
   std::optional<StagedDir> dir;
   if (record) dir.emplace(o.out);
   Reproduction r;
-  r.case_study = run_scenario(cs, record, step);
-  r.iwp = run_scenario(iwp, record, step);
+  r.case_study = studies::run_scenario(cs, record, step);
+  r.iwp = studies::run_scenario(iwp, record, step);
   if (o.progress) o.progress(done, total, "done");
 
   r.json["table1"] = comparison_json(r.case_study, "iae");
@@ -81,8 +81,8 @@ Reproduction reproduce(const ReproduceOptions& o) {
   if (!dir) return r;
   dir->write("README.md", r.markdown);
   dir->write("tables.json", r.json.dump(2) + "\n");
-  for (const ScenarioRun* run : {&r.case_study, &r.iwp})
-    for (const Cell& c : run->cells) dir->write(trace_path(*run, c), trace_csv(c.result.trace));
+  for (const studies::ScenarioRun* run : {&r.case_study, &r.iwp})
+    for (const studies::Cell& c : run->cells) dir->write(trace_path(*run, c), trace_csv(c.result.trace));
   if (o.figures) {
     const double cs_T = cs.simulation->options.T;
     render_figures(*dir, {{"fig1.png", "Fig. 1: case study, d(t) = 1 for 0.1 <= t < 0.5", &r.case_study, "pulse",

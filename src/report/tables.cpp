@@ -50,26 +50,26 @@ std::string fixed(double v, int digits) { return fmt::format("{:.{}f}", v, digit
 
 const design::LoopPoles& loop(const design::Design& d) { return d.sampled ? *d.sampled : d.continuous; }
 
-std::size_t find_gamma(const ScenarioRun& run, const std::string& name) {
+std::size_t find_gamma(const studies::ScenarioRun& run, const std::string& name) {
   for (std::size_t g = 0; g < run.scenario.cases.size(); ++g)
     if (run.scenario.cases[g].name == name) return g;
   return run.scenario.cases.size();
 }
 
-std::size_t find_disturbance(const ScenarioRun& run, const std::string& name) {
+std::size_t find_disturbance(const studies::ScenarioRun& run, const std::string& name) {
   const auto& ds = run.scenario.simulation->disturbances;
   for (std::size_t k = 0; k < ds.size(); ++k)
     if (ds[k].name == name) return k;
   return ds.size();
 }
 
-double ours_value(const ScenarioRun& run, const std::string& metric, const std::string& dist,
+double ours_value(const studies::ScenarioRun& run, const std::string& metric, const std::string& dist,
                   const std::string& gamma) {
-  return io::metric_value(run.cell(find_gamma(run, gamma), find_disturbance(run, dist)).result.metrics, metric);
+  return scenario::metric_value(run.cell(find_gamma(run, gamma), find_disturbance(run, dist)).result.metrics, metric);
 }
 
 // The disturbance columns of a metric, in the scenario's order.
-std::vector<std::string> columns(const ScenarioRun& run, const std::string& metric) {
+std::vector<std::string> columns(const studies::ScenarioRun& run, const std::string& metric) {
   std::vector<std::string> out;
   const auto it = run.scenario.reference.values.find(metric);
   if (it == run.scenario.reference.values.end()) return out;
@@ -85,7 +85,7 @@ const Comparison* find(const std::vector<Comparison>& cs, const std::string& met
   return nullptr;
 }
 
-TextTable comparison_grid(const ScenarioRun& run, const std::string& metric) {
+TextTable comparison_grid(const studies::ScenarioRun& run, const std::string& metric) {
   const std::vector<Comparison> cs = compare(run);
   const std::vector<std::string> cols = columns(run, metric);
   TextTable g;
@@ -115,7 +115,7 @@ TextTable comparison_grid(const ScenarioRun& run, const std::string& metric) {
   return g;
 }
 
-TextTable tradeoff_grid(const ScenarioRun& run) {
+TextTable tradeoff_grid(const studies::ScenarioRun& run) {
   TextTable g;
   g.header = {"Gamma", "slowest mode, design model [1/s]"};
   const auto& ds = run.scenario.simulation->disturbances;
@@ -134,12 +134,12 @@ TextTable tradeoff_grid(const ScenarioRun& run) {
 
 }  // namespace
 
-std::vector<Comparison> compare(const ScenarioRun& run) {
+std::vector<Comparison> compare(const studies::ScenarioRun& run) {
   std::vector<Comparison> out;
-  const io::Reference& ref = run.scenario.reference;
+  const scenario::Reference& ref = run.scenario.reference;
   if (!run.scenario.simulation) return out;
   const std::string first = run.scenario.cases.empty() ? "" : run.scenario.cases.front().name;
-  for (const std::string& metric : io::metric_names()) {
+  for (const std::string& metric : scenario::metric_names()) {
     const auto mit = ref.values.find(metric);
     if (mit == ref.values.end()) continue;
     const bool approx = std::find(ref.approximate.begin(), ref.approximate.end(), metric) != ref.approximate.end();
@@ -183,7 +183,7 @@ std::string metric_cell(const sim::Metrics& m, std::size_t k) {
 }
 }  // namespace
 
-std::string metrics_text(const ScenarioRun& run) {
+std::string metrics_text(const studies::ScenarioRun& run) {
   const auto& ds = run.scenario.simulation->disturbances;
   // The columns: every metric but the flags, and the step metrics only where
   // some run defines them (a reference that settles, a non-zero change).
@@ -219,7 +219,7 @@ std::string metrics_text(const ScenarioRun& run) {
          "(metrics of output 0 and input 0; settle: 2% band of the peak unless set; '>' not settled by T)\n";
 }
 
-nlohmann::json metrics_json(const ScenarioRun& run) {
+nlohmann::json metrics_json(const studies::ScenarioRun& run) {
   nlohmann::json j;
   j["scenario"] = run.scenario.name;
   j["source"] = run.scenario.source;
@@ -252,15 +252,15 @@ nlohmann::json metrics_json(const ScenarioRun& run) {
   return j;
 }
 
-std::string comparison_text(const ScenarioRun& run, const std::string& metric, const std::string& title) {
+std::string comparison_text(const studies::ScenarioRun& run, const std::string& metric, const std::string& title) {
   return title + "\n" + comparison_grid(run, metric).text();
 }
 
-std::string comparison_markdown(const ScenarioRun& run, const std::string& metric, const std::string& title) {
+std::string comparison_markdown(const studies::ScenarioRun& run, const std::string& metric, const std::string& title) {
   return "### " + title + "\n\n" + comparison_grid(run, metric).markdown();
 }
 
-nlohmann::json comparison_json(const ScenarioRun& run, const std::string& metric) {
+nlohmann::json comparison_json(const studies::ScenarioRun& run, const std::string& metric) {
   nlohmann::json j = nlohmann::json::object();
   for (const Comparison& c : compare(run)) {
     if (c.metric != metric) continue;
@@ -273,7 +273,7 @@ nlohmann::json comparison_json(const ScenarioRun& run, const std::string& metric
   return j;
 }
 
-std::string tradeoff_text(const ScenarioRun& run) { return tradeoff_grid(run).text(); }
-std::string tradeoff_markdown(const ScenarioRun& run) { return tradeoff_grid(run).markdown(); }
+std::string tradeoff_text(const studies::ScenarioRun& run) { return tradeoff_grid(run).text(); }
+std::string tradeoff_markdown(const studies::ScenarioRun& run) { return tradeoff_grid(run).markdown(); }
 
 }  // namespace adrc::report

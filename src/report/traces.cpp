@@ -48,7 +48,7 @@ std::string slug(const std::string& name) {
   return s.empty() ? "case" : s;
 }
 
-std::string trace_path(const ScenarioRun& run, const Cell& c) {
+std::string trace_path(const studies::ScenarioRun& run, const studies::Cell& c) {
   return "traces/" + slug(run.scenario.name) + "/" + slug(run.scenario.cases[c.gamma].name) + "__" +
          slug(run.scenario.simulation->disturbances[c.disturbance].name) + ".csv";
 }

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/text_file.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/text_file.hpp"
 
 namespace adrc::studies {
 namespace {
@@ -25,7 +25,7 @@ PointCache::PointCache(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec || !std::filesystem::is_directory(dir_))
-    throw io::ScenarioError("--cache \"" + dir_ + "\": cannot create the folder" +
+    throw scenario::ScenarioError("--cache \"" + dir_ + "\": cannot create the folder" +
                             (ec ? ": " + ec.message() : std::string(": it is not a folder")));
 }
 
@@ -41,7 +41,7 @@ bool PointCache::load(const std::string& key, const ResultTable& columns, std::s
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec)) return false;
   try {
-    ResultTable t = read_table(io::read_text_file(p, "cache entry"), p);
+    ResultTable t = read_table(scenario::read_text_file(p, "cache entry"), p);
     if (t.rows() != rows || t.columns() != columns.columns()) return false;
     for (std::size_t c = 0; c < t.columns(); ++c) {
       const Column &a = t.column(c), &b = columns.column(c);
@@ -58,7 +58,7 @@ void PointCache::store(const std::string& key, const ResultTable& rows) const {
   const std::string p = path(key);
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(p).parent_path(), ec);
-  io::write_text_file(p, to_json(rows).dump() + "\n");
+  scenario::write_text_file(p, to_json(rows).dump() + "\n");
 }
 
 }  // namespace adrc::studies

@@ -10,10 +10,10 @@
 
 #include "adrc/design/loop_analysis.hpp"
 #include "adrc/design/loop_outputs.hpp"
-#include "adrc/io/option_names.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
-#include "adrc/io/true_model.hpp"
+#include "adrc/scenario/option_names.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
+#include "adrc/scenario/true_model.hpp"
 #include "adrc/sim/metrics.hpp"
 #include "adrc/studies/sampler.hpp"
 
@@ -28,13 +28,13 @@ constexpr const char* kControllerSections[] = {"lq", "observer", "compensator", 
 
 std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
 
-void check_plant_keys(const io::UncertaintySpec& spec, std::string_view text, const std::string& source) {
-  const std::vector<std::string> paths = io::numeric_paths(text, source);
-  for (const io::UncertainParameter& p : spec.parameters) {
+void check_plant_keys(const scenario::UncertaintySpec& spec, std::string_view text, const std::string& source) {
+  const std::vector<std::string> paths = scenario::numeric_paths(text, source);
+  for (const scenario::UncertainParameter& p : spec.parameters) {
     const std::string sec = section_of(p.key);
     for (const char* c : kControllerSections)
       if (sec == c)
-        throw io::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" is in [" + sec +
+        throw scenario::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" is in [" + sec +
                                 "], a setting of the controller, which adrc robust designs once from the "
                                 "nominal scenario; sample the plant or [simulation], and vary the controller "
                                 "with adrc sweep");
@@ -42,22 +42,22 @@ void check_plant_keys(const io::UncertaintySpec& spec, std::string_view text, co
     if (p.key.rfind(prefix, 0) == 0) {
       const std::string shadow = "simulation.plant." + p.key.substr(prefix.size());
       if (std::find(paths.begin(), paths.end(), shadow) != paths.end())
-        throw io::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" does not reach the true plant: " +
+        throw scenario::ScenarioError(source + ": [uncertainty] parameter \"" + p.key + "\" does not reach the true plant: " +
                                 "[simulation.plant] sets it; sample \"" + shadow + "\" instead");
     }
   }
 }
 
-nlohmann::ordered_json distribution_json(const io::Distribution& d) {
+nlohmann::ordered_json distribution_json(const scenario::Distribution& d) {
   nlohmann::ordered_json j;
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, io::Uniform>) j["uniform"] = {x.lo, x.hi};
-        if constexpr (std::is_same_v<T, io::Relative>) j["relative"] = x.r;
-        if constexpr (std::is_same_v<T, io::LogUniform>) j["loguniform"] = {x.lo, x.hi};
-        if constexpr (std::is_same_v<T, io::Discrete>) j["values"] = x.values;
-        if constexpr (std::is_same_v<T, io::Normal>) {
+        if constexpr (std::is_same_v<T, scenario::Uniform>) j["uniform"] = {x.lo, x.hi};
+        if constexpr (std::is_same_v<T, scenario::Relative>) j["relative"] = x.r;
+        if constexpr (std::is_same_v<T, scenario::LogUniform>) j["loguniform"] = {x.lo, x.hi};
+        if constexpr (std::is_same_v<T, scenario::Discrete>) j["values"] = x.values;
+        if constexpr (std::is_same_v<T, scenario::Normal>) {
           nlohmann::ordered_json n = {{"mean", x.mean}, {"std", x.std}};
           if (std::isfinite(x.min)) n["min"] = x.min;
           if (std::isfinite(x.max)) n["max"] = x.max;
@@ -159,55 +159,55 @@ ColumnStats stats(const Column& c, const std::vector<std::size_t>& rows, const C
 
 }  // namespace
 
-io::UncertaintySpec robust_spec(std::string_view text, const std::string& source, const RobustOverrides& o) {
-  io::UncertaintySpec spec = io::parse_uncertainty_table(text, source);
+scenario::UncertaintySpec robust_spec(std::string_view text, const std::string& source, const RobustOverrides& o) {
+  scenario::UncertaintySpec spec = scenario::parse_uncertainty_table(text, source);
   if (spec.parameters.empty())
-    throw io::ScenarioError(source + ": no [uncertainty] table: adrc robust needs [[uncertainty.parameter]] "
+    throw scenario::ScenarioError(source + ": no [uncertainty] table: adrc robust needs [[uncertainty.parameter]] "
                                      "entries (docs/robustness.md)");
   if (o.samples) spec.samples = o.samples;
   if (!o.method.empty()) {
-    const auto m = io::parse_option(io::kSamplingMethods, o.method);
+    const auto m = scenario::parse_option(scenario::kSamplingMethods, o.method);
     if (!m)
-      throw io::ScenarioError("--method \"" + o.method + "\": expected " + io::option_list(io::kSamplingMethods));
+      throw scenario::ScenarioError("--method \"" + o.method + "\": expected " + scenario::option_list(scenario::kSamplingMethods));
     spec.method = *m;
   }
   if (o.seed_given) spec.seed = o.seed;
   return spec;
 }
 
-PointSet robust_points(std::string_view text, const std::string& source, const io::UncertaintySpec& spec) {
-  const io::Scenario base = io::parse_scenario(text, source);
+PointSet robust_points(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec) {
+  const scenario::Scenario base = scenario::parse_scenario(text, source);
   const auto sampler = std::make_shared<const Sampler>(spec, text, source);
   check_plant_keys(spec, text, source);
   PointSet ps;
   ps.index = "sample";
-  for (const io::UncertainParameter& p : spec.parameters) ps.keys.push_back(p.key);
+  for (const scenario::UncertainParameter& p : spec.parameters) ps.keys.push_back(p.key);
   ps.count = sampler->size();
   ps.at = [sampler](std::size_t i) { return sampler->point(i); };
-  ps.designs = io::design_all(base);
+  ps.designs = scenario::design_all(base);
   try {
-    const design::PlantModel truth = io::true_model(base);
+    const design::PlantModel truth = scenario::true_model(base);
     for (std::size_t i = 0; i < ps.designs.size() && ps.no_analysis.empty(); ++i)
       if (const std::string why = design::loop_refusal(truth, ps.designs[i]); !why.empty())
         ps.no_analysis = "no loop analysis: " + base.source + ": Gamma case \"" + base.cases[i].name + "\": " + why;
-  } catch (const io::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     ps.no_analysis = std::string("no loop analysis: ") + e.what();
   }
   ps.meta = robust_meta(spec);
   return ps;
 }
 
-nlohmann::ordered_json robust_meta(const io::UncertaintySpec& spec) {
+nlohmann::ordered_json robust_meta(const scenario::UncertaintySpec& spec) {
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
-  for (const io::UncertainParameter& p : spec.parameters) {
+  for (const scenario::UncertainParameter& p : spec.parameters) {
     nlohmann::ordered_json j = {{"key", p.key}};
     j.update(distribution_json(p.distribution));
     params.push_back(j);
   }
-  return {{"uncertainty", params}, {"method", io::option_name(io::kSamplingMethods, spec.method)}, {"seed", spec.seed}};
+  return {{"uncertainty", params}, {"method", scenario::option_name(scenario::kSamplingMethods, spec.method)}, {"seed", spec.seed}};
 }
 
-void check_robust_table(const ResultTable& t, const io::UncertaintySpec& spec, const std::string& table_source) {
+void check_robust_table(const ResultTable& t, const scenario::UncertaintySpec& spec, const std::string& table_source) {
   nlohmann::ordered_json want = robust_meta(spec);
   want["points"] = spec.samples;
   for (auto it = want.begin(); it != want.end(); ++it) {
@@ -220,7 +220,7 @@ void check_robust_table(const ResultTable& t, const io::UncertaintySpec& spec, c
   }
 }
 
-ResultTable run_robust(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+ResultTable run_robust(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
                        const SweepOptions& o) {
   return run_points(text, source, robust_points(text, source, spec), o);
 }

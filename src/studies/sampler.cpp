@@ -13,13 +13,13 @@
 #include <stdexcept>
 #include <variant>
 
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 
 namespace adrc::studies {
 namespace {
 
-static_assert(io::kMaxSobolDimension == boost::random::default_sobol_table::max_dimension);
-static_assert(io::kMaxSweepPoints <= UINT32_MAX, "lhs permutations are stored as 32-bit");
+static_assert(scenario::kMaxSobolDimension == boost::random::default_sobol_table::max_dimension);
+static_assert(scenario::kMaxSweepPoints <= UINT32_MAX, "lhs permutations are stored as 32-bit");
 
 constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15;
 
@@ -56,10 +56,10 @@ struct SplitMix {
 
 // Phi^-1(Phi(a) + u (Phi(b) - Phi(a))) for the standardized ends, from the
 // lower tail's probability below 1/2 and the upper tail's complement above.
-double truncated_quantile(const io::Normal& g, double u) {
+double truncated_quantile(const scenario::Normal& g, double u) {
   const boost::math::normal z;
   const double a = (g.min - g.mean) / g.std, b = (g.max - g.mean) / g.std;
-  const double mass = io::normal_mass(g);
+  const double mass = scenario::normal_mass(g);
   const double lower = cdf(z, a) + u * mass;                    // P(X < x)
   const double upper = cdf(complement(z, b)) + (1 - u) * mass;  // P(X > x)
   if (lower < 0.5) return lower > 0 ? quantile(z, lower) : a;
@@ -68,16 +68,16 @@ double truncated_quantile(const io::Normal& g, double u) {
 
 }  // namespace
 
-double inverse_cdf(const io::Distribution& dist, double u, double nominal) {
-  if (const auto* d = std::get_if<io::Uniform>(&dist)) return std::clamp(d->lo + u * (d->hi - d->lo), d->lo, d->hi);
-  if (const auto* d = std::get_if<io::Relative>(&dist)) return nominal * (1 + d->r * (2 * u - 1));
-  if (const auto* d = std::get_if<io::Normal>(&dist))
+double inverse_cdf(const scenario::Distribution& dist, double u, double nominal) {
+  if (const auto* d = std::get_if<scenario::Uniform>(&dist)) return std::clamp(d->lo + u * (d->hi - d->lo), d->lo, d->hi);
+  if (const auto* d = std::get_if<scenario::Relative>(&dist)) return nominal * (1 + d->r * (2 * u - 1));
+  if (const auto* d = std::get_if<scenario::Normal>(&dist))
     return std::clamp(d->mean + d->std * truncated_quantile(*d, u), d->min, d->max);
-  if (const auto* d = std::get_if<io::LogUniform>(&dist)) {
+  if (const auto* d = std::get_if<scenario::LogUniform>(&dist)) {
     const double a = std::log(d->lo), b = std::log(d->hi);
     return std::clamp(std::exp(a + u * (b - a)), d->lo, d->hi);
   }
-  const std::vector<double>& v = std::get<io::Discrete>(dist).values;
+  const std::vector<double>& v = std::get<scenario::Discrete>(dist).values;
   const auto k = static_cast<std::size_t>(u * static_cast<double>(v.size()));
   return v[std::min(k, v.size() - 1)];
 }
@@ -87,17 +87,17 @@ struct Sampler::Sobol {
   std::vector<std::uint64_t> shift;  // per dimension; all 0 for seed 0
 };
 
-Sampler::Sampler(const io::UncertaintySpec& spec, std::string_view toml_text, const std::string& source)
+Sampler::Sampler(const scenario::UncertaintySpec& spec, std::string_view toml_text, const std::string& source)
     : n_(spec.samples), method_(spec.method), seed_(spec.seed) {
-  io::check_uncertainty(spec, toml_text, source);
-  for (const io::UncertainParameter& p : spec.parameters) {
+  scenario::check_uncertainty(spec, toml_text, source);
+  for (const scenario::UncertainParameter& p : spec.parameters) {
     keys_.push_back(p.key);
     dists_.push_back(p.distribution);
     nominals_.push_back(
-        std::holds_alternative<io::Relative>(p.distribution) ? io::numeric_value(toml_text, p.key, source) : 0.0);
+        std::holds_alternative<scenario::Relative>(p.distribution) ? scenario::numeric_value(toml_text, p.key, source) : 0.0);
   }
   const std::size_t dims = keys_.size();
-  if (method_ == io::UncertaintySpec::Method::lhs) {
+  if (method_ == scenario::UncertaintySpec::Method::lhs) {
     perm_.resize(dims * n_);
     for (std::size_t d = 0; d < dims; ++d) {
       std::uint32_t* p = perm_.data() + d * n_;
@@ -105,7 +105,7 @@ Sampler::Sampler(const io::UncertaintySpec& spec, std::string_view toml_text, co
       SplitMix g{hash({seed_, kPermutation, d})};
       for (std::size_t k = n_; k-- > 1;) std::swap(p[k], p[g.below(k + 1)]);  // Fisher-Yates
     }
-  } else if (method_ == io::UncertaintySpec::Method::sobol) {
+  } else if (method_ == scenario::UncertaintySpec::Method::sobol) {
     Sobol s{boost::random::sobol(dims), std::vector<std::uint64_t>(dims, 0)};
     if (seed_ != 0)
       for (std::size_t d = 0; d < dims; ++d) s.shift[d] = hash({seed_, kShift, d});
@@ -118,10 +118,10 @@ std::vector<double> Sampler::unit(std::size_t i) const {
   const std::size_t dims = keys_.size();
   std::vector<double> u(dims);
   switch (method_) {
-    case io::UncertaintySpec::Method::random:
+    case scenario::UncertaintySpec::Method::random:
       for (std::size_t d = 0; d < dims; ++d) u[d] = open_unit(hash({seed_, kRandom, i, d}));
       break;
-    case io::UncertaintySpec::Method::lhs: {
+    case scenario::UncertaintySpec::Method::lhs: {
       const double n = static_cast<double>(n_);
       for (std::size_t d = 0; d < dims; ++d) {
         const double k = perm_[d * n_ + i];
@@ -133,7 +133,7 @@ std::vector<double> Sampler::unit(std::size_t i) const {
       }
       break;
     }
-    case io::UncertaintySpec::Method::sobol: {
+    case scenario::UncertaintySpec::Method::sobol: {
       boost::random::sobol e = sobol_->engine;
       e.seed(static_cast<std::uint64_t>(i));  // the sequence's point i + 1
       for (std::size_t d = 0; d < dims; ++d) {
@@ -148,9 +148,9 @@ std::vector<double> Sampler::unit(std::size_t i) const {
   return u;
 }
 
-io::SweepPoint Sampler::point(std::size_t i) const {
+scenario::SweepPoint Sampler::point(std::size_t i) const {
   const std::vector<double> u = unit(i);
-  io::SweepPoint p;
+  scenario::SweepPoint p;
   p.reserve(u.size());
   for (std::size_t d = 0; d < u.size(); ++d) p.emplace_back(keys_[d], inverse_cdf(dists_[d], u[d], nominals_[d]));
   return p;

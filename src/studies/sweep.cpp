@@ -9,11 +9,10 @@
 
 #include "adrc/design/loop_analysis.hpp"
 #include "adrc/design/loop_outputs.hpp"
-#include "adrc/io/emit_header.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
-#include "adrc/io/true_model.hpp"
+#include "adrc/scenario/loop_options.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
+#include "adrc/scenario/true_model.hpp"
 #include "adrc/sim/error.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/studies/point_cache.hpp"
@@ -43,17 +42,17 @@ std::size_t channels(const sim::MetricInfo& m, const Layout& l) {
   return m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
 }
 
-Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions& o) {
+Layout make_layout(const scenario::Scenario& s, const PointSet& ps, const SweepOptions& o) {
   Layout l;
   l.analysis = o.analysis;
   l.simulation = o.simulation && s.simulation.has_value();
   if (!l.analysis && !l.simulation)
-    throw io::ScenarioError(s.source + ": nothing to compute: the loop analysis is off and " +
+    throw scenario::ScenarioError(s.source + ": nothing to compute: the loop analysis is off and " +
                             (o.simulation ? "the scenario has no [simulation] table" : "so is the simulation"));
   if (o.case_name.empty()) {
     for (std::size_t i = 0; i < s.cases.size(); ++i) l.cases.push_back(i);
   } else {
-    l.cases.push_back(static_cast<std::size_t>(&io::find_case(s, o.case_name) - s.cases.data()));
+    l.cases.push_back(static_cast<std::size_t>(&scenario::find_case(s, o.case_name) - s.cases.data()));
   }
   if (l.simulation) {
     const auto& ds = s.simulation->disturbances;
@@ -62,10 +61,10 @@ Layout make_layout(const io::Scenario& s, const PointSet& ps, const SweepOptions
     if (l.disturbances.empty()) {
       std::string names;
       for (const auto& d : ds) names += (names.empty() ? "\"" : ", \"") + d.name + "\"";
-      throw io::ScenarioError(s.source + ": no disturbance case \"" + o.disturbance + "\"; the cases are " + names);
+      throw scenario::ScenarioError(s.source + ": no disturbance case \"" + o.disturbance + "\"; the cases are " + names);
     }
   } else if (!o.disturbance.empty()) {
-    throw io::ScenarioError(s.source + ": --disturbance \"" + o.disturbance + "\" given, but " +
+    throw scenario::ScenarioError(s.source + ": --disturbance \"" + o.disturbance + "\" given, but " +
                             (s.simulation ? "the simulation is off" : "the scenario has no [simulation] table"));
   }
   for (std::size_t c : l.cases) l.case_names.push_back(s.cases[c].name);
@@ -151,16 +150,16 @@ std::size_t rows_per_point(const Layout& l) {
 // each point has its own rows, so the threads write disjoint cells.
 // resolved: the point's scenario text, or why it could not be written (invalid).
 void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
-              const io::SweepPoint& point, std::string_view resolved, const std::string& invalid,
+              const scenario::SweepPoint& point, std::string_view resolved, const std::string& invalid,
               std::size_t index, const Layout& l);
 
 // The rows of one point, from the cache when it has them.
 void run_point(ResultTable& t, std::size_t row0, std::string_view base, const std::string& source,
                const PointSet& ps, std::size_t index, const Layout& l, const PointCache* cache) {
-  const io::SweepPoint point = ps.at(index);
+  const scenario::SweepPoint point = ps.at(index);
   std::string text, invalid;
   try {
-    if (!point.empty()) text = io::set_numeric(base, point, source);
+    if (!point.empty()) text = scenario::set_numeric(base, point, source);
   } catch (const std::exception& e) {
     invalid = e.what();
   }
@@ -193,7 +192,7 @@ void run_point(ResultTable& t, std::size_t row0, std::string_view base, const st
 
 // The rows of one point, computed.
 void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const PointSet& ps,
-              const io::SweepPoint& point, std::string_view resolved, const std::string& invalid,
+              const scenario::SweepPoint& point, std::string_view resolved, const std::string& invalid,
               std::size_t index, const Layout& l) {
   // The parameters first, so that every failure below still leaves them.
   const std::size_t nd = l.simulation ? l.disturbances.size() : 1;
@@ -211,10 +210,10 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
       t.set(r, l.col_reason, why);
     }
   };
-  io::Scenario s;
+  scenario::Scenario s;
   try {
-    if (!invalid.empty()) throw io::ScenarioError(invalid);
-    s = io::parse_scenario(resolved, source);
+    if (!invalid.empty()) throw scenario::ScenarioError(invalid);
+    s = scenario::parse_scenario(resolved, source);
   } catch (const std::exception& e) {
     fail(row0, l.cases.size() * nd, "invalid", e.what());
     return;
@@ -225,7 +224,7 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
     design::Design designed;
     if (!l.fixed) {
       try {
-        designed = io::design_case(s, s.cases.at(l.cases[ci]));
+        designed = scenario::design_case(s, s.cases.at(l.cases[ci]));
       } catch (const std::exception& e) {
         fail(first, nd, "design", e.what());
         continue;
@@ -239,8 +238,8 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
     if (l.analysis) {
       try {
         const design::PlantModel& plant = l.fixed ? truth : s.spec.plant;
-        if (l.fixed && truth.A.size() == 0) truth = io::true_model(s);
-        const design::LoopAnalysis a = design::analyze_loop(plant, d, io::loop_options(s, d, sampled));
+        if (l.fixed && truth.A.size() == 0) truth = scenario::true_model(s);
+        const design::LoopAnalysis a = design::analyze_loop(plant, d, scenario::loop_options(s, d, sampled));
         const bool continuous = !l.fixed || !sampled ? a.stable : design::is_stable(design::loop_systems(plant, d, {}).closed);
         for (std::size_t k = 0; k < nd; ++k) fill_loop(t, first + k, l, a, continuous);
         stable = a.stable;
@@ -252,7 +251,7 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
     }
     for (std::size_t k = 0; k < nd && l.simulation; ++k) {
       try {
-        const sim::Result r = sim::simulate(s.simulation->plant, d, io::simulation_options(s, l.disturbances[k]));
+        const sim::Result r = sim::simulate(s.simulation->plant, d, scenario::simulation_options(s, l.disturbances[k]));
         fill_metrics(t, first + k, l, r.metrics);
         if (!stable) fail(first + k, 1, "unstable", why_unstable);
       } catch (const std::exception& e) {  // an unstable loop is the reason a run diverges
@@ -270,7 +269,7 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
 
 namespace {
 
-ResultTable run_parsed(std::string_view text, const std::string& source, const io::Scenario& base,
+ResultTable run_parsed(std::string_view text, const std::string& source, const scenario::Scenario& base,
                        const PointSet& ps, const SweepOptions& o) {
   const std::size_t n = ps.count;
   if (!ps.designs.empty() && ps.designs.size() != base.cases.size())
@@ -281,7 +280,7 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
   const Layout layout = make_layout(base, ps, opt);
   const std::size_t first = std::min(o.first, n), last = std::min(o.last, n);
   if (first > last)
-    throw io::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
+    throw scenario::ScenarioError(source + ": point range [" + std::to_string(o.first) + ", " + std::to_string(o.last) +
                             ") is empty");
   const std::size_t total = last - first, per_point = rows_per_point(layout);
   std::optional<PointCache> cache;
@@ -330,22 +329,22 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const i
 
 ResultTable run_points(std::string_view text, const std::string& source, const PointSet& ps,
                        const SweepOptions& o) {
-  return run_parsed(text, source, io::parse_scenario(text, source), ps, o);
+  return run_parsed(text, source, scenario::parse_scenario(text, source), ps, o);
 }
 
-ResultTable run_sweep(std::string_view text, const std::string& source, const io::SweepSpec& spec,
+ResultTable run_sweep(std::string_view text, const std::string& source, const scenario::SweepSpec& spec,
                       const SweepOptions& o) {
-  const io::Scenario base = io::parse_scenario(text, source);
+  const scenario::Scenario base = scenario::parse_scenario(text, source);
   PointSet ps;
-  ps.count = io::point_count(spec);
-  io::check_keys(spec, text, source);
-  for (const io::SweepAxis& a : spec.axes) ps.keys.push_back(a.key);
-  ps.at = [&spec](std::size_t i) { return io::sweep_point(spec, i); };
+  ps.count = scenario::point_count(spec);
+  scenario::check_keys(spec, text, source);
+  for (const scenario::SweepAxis& a : spec.axes) ps.keys.push_back(a.key);
+  ps.at = [&spec](std::size_t i) { return scenario::sweep_point(spec, i); };
   nlohmann::ordered_json axes = nlohmann::ordered_json::array();
-  for (const io::SweepAxis& a : spec.axes)
+  for (const scenario::SweepAxis& a : spec.axes)
     axes.push_back({{"key", a.key}, {"spec", a.spec}, {"values", a.values.size()}});
   ps.meta["axes"] = axes;
-  ps.meta["combine"] = spec.combine == io::SweepSpec::Combine::zip ? "zip" : "product";
+  ps.meta["combine"] = spec.combine == scenario::SweepSpec::Combine::zip ? "zip" : "product";
   return run_parsed(text, source, base, ps, o);
 }
 

@@ -8,8 +8,8 @@
 #include <limits>
 #include <map>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "nlopt_phase.hpp"
@@ -47,11 +47,11 @@ class Problem {
   Problem(std::string_view text, const std::string& source, const TuneOptions& o)
       : text_(text), source_(source), o_(o) {
     if (o.variables.empty())
-      throw io::ScenarioError(source + ": tune needs a free parameter: give at least one --vary KEY=LO..HI");
+      throw scenario::ScenarioError(source + ": tune needs a free parameter: give at least one --vary KEY=LO..HI");
     for (std::size_t i = 0; i < o.variables.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (o.variables[i].key == o.variables[j].key)
-          throw io::ScenarioError("--vary \"" + o.variables[i].key + "\" is given twice");
+          throw scenario::ScenarioError("--vary \"" + o.variables[i].key + "\" is given twice");
     sweep_.case_name = o.case_name;
     sweep_.disturbance = o.disturbance;
     sweep_.jobs = 1;
@@ -59,7 +59,7 @@ class Problem {
     // row count, the objective and the constraints' columns before anything else runs.
     const ResultTable first = run(values(centre()));
     if (first.rows() != 1)
-      throw io::ScenarioError(source + ": tune needs one row per point, got " + std::to_string(first.rows()) +
+      throw scenario::ScenarioError(source + ": tune needs one row per point, got " + std::to_string(first.rows()) +
                               " (one per Gamma case and disturbance case): choose them with --case and --disturbance");
     const Column* obj = lookup_column(first, o.objective);
     if (!obj || obj->kind != Column::Kind::number)
@@ -121,7 +121,7 @@ class Problem {
 
  private:
   ResultTable run(const std::vector<double>& x) const {
-    io::SweepSpec spec;
+    scenario::SweepSpec spec;
     for (std::size_t i = 0; i < x.size(); ++i) spec.axes.push_back({o_.variables[i].key, {x[i]}, ""});
     return run_sweep(text_, source_, spec, sweep_);
   }
@@ -209,7 +209,7 @@ TuneVariable parse_tune_variable(std::string_view arg) {
   const std::string where = "--vary \"" + std::string(arg) + "\": ";
   const std::size_t eq = arg.rfind('=');
   if (eq == std::string_view::npos)
-    throw io::ScenarioError(where + "expected KEY=LO..HI or KEY=LO..HI:log, found no '='");
+    throw scenario::ScenarioError(where + "expected KEY=LO..HI or KEY=LO..HI:log, found no '='");
   TuneVariable v;
   v.key = std::string(trim(arg.substr(0, eq)));
   std::string_view range = trim(arg.substr(eq + 1));
@@ -219,17 +219,17 @@ TuneVariable parse_tune_variable(std::string_view arg) {
       range = trim(range.substr(0, range.size() - suffix.size()));
     }
   const std::size_t dots = range.find("..");
-  if (v.key.empty()) throw io::ScenarioError(where + "no KEY before '='");
+  if (v.key.empty()) throw scenario::ScenarioError(where + "no KEY before '='");
   if (dots == std::string_view::npos)
-    throw io::ScenarioError(where + "expected a range LO..HI (tune searches a box), found \"" + std::string(range) + "\"");
+    throw scenario::ScenarioError(where + "expected a range LO..HI (tune searches a box), found \"" + std::string(range) + "\"");
   const std::string_view lo = range.substr(0, dots), hi = range.substr(dots + 2);
   if (!parse_number(trim(lo), v.lo) || !std::isfinite(v.lo))
-    throw io::ScenarioError(where + "LO \"" + std::string(trim(lo)) + "\" is not a finite number");
+    throw scenario::ScenarioError(where + "LO \"" + std::string(trim(lo)) + "\" is not a finite number");
   if (!parse_number(trim(hi), v.hi) || !std::isfinite(v.hi))
-    throw io::ScenarioError(where + "HI \"" + std::string(trim(hi)) + "\" is not a finite number (a \":N\" count is a sweep's, not tune's)");
-  if (!(v.lo < v.hi)) throw io::ScenarioError(where + "empty box: LO = " + number_text(v.lo) + ", HI = " + number_text(v.hi) + ", expected LO < HI");
+    throw scenario::ScenarioError(where + "HI \"" + std::string(trim(hi)) + "\" is not a finite number (a \":N\" count is a sweep's, not tune's)");
+  if (!(v.lo < v.hi)) throw scenario::ScenarioError(where + "empty box: LO = " + number_text(v.lo) + ", HI = " + number_text(v.hi) + ", expected LO < HI");
   if (v.log && !(v.lo > 0))
-    throw io::ScenarioError(where + "a log range needs LO > 0, got LO = " + number_text(v.lo));
+    throw scenario::ScenarioError(where + "a log range needs LO > 0, got LO = " + number_text(v.lo));
   return v;
 }
 
@@ -276,10 +276,10 @@ TuneResult tune(std::string_view text, const std::string& source, const TuneOpti
   if (b) {
     r.row = r.history.select({b->row});
     r.x = p.values(b->search);
-    io::SweepPoint point;
+    scenario::SweepPoint point;
     for (std::size_t i = 0; i < n; ++i) point.emplace_back(o.variables[i].key, r.x[i]);
     r.objective = o.maximize ? -b->f : b->f;
-    r.tuned_toml = io::set_numeric(text, point, source);
+    r.tuned_toml = scenario::set_numeric(text, point, source);
   }
   return r;
 }

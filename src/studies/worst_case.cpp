@@ -8,8 +8,8 @@
 #include <map>
 #include <tuple>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/sampler.hpp"
 #include "nlopt_phase.hpp"
@@ -25,15 +25,15 @@ constexpr double kSigmas = 3;  // an untruncated normal side is searched to mean
 
 // The unit-cube interval of one parameter: [0, 1] but for a normal's
 // untruncated side, cut at mean -+ 3 std (in the truncated CDF).
-std::pair<double, double> unit_bounds(const io::Distribution& dist) {
-  const auto* n = std::get_if<io::Normal>(&dist);
+std::pair<double, double> unit_bounds(const scenario::Distribution& dist) {
+  const auto* n = std::get_if<scenario::Normal>(&dist);
   if (!n) return {0.0, 1.0};
   const double lo = std::max(n->min, n->mean - kSigmas * n->std), hi = std::min(n->max, n->mean + kSigmas * n->std);
-  const double mass = io::normal_mass(*n);
-  io::Normal below = *n, above = *n;
+  const double mass = scenario::normal_mass(*n);
+  scenario::Normal below = *n, above = *n;
   below.max = lo;
   above.min = hi;
-  return {lo > n->min ? io::normal_mass(below) / mass : 0.0, hi < n->max ? 1 - io::normal_mass(above) / mass : 1.0};
+  return {lo > n->min ? scenario::normal_mass(below) / mass : 0.0, hi < n->max ? 1 - scenario::normal_mass(above) / mass : 1.0};
 }
 
 using design::badness;
@@ -46,12 +46,12 @@ struct Evaluation {
 
 class Search {
  public:
-  Search(std::string_view text, const std::string& source, const io::UncertaintySpec& spec, const PointSet& ps,
+  Search(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec, const PointSet& ps,
          SweepOptions so)
       : text_(text), source_(source), spec_(spec), ps_(ps), so_(std::move(so)) {
-    for (const io::UncertainParameter& p : spec.parameters)
-      nominals_.push_back(std::holds_alternative<io::Relative>(p.distribution)
-                              ? io::numeric_value(text, p.key, source)
+    for (const scenario::UncertainParameter& p : spec.parameters)
+      nominals_.push_back(std::holds_alternative<scenario::Relative>(p.distribution)
+                              ? scenario::numeric_value(text, p.key, source)
                               : 0.0);
   }
 
@@ -65,7 +65,7 @@ class Search {
   // One row: the point's scenario under the fixed controllers.
   ResultTable run(const std::vector<double>& u) const {
     const std::vector<double> x = values(u);
-    io::SweepPoint point;
+    scenario::SweepPoint point;
     for (std::size_t d = 0; d < x.size(); ++d) point.emplace_back(spec_.parameters[d].key, x[d]);
     PointSet one = ps_;
     one.count = 1;
@@ -127,7 +127,7 @@ class Search {
  private:
   std::string_view text_;
   std::string source_;
-  const io::UncertaintySpec& spec_;
+  const scenario::UncertaintySpec& spec_;
   const PointSet& ps_;
   SweepOptions so_;
   std::vector<double> nominals_;
@@ -176,7 +176,7 @@ std::string one_of(const std::vector<std::string>& names, const std::string& ask
   if (names.size() == 1) return names[0];
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
-  throw io::ScenarioError(std::string("--worst-case: the scenario has ") + std::to_string(names.size()) + " " + what +
+  throw scenario::ScenarioError(std::string("--worst-case: the scenario has ") + std::to_string(names.size()) + " " + what +
                           "s (" + list + "): choose one with " + option);
 }
 
@@ -188,22 +188,22 @@ struct Setup {
   std::vector<double> lo, hi, centre;
 };
 
-Setup setup(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+Setup setup(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
             const WorstCaseOptions& o) {
-  const io::Scenario base = io::parse_scenario(text, source);
+  const scenario::Scenario base = scenario::parse_scenario(text, source);
   Setup st;
   st.ps = robust_points(text, source, spec);
   std::vector<std::string> cases, disturbances;
-  for (const io::GammaCase& c : base.cases) cases.push_back(c.name);
+  for (const scenario::GammaCase& c : base.cases) cases.push_back(c.name);
   if (base.simulation && o.simulation)
-    for (const io::DisturbanceCase& d : base.simulation->disturbances) disturbances.push_back(d.name);
+    for (const scenario::DisturbanceCase& d : base.simulation->disturbances) disturbances.push_back(d.name);
   st.so.case_name = one_of(cases, o.case_name, "Gamma case", "--case");
   st.so.disturbance = disturbances.empty() ? o.disturbance : one_of(disturbances, o.disturbance, "disturbance case",
                                                                     "--disturbance");
   st.so.analysis = o.analysis;
   st.so.simulation = o.simulation;
   st.so.jobs = 1;
-  for (const io::UncertainParameter& p : spec.parameters) {
+  for (const scenario::UncertainParameter& p : spec.parameters) {
     const auto [a, b] = unit_bounds(p.distribution);
     st.lo.push_back(a);
     st.hi.push_back(b);
@@ -227,14 +227,14 @@ std::pair<std::string, Sense> searched_column(const ResultTable& probe, const st
 
 }  // namespace
 
-void check_worst_case(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+void check_worst_case(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
                       const WorstCaseOptions& o) {
   const Setup st = setup(text, source, spec, o);
   const Search search(text, source, spec, st.ps, st.so);
   searched_column(search.run(st.centre), o.column);
 }
 
-WorstCaseResult worst_case(std::string_view text, const std::string& source, const io::UncertaintySpec& spec,
+WorstCaseResult worst_case(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
                            const WorstCaseOptions& o, const ResultTable* mc) {
   const Setup st = setup(text, source, spec, o);
   Search search(text, source, spec, st.ps, st.so);

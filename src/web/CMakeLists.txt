@@ -8,7 +8,7 @@ if(NOT EMSCRIPTEN AND (NOT ADRC_BUILD_TESTS OR ADRC_SANITIZE))
   return()
 endif()
 add_library(adrc_web_facade STATIC facade.cpp)
-target_link_libraries(adrc_web_facade PUBLIC adrc::report adrc::io PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(adrc_web_facade PUBLIC adrc::report adrc::codegen PRIVATE nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)
 target_compile_options(adrc_web_facade PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(adrc_web_facade PRIVATE ADRC_WEB_VERSION="${PROJECT_VERSION}")

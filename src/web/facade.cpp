@@ -11,14 +11,14 @@
 #include <toml++/toml.h>
 
 #include "adrc/design/error.hpp"
-#include "adrc/io/design_report.hpp"
-#include "adrc/io/emit_fixed_header.hpp"
-#include "adrc/io/emit_header.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/report/design_report.hpp"
+#include "adrc/codegen/emit_fixed_header.hpp"
+#include "adrc/codegen/emit_header.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/report/loop_figures.hpp"
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "adrc/report/tables.hpp"
 
 namespace adrc::web {
@@ -68,8 +68,8 @@ Request read_request(const std::string& request_json) {
       if (!a.is_array() || a.size() != 2 || !a[0].is_string() || !a[1].is_string())
         throw Failure{"request", "\"set_text\": " + a.dump() + " is not [path, string]"};
       try {
-        r.text = io::set_string(r.text, a[0].get<std::string>(), a[1].get<std::string>(), r.source);
-      } catch (const io::ScenarioError& e) {
+        r.text = scenario::set_string(r.text, a[0].get<std::string>(), a[1].get<std::string>(), r.source);
+      } catch (const scenario::ScenarioError& e) {
         throw Failure{"scenario", e.what()};
       }
     }
@@ -93,17 +93,17 @@ Request read_request(const std::string& request_json) {
     assignments.emplace_back(a[0].get<std::string>(), v);
   }
   try {
-    r.text = io::set_numeric(r.text, assignments, r.source);
-  } catch (const io::ScenarioError& e) {
+    r.text = scenario::set_numeric(r.text, assignments, r.source);
+  } catch (const scenario::ScenarioError& e) {
     throw Failure{"scenario", e.what()};
   }
   return r;
 }
 
-io::Scenario parse(const Request& r) {
+scenario::Scenario parse(const Request& r) {
   try {
-    return io::parse_scenario(r.text, r.source);
-  } catch (const io::ScenarioError& e) {
+    return scenario::parse_scenario(r.text, r.source);
+  } catch (const scenario::ScenarioError& e) {
     throw Failure{"scenario", e.what()};
   } catch (const design::DesignError& e) {
     throw Failure{"scenario", e.what()};
@@ -117,7 +117,7 @@ auto stage(const char* name, F&& f) -> decltype(f()) {
     return f();
   } catch (const Failure&) {
     throw;
-  } catch (const io::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     throw Failure{name, e.what()};
   } catch (const design::DesignError& e) {
     throw Failure{name, e.what()};
@@ -199,7 +199,7 @@ const std::vector<Choice>& choices() {
   return all;
 }
 
-json trace_json(const report::Cell& c, const io::Scenario& s, std::size_t n) {
+json trace_json(const studies::Cell& c, const scenario::Scenario& s, std::size_t n) {
   const sim::Trace& tr = c.result.trace;
   json y = json::array(), e = json::array(), u = json::array(), dhat = json::array(), sat = json::array();
   for (std::size_t k = 0; k < tr.size(); ++k) {
@@ -221,7 +221,7 @@ json trace_json(const report::Cell& c, const io::Scenario& s, std::size_t n) {
 
 // The Bode data of each case: of the loop that runs (the sampled one when
 // the design has Ts), or of both kinds.
-json loops_json(const std::vector<io::CaseAnalysis>& cases, bool both) {
+json loops_json(const std::vector<studies::CaseAnalysis>& cases, bool both) {
   json out = json::array();
   for (const auto& c : cases)
     for (const design::LoopAnalysis* a : {&c.continuous, c.sampled ? &*c.sampled : nullptr}) {
@@ -240,13 +240,13 @@ std::string version() { return ADRC_WEB_VERSION; }
 std::string controls(const std::string& request_json) {
   return reply([&] {
     const Request r = read_request(request_json);
-    const io::Scenario s = parse(r);
-    const std::vector<std::string> paths = stage("scenario", [&] { return io::numeric_paths(r.text, r.source); });
+    const scenario::Scenario s = parse(r);
+    const std::vector<std::string> paths = stage("scenario", [&] { return scenario::numeric_paths(r.text, r.source); });
     // Pi from the first case's design (Pi depends on B_u only); a refused
     // design offers every Gamma entry.
     std::vector<bool> acts;
     try {
-      acts = acting_rows(io::design_case(s, s.cases.at(0)).Pi);
+      acts = acting_rows(scenario::design_case(s, s.cases.at(0)).Pi);
     } catch (const std::exception&) {
     }
     json controls = json::array();
@@ -259,7 +259,7 @@ std::string controls(const std::string& request_json) {
                                           !acts[static_cast<std::size_t>(row)])))
           continue;
       }
-      const double v = io::numeric_value(r.text, p, r.source);  // +-inf as "inf", "-inf", as "set" takes them
+      const double v = scenario::numeric_value(r.text, p, r.source);  // +-inf as "inf", "-inf", as "set" takes them
       controls.push_back(json{{"path", p}, {"value", std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : number(v)},
                               {"group", g}});
     }
@@ -285,24 +285,24 @@ std::string controls(const std::string& request_json) {
 std::string evaluate(const std::string& request_json) {
   return reply([&] {
     const Request r = read_request(request_json);
-    io::Scenario s = parse(r);
+    scenario::Scenario s = parse(r);
     const json& q = r.body;
     json out;
     out["resolved"] = r.text;
     if (q.contains("cases")) {  // only these Gamma cases (the page recomputes the one a slider moved)
       const auto names = stage("request", [&] { return q.at("cases").get<std::vector<std::string>>(); });
-      s = stage("request", [&] { return io::select_cases(s, names, {}); });
+      s = stage("request", [&] { return scenario::select_cases(s, names, {}); });
     }
-    const std::vector<design::Design> designs = stage("design", [&] { return io::design_all(s); });
-    out["design"] = io::report_json(s, designs);
+    const std::vector<design::Design> designs = stage("design", [&] { return scenario::design_all(s); });
+    out["design"] = report::report_json(s, designs);
     json warnings = json::array();
     for (std::size_t i = 0; i < designs.size(); ++i)
       for (const std::string& w : designs[i].warnings) warnings.push_back(s.cases[i].name + ": " + w);
     out["warnings"] = warnings;
     if (q.value("analyze", true)) {
       try {
-        const auto cases = io::analyze_scenario(s);
-        out["analysis"] = io::analysis_json(s, cases);
+        const auto cases = studies::analyze_scenario(s);
+        out["analysis"] = report::analysis_json(s, cases);
         out["loops"] = loops_json(cases, q.value("loops", std::string("shown")) == "all");
       } catch (const std::exception& e) {
         out["analysis_error"] = e.what();
@@ -310,14 +310,14 @@ std::string evaluate(const std::string& request_json) {
     }
     if (s.simulation && q.value("simulate", true)) {
       if (q.contains("disturbance"))
-        s = stage("request", [&] { return io::select_cases(s, {}, {q.at("disturbance").get<std::string>()}); });
+        s = stage("request", [&] { return scenario::select_cases(s, {}, {q.at("disturbance").get<std::string>()}); });
       // Traces of at most `points` rows; the metrics are the run's own, on
       // every grid step, whatever the decimation.
       const double points = std::max(2.0, q.value("points", 1500.0));
       sim::SimOptions& o = s.simulation->options;
       const double steps = std::ceil(o.T / o.h);
       o.record_every = static_cast<std::size_t>(std::max(1.0, std::ceil(steps / points)));
-      const report::ScenarioRun run = stage("simulation", [&] { return report::run_scenario(s, true); });
+      const studies::ScenarioRun run = stage("simulation", [&] { return studies::run_scenario(s, true); });
       out["metrics"] = report::metrics_json(run);
       const std::size_t n = static_cast<std::size_t>(s.spec.plant.A.rows());
       json traces = json::array();
@@ -331,18 +331,18 @@ std::string evaluate(const std::string& request_json) {
 std::string emit_header(const std::string& request_json) {
   return reply([&] {
     const Request r = read_request(request_json);
-    const io::Scenario s = parse(r);
-    const io::GammaCase& c = stage("header", [&]() -> const io::GammaCase& {
-      return io::find_case(s, r.body.value("case", std::string()));
+    const scenario::Scenario s = parse(r);
+    const scenario::GammaCase& c = stage("header", [&]() -> const scenario::GammaCase& {
+      return scenario::find_case(s, r.body.value("case", std::string()));
     });
-    const design::Design d = stage("design", [&] { return io::design_case(s, c); });
-    io::HeaderOptions opt;
-    opt.scalar = r.body.value("double", false) ? io::HeaderScalar::float64 : io::HeaderScalar::float32;
+    const design::Design d = stage("design", [&] { return scenario::design_case(s, c); });
+    codegen::HeaderOptions opt;
+    opt.scalar = r.body.value("double", false) ? codegen::HeaderScalar::float64 : codegen::HeaderScalar::float32;
     opt.generator = std::string("adrc ") + ADRC_WEB_VERSION + " (web tuner)";
     const bool fixed = r.body.value("fixed_point", false);
     const std::string header =
-        stage("header", [&] { return fixed ? io::emit_fixed_header(s, c, d, opt) : io::emit_header(s, c, d, opt); });
-    return json{{"header", header}, {"file_name", io::make_header_name(s, c) + ".h"}};
+        stage("header", [&] { return fixed ? codegen::emit_fixed_header(s, c, d, opt) : codegen::emit_header(s, c, d, opt); });
+    return json{{"header", header}, {"file_name", codegen::make_header_name(s, c) + ".h"}};
   });
 }
 

@@ -6,9 +6,9 @@
 //
 // Every request is an object with the scenario's TOML "text", its "source"
 // (the name messages start with) and optional "set": [[path, value], ...],
-// numbers of the scenario replaced by io::set_numeric (scenario_paths.hpp)
+// numbers of the scenario replaced by scenario::set_numeric (scenario_paths.hpp)
 // before it is parsed, and "set_text": [[path, string], ...], strings replaced
-// by io::set_string (the discretization, the integrator). Every reply is an object with "ok": true, or "ok":
+// by scenario::set_string (the discretization, the integrator). Every reply is an object with "ok": true, or "ok":
 // false with "error" (the message the CLI prints after "adrc: error: ") and
 // "stage" (request, scenario, design, simulation, analysis, header). No
 // function throws; numbers that are not finite are written as null.

@@ -68,7 +68,7 @@ find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr REQUIRED)
 find_library(SIMAVR_LIBRARY NAMES simavr REQUIRED)
 add_executable(pil_harness pil/pil_harness.cpp)
 target_include_directories(pil_harness SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
-target_link_libraries(pil_harness PRIVATE adrc::io adrc::sim ${SIMAVR_LIBRARY})
+target_link_libraries(pil_harness PRIVATE adrc::codegen adrc::sim ${SIMAVR_LIBRARY})
 target_compile_options(pil_harness PRIVATE ${ADRC_WARNINGS})
 add_dependencies(pil_harness adrc_pil_firmware)
 

@@ -393,7 +393,7 @@ def test_analyze_to_dict_is_the_cli_json(scenarios, cli):
             assert c.continuous.to_dict() == j["continuous"]
             if c.sampled is not None:
                 assert c.sampled.to_dict() == j["sampled"]
-            assert c.continuous.input[0].phase_margin == j["continuous"]["input_margins"][0]["phase_margin_deg"]
+            assert c.continuous.input[0].phase_margin == j["continuous"]["input_margins"][0]["phase_margin"]
 
 
 def test_plot_bode(scenarios):

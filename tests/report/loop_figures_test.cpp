@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "adrc/design/state_space.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/report/loop_figures.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "report_test_util.hpp"
@@ -36,8 +36,8 @@ constexpr double kCsvTol = 1e-9;
 using report_test::fresh_dir;
 using report_test::read;
 
-io::Scenario scenario(const std::string& file) {
-  return io::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/" + file);
+scenario::Scenario scenario(const std::string& file) {
+  return scenario::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/" + file);
 }
 
 struct Csv {
@@ -154,15 +154,15 @@ void expect_png(const fs::path& p) {
 }
 
 struct Rendered {
-  io::Scenario s;
-  std::vector<io::CaseAnalysis> cases;
+  scenario::Scenario s;
+  std::vector<studies::CaseAnalysis> cases;
   fs::path dir;
   std::vector<std::string> files;
 };
 
 Rendered render(const std::string& file, const std::string& name) {
   Rendered r{scenario(file), {}, fresh_dir(name) / "out", {}};
-  r.cases = io::analyze_scenario(r.s);
+  r.cases = studies::analyze_scenario(r.s);
   report::StagedDir d(r.dir);
   r.files = report::write_loop_figures(d, r.s, r.cases);
   d.commit();
@@ -191,7 +191,7 @@ TEST(LoopFigures, CaseStudyContinuous) {
   for (const char* f : {"bode_continuous.png", "nyquist_continuous.png", "sensitivity_continuous.png"})
     expect_png(r.dir / f);
   EXPECT_EQ(std::distance(fs::directory_iterator(r.dir.parent_path()), fs::directory_iterator()), 1);
-  for (const io::CaseAnalysis& c : r.cases) {
+  for (const studies::CaseAnalysis& c : r.cases) {
     SCOPED_TRACE(c.name);
     const std::string text = read(r.dir / report::loop_csv_path(c.name, c.continuous));
     EXPECT_EQ(text.substr(0, text.find('\n')),
@@ -212,7 +212,7 @@ TEST(LoopFigures, IwpContinuousAndSampled) {
   for (const char* kind : {"continuous", "sampled"})
     for (const char* fig : {"bode", "nyquist", "sensitivity"})
       expect_png(r.dir / (std::string(fig) + "_" + kind + ".png"));
-  for (const io::CaseAnalysis& c : r.cases) {
+  for (const studies::CaseAnalysis& c : r.cases) {
     ASSERT_TRUE(c.sampled);
     for (const LoopAnalysis* a : {&c.continuous, &*c.sampled}) {
       SCOPED_TRACE(c.name + " " + report::loop_kind(*a));
@@ -243,8 +243,8 @@ TEST(LoopFigures, IwpContinuousAndSampled) {
 TEST(LoopFigures, MimoLoopAtATimeColumns) {
   // Three carts (m = 3): the singular values of L and each l_i = 1/[S]_ii - 1,
   // against S = (I + K P)^-1 computed here; |l_i| = 1 at input i's PM frequency.
-  const io::Scenario s = io::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/examples/three_carts_mimo.toml");
-  const auto cases = io::analyze_scenario(s, s.cases.front().name);
+  const scenario::Scenario s = scenario::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/examples/three_carts_mimo.toml");
+  const auto cases = studies::analyze_scenario(s, s.cases.front().name);
   const LoopAnalysis& a = cases.front().continuous;
   ASSERT_EQ(a.systems.m, 3);
   const Csv c = parse_csv(report::loop_csv(a, report::figure_range(a)));
@@ -273,8 +273,8 @@ TEST(LoopFigures, MimoLoopAtATimeColumns) {
 }
 
 TEST(LoopFigures, FailuresLeaveNothingBehind) {
-  const io::Scenario s = scenario("paper_case_study.toml");
-  const auto cases = io::analyze_scenario(s, "diag(1,10)");
+  const scenario::Scenario s = scenario("paper_case_study.toml");
+  const auto cases = studies::analyze_scenario(s, "diag(1,10)");
   const fs::path root = fresh_dir("loop_fail");
   // The output folder's parent does not exist.
   EXPECT_THROW(report::StagedDir(root / "missing" / "out"), report::OutputError);

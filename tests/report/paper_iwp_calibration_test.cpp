@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "adrc/io/scenario.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/report/paper_scenarios.hpp"
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "report_test_util.hpp"
 
 namespace {
@@ -38,11 +38,11 @@ struct Row {
   double iae, peak;
 };
 // The pulse cell of each Gamma case, in the file's order.
-std::vector<Row> rows(const report::ScenarioRun& r) {
+std::vector<Row> rows(const studies::ScenarioRun& r) {
   std::vector<Row> out;
   for (std::size_t g = 0; g < r.scenario.cases.size(); ++g) {
     const sim::Metrics& m = r.cell(g, 0).result.metrics;
-    out.push_back({io::metric_value(m, "iae"), io::metric_value(m, "peak_abs_e")});
+    out.push_back({scenario::metric_value(m, "iae"), scenario::metric_value(m, "peak_abs_e")});
   }
   return out;
 }
@@ -52,10 +52,10 @@ TEST(PaperIwpCalibration, ReproducesTheTwoConventionalFiguresItWasFittedTo) {
   ASSERT_FALSE(text.empty());
   // The build embeds scenarios/paper_iwp.toml as it is (regenerated on change).
   EXPECT_EQ(text, shipped_text("paper_iwp.toml"));
-  const io::Scenario s = io::parse_scenario(text, "scenarios/paper_iwp.toml");
+  const scenario::Scenario s = scenario::parse_scenario(text, "scenarios/paper_iwp.toml");
   ASSERT_TRUE(s.simulation.has_value());
   EXPECT_EQ(s.simulation->options.T, 2.0);
-  const report::ScenarioRun run = report::run_scenario(s, false);
+  const studies::ScenarioRun run = studies::run_scenario(s, false);
   ASSERT_EQ(run.scenario.cases.size(), 3u);
   ASSERT_EQ(run.scenario.cases[0].name, "conventional");
   const std::vector<Row> r = rows(run);
@@ -75,11 +75,11 @@ TEST(PaperIwpCalibration, ReproducesTheTwoConventionalFiguresItWasFittedTo) {
 }
 
 TEST(PaperIwpCalibration, TheReadingOfBeforeStaysAvailable) {
-  const io::Scenario s =
-      io::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/examples/paper_iwp_pulse_0p1s.toml");
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(ADRC_SOURCE_DIR) + "/scenarios/examples/paper_iwp_pulse_0p1s.toml");
   ASSERT_TRUE(s.simulation.has_value());
   EXPECT_EQ(s.simulation->options.T, 10.0);
-  const std::vector<Row> r = rows(report::run_scenario(s, false));
+  const std::vector<Row> r = rows(studies::run_scenario(s, false));
   ASSERT_EQ(r.size(), 3u);
   // Only the amplitude was fitted, to the IAE; the peak is half of Fig. 5's and
   // the IAE ratios 0.150 and 0.082 (docs/reproduction.md).

@@ -9,11 +9,11 @@
 #include <string>
 
 #include "adrc/design/loop_outputs.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/sim/metrics.hpp"
 #include "adrc/studies/robust.hpp"
-#include "adrc/studies/robust_report.hpp"
+#include "adrc/report/robust_report.hpp"
 #include "adrc/studies/sweep.hpp"
 
 namespace adrc::studies {
@@ -61,15 +61,15 @@ TEST(LoopOutputs, PerInputEntriesAreOneGroup) {
 }
 
 TEST(LoopOutputs, SweepColumnsAndAnalyzeJsonCarryTheSameNamesAndValues) {
-  const io::Scenario s = io::parse_scenario(kTwoInputs, "two.toml");
-  const std::vector<io::CaseAnalysis> cases = io::analyze_scenario(s);
+  const scenario::Scenario s = scenario::parse_scenario(kTwoInputs, "two.toml");
+  const std::vector<studies::CaseAnalysis> cases = studies::analyze_scenario(s);
   ASSERT_EQ(cases.size(), 1u);
   const design::LoopAnalysis& a = cases[0].continuous;
   ASSERT_EQ(a.input.size(), 2u);
   ASSERT_TRUE(a.stable);
 
-  io::SweepSpec spec;
-  spec.axes.push_back(io::parse_vary("lq.Q[0][0]=4"));
+  scenario::SweepSpec spec;
+  spec.axes.push_back(scenario::parse_vary("lq.Q[0][0]=4"));
   const ResultTable t = run_sweep(kTwoInputs, "two.toml", spec);
   ASSERT_EQ(t.rows(), 1u);
   // The fields by hand: the table's getters must pick these.
@@ -98,7 +98,7 @@ TEST(LoopOutputs, SweepColumnsAndAnalyzeJsonCarryTheSameNamesAndValues) {
 
   // analyze --json: one key per loop-level entry, the same value; the
   // per-input group inside input_margins under the same names.
-  const nlohmann::ordered_json j = io::analysis_json(s, cases)["cases"][0]["continuous"];
+  const nlohmann::ordered_json j = report::analysis_json(s, cases)["cases"][0]["continuous"];
   for (const auto& o : kLoopOutputs) {
     const std::string key(o.name);
     if (o.sampled_only) {
@@ -162,7 +162,7 @@ TEST(LoopOutputs, RobustDefaultsAreTheSummaryEntries) {
   const std::vector<std::string> want = {"gain_margin[0]", "gain_margin[1]", "phase_margin[0]", "delay_margin[0]",
                                          "disk_margin",    "Ms",             "iae",             "max_abs_u",
                                          "int_u2",         "saturated_fraction", "peak_abs_e"};
-  EXPECT_EQ(default_robust_columns(t), want);
+  EXPECT_EQ(report::default_robust_columns(t), want);
 }
 
 }  // namespace

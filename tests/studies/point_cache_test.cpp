@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/studies/robust.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "studies_test_util.hpp"
@@ -47,9 +47,9 @@ struct CacheDir : ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 };
 
-io::SweepSpec grid() {
-  io::SweepSpec s;
-  s.axes = {io::parse_vary("compensator.Gamma[g].value[1][1]=0..40:5"), io::parse_vary("lq.R[0][0]=10,100")};
+scenario::SweepSpec grid() {
+  scenario::SweepSpec s;
+  s.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..40:5"), scenario::parse_vary("lq.R[0][0]=10,100")};
   return s;
 }
 
@@ -69,8 +69,8 @@ TEST_F(CacheDir, SweepResumesByteForByte) {
   EXPECT_EQ(entries(dir).size(), 10u);
   EXPECT_EQ(fs::last_write_time(e[7]), before);  // read, not rewritten
   // a point shared with another sweep (R = 100, Gamma = 20) is read from the cache
-  io::SweepSpec other;
-  other.axes = {io::parse_vary("compensator.Gamma[g].value[1][1]=20"), io::parse_vary("lq.R[0][0]=100,1000")};
+  scenario::SweepSpec other;
+  other.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=20"), scenario::parse_vary("lq.R[0][0]=100,1000")};
   const std::string o2 = to_json(run_sweep(kScenario, "s.toml", other, o)).dump();
   EXPECT_EQ(o2, to_json(run_sweep(kScenario, "s.toml", other, plain)).dump());
   EXPECT_EQ(entries(dir).size(), 11u);  // only R = 1000 is new
@@ -94,7 +94,7 @@ TEST_F(CacheDir, RobustKeysIncludeTheNominalController) {
   const std::string unc = "[uncertainty]\nsamples = 6\nseed = 2\n[[uncertainty.parameter]]\n"
                           "key = \"simulation.disturbance[sin].terms[0].amp\"\nuniform = [1.0, 3.0]\n";
   const std::string a = kScenario + unc;
-  const std::string b = io::set_numeric(a, {{"lq.R[0][0]", 50.0}});
+  const std::string b = scenario::set_numeric(a, {{"lq.R[0][0]", 50.0}});
   SweepOptions o;
   o.cache = dir.string();
   o.disturbance = "sin";

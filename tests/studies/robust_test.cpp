@@ -12,11 +12,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/design/loop_analysis.hpp"
-#include "adrc/io/true_model.hpp"
-#include "adrc/studies/robust_report.hpp"
+#include "adrc/scenario/true_model.hpp"
+#include "adrc/report/robust_report.hpp"
 #include "adrc/studies/shard.hpp"
 #include "adrc/studies/worst_case.hpp"
 #include "studies_test_util.hpp"
@@ -34,7 +34,7 @@ std::string case_study(const std::string& uncertainty, double T = 2.0) {
   std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_case_study.toml");
   std::stringstream s;
   s << f.rdbuf();
-  return io::set_numeric(s.str(), {{"simulation.h", 1e-3}, {"simulation.T", T}}, "cs.toml") + "\n" + uncertainty;
+  return scenario::set_numeric(s.str(), {{"simulation.h", 1e-3}, {"simulation.T", T}}, "cs.toml") + "\n" + uncertainty;
 }
 
 // [uncertainty] of the plant's gain b alone: N samples, one distribution line.
@@ -123,7 +123,7 @@ TEST(Robust, SpearmanWithTiesAndMissingValues) {
   EXPECT_EQ(iae.n, 4u);
   EXPECT_NEAR(iae.rank_correlation[0], 0.9486832980505138, 1e-15);  // a few roundings of small sums
   EXPECT_TRUE(std::isnan(stats_of(s.groups[0], "disk_margin").rank_correlation[0]));  // constant: undefined
-  EXPECT_EQ(most_influential(s, stats_of(s.groups[0], "disk_margin")), "");
+  EXPECT_EQ(report::most_influential(s, stats_of(s.groups[0], "disk_margin")), "");
 }
 
 TEST(Robust, InfinityIsKeptAndTiesTakeTheFirstSample) {
@@ -150,8 +150,8 @@ TEST(Robust, SenseOfColumns) {
 TEST(Robust, TrueModelIsTheLinearizedTruth) {
   // Eq. (15): x1' = x2, x2' = f(x) + b u + d, linearized at 0; the design model
   // (eq. 16-17) has the nominal b0 = 10, the truth b = 10.5.
-  const io::Scenario s = io::parse_scenario(case_study(""), "cs.toml");
-  const design::PlantModel p = io::true_model(s);
+  const scenario::Scenario s = scenario::parse_scenario(case_study(""), "cs.toml");
+  const design::PlantModel p = scenario::true_model(s);
   EXPECT_NEAR(p.Bu(1, 0), 10.5, 1e-8);  // the linearization's step rule: ~1e-10
   EXPECT_NEAR(p.Bu(0, 0), 0, 1e-8);
   EXPECT_NEAR(s.spec.plant.Bu(1, 0), 10, 0);
@@ -183,7 +183,7 @@ B_u = [[0.0], [2.5]]
 name = "none"
 terms = []
 )";
-  const design::PlantModel q = io::true_model(io::parse_scenario(lti, "lti.toml"));
+  const design::PlantModel q = scenario::true_model(scenario::parse_scenario(lti, "lti.toml"));
   design::Matrix A(2, 2), B(2, 1);
   A << 0, 1, -3, -0.5;
   B << 0, 2.5;
@@ -197,7 +197,7 @@ std::string iwp(const std::string& actuator) {
   std::ifstream f(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper_iwp.toml");
   std::stringstream s;
   s << f.rdbuf();
-  return io::set_string(s.str(), "simulation.plant.actuator", actuator, "iwp.toml");
+  return scenario::set_string(s.str(), "simulation.plant.actuator", actuator, "iwp.toml");
 }
 
 TEST(Robust, IwpTruthLoopWithAnIdealActuatorIsTheDesignModelsLoop) {
@@ -209,14 +209,14 @@ TEST(Robust, IwpTruthLoopWithAnIdealActuatorIsTheDesignModelsLoop) {
   // hence its margins, and its poles plus four at z = 1. Tolerances: the
   // linearization's ~1e-10 through the loop (1e-8), and the margins' root
   // finding on the grid (1e-8 relative).
-  const io::Scenario s = io::parse_scenario(iwp("ideal"), "iwp.toml");
-  const design::PlantModel truth = io::true_model(s);
+  const scenario::Scenario s = scenario::parse_scenario(iwp("ideal"), "iwp.toml");
+  const design::PlantModel truth = scenario::true_model(s);
   ASSERT_EQ(truth.A.rows(), 6);
   ASSERT_EQ(truth.Cm.rows(), 2);
   design::Matrix sel = design::Matrix::Zero(2, 6);
   sel(0, 0) = sel(1, 1) = 1;
   EXPECT_LT((truth.Cm - sel).cwiseAbs().maxCoeff(), 1e-9);
-  const std::vector<design::Design> designs = io::design_all(s);
+  const std::vector<design::Design> designs = scenario::design_all(s);
   design::LoopOptions o;
   o.sampled = true;
   for (std::size_t i = 0; i < designs.size(); ++i) {
@@ -257,9 +257,9 @@ TEST(Robust, IwpTruthLoopWithItsMotorLosesPhase) {
   // any wheel speed c is an equilibrium (omega = omega_ref = c, z2 holding
   // the current against the friction C_w c), which theta and theta' do not
   // see, so no feedback of them moves it. The loop is marginal, not stable.
-  const io::Scenario s = io::parse_scenario(iwp("pi2_motor"), "iwp.toml");
-  const design::PlantModel truth = io::true_model(s);
-  const std::vector<design::Design> designs = io::design_all(s);
+  const scenario::Scenario s = scenario::parse_scenario(iwp("pi2_motor"), "iwp.toml");
+  const design::PlantModel truth = scenario::true_model(s);
+  const std::vector<design::Design> designs = scenario::design_all(s);
   design::LoopOptions o;
   o.sampled = true;
   for (std::size_t i = 0; i < designs.size(); ++i) {
@@ -286,7 +286,7 @@ TEST(Robust, IwpTruthLoopWithItsMotorLosesPhase) {
 
 TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
   const std::string text = case_study(kGain);
-  const io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  const scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
   SweepOptions o = one("diag(1,10)", "sin");
   const ResultTable t = run_robust(text, "cs.toml", spec, o);
   ASSERT_EQ(t.rows(), 24u);
@@ -324,7 +324,7 @@ TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
 
 TEST(Robust, MergeRefusesShardsOfAnotherSeed) {
   const std::string text = case_study(kGain);
-  io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
   SweepOptions o = one("conventional", "pulse");
   o.simulation = false;
   o.disturbance.clear();
@@ -360,7 +360,7 @@ TEST(Robust, SaturationProbabilityMatchesTheUnsaturatedRuns) {
   // trajectories agree until |u| first reaches the limit.
   const std::string free = case_study(kGain);
   const double limit = 0.2;  // max|u| of the sine case spans about 0.16 .. 0.25 over b in [8, 13]
-  const std::string limited = io::set_numeric(free, {{"limits.u_min[0]", -limit}, {"limits.u_max[0]", limit}});
+  const std::string limited = scenario::set_numeric(free, {{"limits.u_min[0]", -limit}, {"limits.u_max[0]", limit}});
   const SweepOptions o = one("conventional", "sin");
   const ResultTable a = run_robust(free, "free.toml", robust_spec(free, "free.toml"), o);
   const ResultTable b = run_robust(limited, "lim.toml", robust_spec(limited, "lim.toml"), o);
@@ -374,7 +374,7 @@ TEST(Robust, SaturationProbabilityMatchesTheUnsaturatedRuns) {
 
 TEST(Robust, WorstCaseFindsTheBoxEdgeAndBeatsTheSamples) {
   const std::string text = case_study(kGain);
-  const io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  const scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
   const ResultTable mc = run_robust(text, "cs.toml", spec, one("diag(1,10)", "sin"));
   WorstCaseOptions w;
   w.column = "iae";
@@ -448,20 +448,20 @@ TEST(Robust, ReportsNameEveryGroup) {
   const ResultTable t = run_robust(text, "cs.toml", robust_spec(text, "cs.toml"), o);
   const RobustSummary s = summarize(t);
   ASSERT_EQ(s.groups.size(), 2u);  // sin, pulse
-  const nlohmann::ordered_json j = robust_json(t, s);
+  const nlohmann::ordered_json j = report::robust_json(t, s);
   EXPECT_EQ(j["samples"], 24);
   EXPECT_EQ(j["method"], "lhs");
   EXPECT_EQ(j["cases"][1]["disturbance"], "pulse");
   EXPECT_EQ(j["cases"][0]["columns"]["iae"]["most_influential"], "simulation.plant.b");
-  const std::string txt = robust_text(t, s, robust_columns(t, "iae, disk_margin"));
+  const std::string txt = report::robust_text(t, s, report::robust_columns(t, "iae, disk_margin"));
   EXPECT_THAT(txt, HasSubstr("case \"diag(1,10)\", disturbance \"pulse\": 24 samples"));
   EXPECT_THAT(txt, HasSubstr("simulation.plant.b (-1.00)"));
-  EXPECT_THAT(error_of([&] { robust_columns(t, "iae, bogus"); }), HasSubstr("\"bogus\" is not a numeric column"));
+  EXPECT_THAT(error_of([&] { report::robust_columns(t, "iae, bogus"); }), HasSubstr("\"bogus\" is not a numeric column"));
 }
 
 TEST(Robust, CheckWorstCaseRefusesBeforeAnythingRuns) {
   const std::string text = case_study(kGain);
-  const io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  const scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
   WorstCaseOptions w;
   w.case_name = "diag(1,10)";
   w.disturbance = "sin";
@@ -479,14 +479,14 @@ TEST(Robust, CheckWorstCaseRefusesBeforeAnythingRuns) {
 
 TEST(Robust, ATableOfAnotherMonteCarloIsRefused) {
   const std::string text = case_study(kGain);
-  io::UncertaintySpec spec = robust_spec(text, "cs.toml");
+  scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
   SweepOptions o = one("conventional", "pulse");
   o.simulation = false;
   o.disturbance.clear();
   o.last = 2;
   const ResultTable t = read_table(to_json(run_robust(text, "cs.toml", spec, o)).dump(), "t.json");
   check_robust_table(t, spec, "t.json");  // its own spec: accepted, also for a shard
-  io::UncertaintySpec other = spec;
+  scenario::UncertaintySpec other = spec;
   other.seed = 4;
   EXPECT_THAT(error_of([&] { check_robust_table(t, other, "t.json"); }),
               HasSubstr("t.json: the table's seed (3) is not the scenario's (4)"));

@@ -16,13 +16,13 @@
 #include <thread>
 #include <vector>
 
-#include "adrc/io/scenario.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "studies_test_util.hpp"
 
 namespace adrc::studies {
 namespace {
 
-using io::UncertaintySpec;
+using scenario::UncertaintySpec;
 using Method = UncertaintySpec::Method;
 
 // Only the numbers matter to the sampler: the nominals, and the paths' existence.
@@ -36,21 +36,21 @@ UncertaintySpec spec(std::size_t n, Method method, std::uint64_t seed) {
   s.method = method;
   s.seed = seed;
   s.parameters = {
-      {"p.uniform", io::Uniform{8, 13}},
-      {"p.relative", io::Relative{0.2}},  // uniform on [8, 12]
-      {"p.normal", io::Normal{10, 0.5}},
-      {"p.truncated", io::Normal{10, 0.5, 9.6, 11.5}},
-      {"p.far", io::Normal{0, 1, 30, 31}},  // 30 std out: only the upper tail's complement resolves it
-      {"p.log", io::LogUniform{1e-3, 1e-1}},
-      {"p.discrete", io::Discrete{{0.9, 1.0, 1.1, 1.3}}},
+      {"p.uniform", scenario::Uniform{8, 13}},
+      {"p.relative", scenario::Relative{0.2}},  // uniform on [8, 12]
+      {"p.normal", scenario::Normal{10, 0.5}},
+      {"p.truncated", scenario::Normal{10, 0.5, 9.6, 11.5}},
+      {"p.far", scenario::Normal{0, 1, 30, 31}},  // 30 std out: only the upper tail's complement resolves it
+      {"p.log", scenario::LogUniform{1e-3, 1e-1}},
+      {"p.discrete", scenario::Discrete{{0.9, 1.0, 1.1, 1.3}}},
   };
   return s;
 }
 
 const Method kMethods[] = {Method::random, Method::lhs, Method::sobol};
 
-std::vector<io::SweepPoint> points(const Sampler& s, std::size_t first, std::size_t last) {
-  std::vector<io::SweepPoint> out;
+std::vector<scenario::SweepPoint> points(const Sampler& s, std::size_t first, std::size_t last) {
+  std::vector<scenario::SweepPoint> out;
   for (std::size_t i = first; i < last; ++i) out.push_back(s.point(i));
   return out;
 }
@@ -61,18 +61,18 @@ TEST(Sampler, SampleIIsAPureFunctionOfSeedNAndI) {
     const Sampler a(spec(n, m, 42), kText), b(spec(n, m, 42), kText);
     ASSERT_EQ(a.size(), n);
     ASSERT_EQ(a.dimension(), 7u);
-    const std::vector<io::SweepPoint> whole = points(a, 0, n);
+    const std::vector<scenario::SweepPoint> whole = points(a, 0, n);
     // Reverse order, another object.
     for (std::size_t i = n; i-- > 0;) ASSERT_EQ(b.point(i), whole[i]) << i;
     // Shards [0, 100), [100, 101), [101, n) concatenated, from fresh objects.
-    std::vector<io::SweepPoint> shards;
+    std::vector<scenario::SweepPoint> shards;
     for (const auto& [first, last] : {std::pair<std::size_t, std::size_t>{0, 100}, {100, 101}, {101, n}}) {
-      const std::vector<io::SweepPoint> part = points(Sampler(spec(n, m, 42), kText), first, last);
+      const std::vector<scenario::SweepPoint> part = points(Sampler(spec(n, m, 42), kText), first, last);
       shards.insert(shards.end(), part.begin(), part.end());
     }
     EXPECT_EQ(shards, whole);
     // Two threads sharing one object.
-    std::vector<io::SweepPoint> threaded(n);
+    std::vector<scenario::SweepPoint> threaded(n);
     const auto run = [&](std::size_t first) {
       for (std::size_t i = first; i < n; i += 2) threaded[i] = a.point(i);
     };
@@ -144,7 +144,7 @@ TEST(Sampler, MarginalsMatchTheirDistributions) {
     const Sampler s(spec(n, m, 2024), kText);
     std::vector<std::vector<double>> x(7);
     for (std::size_t i = 0; i < n; ++i) {
-      const io::SweepPoint p = s.point(i);
+      const scenario::SweepPoint p = s.point(i);
       for (std::size_t d = 0; d < 7; ++d) x[d].push_back(p[d].second);
     }
     for (std::size_t d = 0; d < cdf.size(); ++d) {
@@ -167,20 +167,20 @@ TEST(Sampler, MarginalsMatchTheirDistributions) {
 
 TEST(Sampler, InverseCdfAtTheEnds) {
   const double tiny = 0x1p-53, top = 1 - 0x1p-53;  // the extreme u of random and lhs
-  EXPECT_EQ(inverse_cdf(io::Uniform{8, 13}, 0.5, 0), 10.5);
-  EXPECT_EQ(inverse_cdf(io::Relative{0.2}, 0.75, -10), -11);
-  EXPECT_EQ(inverse_cdf(io::Discrete{{1, 2, 3}}, top, 0), 3);
-  EXPECT_EQ(inverse_cdf(io::Discrete{{1, 2, 3}}, tiny, 0), 1);
-  EXPECT_EQ(inverse_cdf(io::Normal{10, 2}, 0.5, 0), 10);
+  EXPECT_EQ(inverse_cdf(scenario::Uniform{8, 13}, 0.5, 0), 10.5);
+  EXPECT_EQ(inverse_cdf(scenario::Relative{0.2}, 0.75, -10), -11);
+  EXPECT_EQ(inverse_cdf(scenario::Discrete{{1, 2, 3}}, top, 0), 3);
+  EXPECT_EQ(inverse_cdf(scenario::Discrete{{1, 2, 3}}, tiny, 0), 1);
+  EXPECT_EQ(inverse_cdf(scenario::Normal{10, 2}, 0.5, 0), 10);
   // Phi^-1(2^-53) = -8.209536151601387 (scipy.stats.norm.ppf(2**-53)); to 1e-12,
   // and the upper end from its complement (1 - u = 2^-53 exactly) the same.
-  EXPECT_NEAR(inverse_cdf(io::Normal{0, 1}, tiny, 0), -8.209536151601387, 1e-12);
-  EXPECT_NEAR(inverse_cdf(io::Normal{0, 1}, top, 0), 8.209536151601387, 1e-12);
+  EXPECT_NEAR(inverse_cdf(scenario::Normal{0, 1}, tiny, 0), -8.209536151601387, 1e-12);
+  EXPECT_NEAR(inverse_cdf(scenario::Normal{0, 1}, top, 0), 8.209536151601387, 1e-12);
   // Truncated 37 std out (mass 5.7e-300): still inside, and ordered.
-  const io::Normal far{0, 1, 37, kInf};
+  const scenario::Normal far{0, 1, 37, kInf};
   EXPECT_GE(inverse_cdf(far, tiny, 0), 37);
   EXPECT_LT(inverse_cdf(far, 0.5, 0), inverse_cdf(far, top, 0));
-  EXPECT_NEAR(inverse_cdf(io::LogUniform{1e-3, 1e-1}, 0.5, 0), 1e-2, 1e-15);
+  EXPECT_NEAR(inverse_cdf(scenario::LogUniform{1e-3, 1e-1}, 0.5, 0), 1e-2, 1e-15);
 }
 
 // --------------------------------------------------------------------- sobol
@@ -198,14 +198,14 @@ TEST(Sampler, SobolIsThePublishedSequenceWithoutItsZeroPoint) {
   UncertaintySpec s;
   s.samples = 8;
   s.method = Method::sobol;
-  s.parameters = {{"p.uniform", io::Uniform{0, 1}}, {"p.log", io::Uniform{0, 1}}, {"p.far", io::Uniform{0, 1}}};
+  s.parameters = {{"p.uniform", scenario::Uniform{0, 1}}, {"p.log", scenario::Uniform{0, 1}}, {"p.far", scenario::Uniform{0, 1}}};
   const Sampler sobol(s, kText);
   for (std::size_t i = 0; i < 8; ++i)
     EXPECT_EQ(sobol.unit(i), std::vector<double>(std::begin(expected[i]), std::end(expected[i]))) << i;
   // Seeking far, in 5 dimensions: scipy.stats.qmc.Sobol(5, scramble=False).random(1002)[1001].
   s.samples = 1001;
-  s.parameters.push_back({"p.normal", io::Uniform{0, 1}});
-  s.parameters.push_back({"p.truncated", io::Uniform{0, 1}});
+  s.parameters.push_back({"p.normal", scenario::Uniform{0, 1}});
+  s.parameters.push_back({"p.truncated", scenario::Uniform{0, 1}});
   EXPECT_EQ(Sampler(s, kText).unit(1000),
             (std::vector<double>{0.7197265625, 0.5966796875, 0.0185546875, 0.1767578125, 0.7802734375}));
 }

@@ -31,7 +31,7 @@ TEST(Shard, RangesPartitionThePoints) {
       ASSERT_EQ(next, p);
     }
   // the largest sweep over the most shards: no overflow
-  const std::size_t P = io::kMaxSweepPoints, N = kMaxShards;
+  const std::size_t P = scenario::kMaxSweepPoints, N = kMaxShards;
   EXPECT_EQ(shard_range(P, {N - 1, N}).second, P);
   EXPECT_EQ(shard_range(P, {N / 2, N}).first, P / 2);
 }
@@ -59,8 +59,8 @@ const char* kScenario =
     "[[simulation.disturbance]]\nname = \"pulse\"\nterms = [{kind = \"pulse\", amp = 1.0, t0 = 0.1, t1 = 0.5}]\n";
 
 TEST(Shard, MergedShardsAreTheWholeSweepByteForByte) {
-  io::SweepSpec spec;
-  spec.axes = {io::parse_vary("compensator.Gamma[g].value[1][1]=0..100:5"), io::parse_vary("lq.R[0][0]=1,10")};
+  scenario::SweepSpec spec;
+  spec.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..100:5"), scenario::parse_vary("lq.R[0][0]=1,10")};
   const ResultTable whole = run_sweep(kScenario, "s.toml", spec, {});
   const std::string csv = to_csv(whole), json = to_json(whole).dump(1);
   std::mt19937 rng(7);
@@ -89,8 +89,8 @@ TEST(Shard, MergedShardsAreTheWholeSweepByteForByte) {
 }
 
 TEST(Shard, MergeRefusesGapsOverlapsAndOtherSweeps) {
-  io::SweepSpec spec;
-  spec.axes = {io::parse_vary("compensator.Gamma[g].value[1][1]=0..100:6")};
+  scenario::SweepSpec spec;
+  spec.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..100:6")};
   std::vector<ResultTable> p;
   for (std::size_t k = 0; k < 3; ++k) {
     SweepOptions o;
@@ -102,15 +102,15 @@ TEST(Shard, MergeRefusesGapsOverlapsAndOtherSweeps) {
   EXPECT_THAT(error_of([&] { merge_tables({p[0], p[1]}, {"a", "b"}); }), HasSubstr("points [4, 6) of the 6 are in no table"));
   EXPECT_THAT(error_of([&] { merge_tables({p[0], p[1], p[1], p[2]}, {"a", "b", "b2", "c"}); }),
               HasSubstr("points [2, 4) are in two tables: b and b2"));
-  io::SweepSpec other;
-  other.axes = {io::parse_vary("compensator.Gamma[g].value[1][1]=0..50:6")};
+  scenario::SweepSpec other;
+  other.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..50:6")};
   SweepOptions o;
   std::tie(o.first, o.last) = shard_range(6, {1, 3});
   const ResultTable q = run_sweep(kScenario, "s.toml", other, o);
   EXPECT_THAT(error_of([&] { merge_tables({p[0], q, p[2]}, {"a", "q", "c"}); }),
               HasSubstr("q and a are not shards of one sweep: their \"axes\" differs"));
-  io::SweepSpec two;
-  two.axes = {spec.axes[0], io::parse_vary("lq.R[0][0]=1")};
+  scenario::SweepSpec two;
+  two.axes = {spec.axes[0], scenario::parse_vary("lq.R[0][0]=1")};
   const ResultTable r = run_sweep(kScenario, "s.toml", two, o);
   EXPECT_THAT(error_of([&] { merge_tables({p[0], r}, {"a", "r"}); }), HasSubstr("r and a are not shards of one sweep"));
   // CSV carries no point count: a missing last shard shows only with points given

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/sim/simulate.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "studies_test_util.hpp"
@@ -37,10 +37,10 @@ std::string scenario(const std::string& gamma22 = "10.0", const std::string& amp
          "[[simulation.disturbance]]\nname = \"pulse\"\nterms = [{kind = \"pulse\", amp = 1.0, t0 = 0.1, t1 = 0.5}]\n";
 }
 
-io::SweepSpec spec_of(std::initializer_list<const char*> varies, bool zip = false) {
-  io::SweepSpec s;
-  for (const char* v : varies) s.axes.push_back(io::parse_vary(v));
-  s.combine = zip ? io::SweepSpec::Combine::zip : io::SweepSpec::Combine::product;
+scenario::SweepSpec spec_of(std::initializer_list<const char*> varies, bool zip = false) {
+  scenario::SweepSpec s;
+  for (const char* v : varies) s.axes.push_back(scenario::parse_vary(v));
+  s.combine = zip ? scenario::SweepSpec::Combine::zip : scenario::SweepSpec::Combine::product;
   return s;
 }
 
@@ -49,7 +49,7 @@ using test::error_of;
 const std::string kGamma = "compensator.Gamma[g].value[1][1]";
 
 TEST(Sweep, RowsArePointMajorWithTheAxisValues) {
-  const io::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,10,100", "observer.bandwidth=200,400"});
+  const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,10,100", "observer.bandwidth=200,400"});
   SweepOptions o;
   o.jobs = 2;
   const ResultTable t = run_sweep(scenario(), "lin.toml", spec, o);
@@ -61,7 +61,7 @@ TEST(Sweep, RowsArePointMajorWithTheAxisValues) {
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const std::size_t p = r / 4;
     EXPECT_EQ(t.at("point").numbers[r], static_cast<double>(p));
-    const io::SweepPoint pt = io::sweep_point(spec, p);
+    const scenario::SweepPoint pt = scenario::sweep_point(spec, p);
     EXPECT_EQ(t.at(kGamma).numbers[r], pt[0].second);
     EXPECT_EQ(t.at("observer.bandwidth").numbers[r], pt[1].second);
     EXPECT_EQ(t.at("case").texts[r], (r / 2) % 2 ? "g" : "conventional");
@@ -74,7 +74,7 @@ TEST(Sweep, RowsArePointMajorWithTheAxisValues) {
 }
 
 TEST(Sweep, TheTableIsTheSameWhateverTheThreads) {
-  const io::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:7", "observer.bandwidth=100..800:3:log"});
+  const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:7", "observer.bandwidth=100..800:3:log"});
   SweepOptions o;
   o.case_name = "g";
   o.jobs = 1;
@@ -86,7 +86,7 @@ TEST(Sweep, TheTableIsTheSameWhateverTheThreads) {
 }
 
 TEST(Sweep, AShardedRunConcatenatesToTheWholeRun) {
-  const io::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:5"});
+  const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:5"});
   SweepOptions o;
   o.disturbance = "pulse";
   const ResultTable whole = run_sweep(scenario(), "lin.toml", spec, o);
@@ -101,7 +101,7 @@ TEST(Sweep, AShardedRunConcatenatesToTheWholeRun) {
 // Each row is the scenario of its point run alone: the file written out by
 // hand with that Gamma, designed, analysed and simulated directly.
 TEST(Sweep, EachRowIsItsScenarioRunAlone) {
-  const io::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,3.5,40"});
+  const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,3.5,40"});
   SweepOptions o;
   o.case_name = "g";
   o.disturbance = "sin";
@@ -109,13 +109,13 @@ TEST(Sweep, EachRowIsItsScenarioRunAlone) {
   const char* gammas[] = {"0.0", "3.5", "40.0"};
   ASSERT_EQ(t.rows(), 3u);
   for (std::size_t r = 0; r < 3; ++r) {
-    const io::Scenario s = io::parse_scenario(scenario(gammas[r]), "alone.toml");
-    const design::Design d = io::design_case(s, s.cases[1]);
-    const sim::Result run = sim::simulate(s.simulation->plant, d, io::simulation_options(s, 0));
+    const scenario::Scenario s = scenario::parse_scenario(scenario(gammas[r]), "alone.toml");
+    const design::Design d = scenario::design_case(s, s.cases[1]);
+    const sim::Result run = sim::simulate(s.simulation->plant, d, scenario::simulation_options(s, 0));
     EXPECT_EQ(t.at("iae").numbers[r], run.metrics["iae"][0]);
     EXPECT_EQ(t.at("int_u2").numbers[r], run.metrics["int_u2"][0]);
     EXPECT_EQ(t.at("steps").numbers[r], static_cast<double>(run.metrics.steps));
-    const auto a = io::analyze_scenario(s, "g").at(0).continuous;
+    const auto a = studies::analyze_scenario(s, "g").at(0).continuous;
     EXPECT_EQ(t.at("Ms").numbers[r], a.Ms.value);
     EXPECT_EQ(t.at("phase_margin").numbers[r], a.input[0].phase_margin);
     EXPECT_EQ(t.at("noise_to_u").numbers[r], a.noise_to_u.value);
@@ -128,7 +128,7 @@ TEST(Sweep, EachRowIsItsScenarioRunAlone) {
 // IAE by a, ISE and int u^2 by a^2. Tolerance 1e-6 relative: dopri5 at
 // rtol 1e-8 integrates the two runs with different steps.
 TEST(Sweep, ALinearLoopsMetricsScaleWithTheDisturbance) {
-  const io::SweepSpec spec = spec_of({"simulation.disturbance[sin].terms[0].amp=1,2,8"});
+  const scenario::SweepSpec spec = spec_of({"simulation.disturbance[sin].terms[0].amp=1,2,8"});
   SweepOptions o;
   o.disturbance = "sin";
   o.analysis = false;
@@ -152,7 +152,7 @@ TEST(Sweep, FailuresAreRowsWithTheirReason) {
   // the sampled loop is unstable (and its run diverges); Gamma = -5: refused
   // by the scenario's checks (Gamma >= 0).
   const std::string sampled = scenario("10.0", "2.0", "[sampling]\nTs = 0.001\n");
-  const io::SweepSpec spec = spec_of({"lq.R[0][0]=100,-1", "sampling.Ts=0.001,0.05"});
+  const scenario::SweepSpec spec = spec_of({"lq.R[0][0]=100,-1", "sampling.Ts=0.001,0.05"});
   SweepOptions o;
   o.case_name = "g";
   o.disturbance = "pulse";
@@ -229,7 +229,7 @@ TEST(Sweep, NoAxesRunsTheScenarioItself) {
 }
 
 TEST(Sweep, ProgressCountsEveryPointAndCancelStops) {
-  const io::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:12"});
+  const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:12"});
   std::atomic<bool> cancel{false};
   std::size_t calls = 0, last_done = 0, total_seen = 0;
   SweepOptions o;

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
-#include "adrc/io/scenario_paths.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
+#include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/sweep.hpp"
 #include "studies_test_util.hpp"
@@ -28,7 +28,7 @@ std::string shipped(const std::string& name, double h, double T) {
   std::stringstream s;
   s << f.rdbuf();
   std::string text = s.str();
-  text = io::set_numeric(text, {{"simulation.h", h}, {"simulation.T", T}}, name);
+  text = scenario::set_numeric(text, {{"simulation.h", h}, {"simulation.T", T}}, name);
   return text;
 }
 
@@ -40,9 +40,9 @@ struct GridBest {
   std::size_t points = 0;
 };
 GridBest grid_best(const std::string& text, const TuneOptions& o, std::size_t per_axis) {
-  io::SweepSpec spec;
+  scenario::SweepSpec spec;
   for (const TuneVariable& v : o.variables) {
-    io::SweepAxis a;
+    scenario::SweepAxis a;
     a.key = v.key;
     for (std::size_t k = 0; k < per_axis; ++k) {
       const double t = static_cast<double>(k) / static_cast<double>(per_axis - 1);
@@ -88,8 +88,8 @@ TEST(Tune, CaseStudyBeatsADenseGridWithFewerEvaluations) {
   EXPECT_EQ(r.evaluations, r.global_evaluations + r.local_evaluations);
   EXPECT_GE(r.row.at("disk_margin").numbers[0], 1.0);
   // The tuned file reads back, and its point is the reported row.
-  const io::Scenario s = io::parse_scenario(r.tuned_toml, "tuned.toml");
-  EXPECT_EQ(io::numeric_value(r.tuned_toml, "compensator.Gamma[diag(1,10)].value[1][1]"), r.x[0]);
+  const scenario::Scenario s = scenario::parse_scenario(r.tuned_toml, "tuned.toml");
+  EXPECT_EQ(scenario::numeric_value(r.tuned_toml, "compensator.Gamma[diag(1,10)].value[1][1]"), r.x[0]);
   SweepOptions so;
   so.case_name = o.case_name;
   so.disturbance = o.disturbance;
@@ -105,8 +105,8 @@ TEST(Tune, AnActiveConstraintIsMetAtItsBoundary) {
   const std::string text = shipped("paper_case_study.toml", 1e-3, 2.0);
   const std::string key = "compensator.Gamma[diag(1,10)].value[1][1]";
   const auto dm = [&](double g) {
-    const io::Scenario s = io::parse_scenario(io::set_numeric(text, {{key, g}}), "b.toml");
-    return io::analyze_scenario(s, "diag(1,10)").at(0).continuous.disk_margin;
+    const scenario::Scenario s = scenario::parse_scenario(scenario::set_numeric(text, {{key, g}}), "b.toml");
+    return studies::analyze_scenario(s, "diag(1,10)").at(0).continuous.disk_margin;
   };
   double lo = 0, hi = 100;
   ASSERT_GT(dm(lo), 1.1);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "adrc/report/staged_dir.hpp"
 
 namespace adrc::report {
@@ -16,7 +16,7 @@ namespace adrc::report {
 struct FigureSpec {
   std::string file;         // e.g. "fig1.png"
   std::string title;
-  const ScenarioRun* run = nullptr;
+  const studies::ScenarioRun* run = nullptr;
   std::string disturbance;  // the disturbance case plotted
   double t_max = 0;         // x range [0, t_max]; 0: the whole run
   std::string y_label;      // e.g. "y = e_1" (one output and one input only)

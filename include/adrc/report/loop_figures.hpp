@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "adrc/design/loop_analysis.hpp"
-#include "adrc/io/loop_report.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/report/loop_report.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/report/staged_dir.hpp"
 
 namespace adrc::report {
@@ -78,7 +78,7 @@ std::string loop_csv_path(const std::string& case_name, const design::LoopAnalys
 // a figure spans its axis), the three PNGs of each kind and loop_figures.gp, which
 // re-renders them from the CSVs when run in the folder. Returns the files
 // written. Throws OutputError if gnuplot is missing or fails.
-std::vector<std::string> write_loop_figures(const StagedDir& dir, const io::Scenario& s,
-                                            const std::vector<io::CaseAnalysis>& cases);
+std::vector<std::string> write_loop_figures(const StagedDir& dir, const scenario::Scenario& s,
+                                            const std::vector<studies::CaseAnalysis>& cases);
 
 }  // namespace adrc::report

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 
 namespace adrc::report {
 
@@ -15,11 +15,11 @@ struct ReproduceOptions {
   std::string scenario_dir;  // read <dir>/paper_*.toml; empty: the compiled-in copies
   std::string out;           // report folder; empty: write nothing
   bool figures = true;       // render the PNGs (needs gnuplot) when writing
-  Progress progress;
+  studies::Progress progress;
 };
 
 struct Reproduction {
-  ScenarioRun case_study, iwp;
+  studies::ScenarioRun case_study, iwp;
   nlohmann::json json;  // {"table1": {"sin": {...}, "pulse": {...}}, "table3": {...}}
   std::string text;     // the tables as printed
   std::string markdown; // the report's README.md

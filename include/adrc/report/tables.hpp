@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 
 namespace adrc::report {
 
 // One published value against ours.
 struct Comparison {
-  std::string metric;       // io::metric_names()
+  std::string metric;       // scenario::metric_names()
   std::string disturbance;  // disturbance case name (a table column)
   std::string gamma;        // Gamma case name (a table row)
   double paper = 0;
@@ -28,24 +28,24 @@ struct Comparison {
 };
 
 // Every [reference] value, in the order metric, disturbance, Gamma case (file order).
-std::vector<Comparison> compare(const ScenarioRun& run);
+std::vector<Comparison> compare(const studies::ScenarioRun& run);
 
 // `adrc run`: one row per (Gamma, disturbance) with every metric, and the
 // slowest closed-loop mode of the design (continuous, or sampled if Ts is set).
-std::string metrics_text(const ScenarioRun& run);
-nlohmann::json metrics_json(const ScenarioRun& run);
+std::string metrics_text(const studies::ScenarioRun& run);
+nlohmann::json metrics_json(const studies::ScenarioRun& run);
 
 // The comparison of one metric as a table: rows Gamma cases, a column group
 // (paper, ours, diff %) per disturbance, then the ratios to the first row.
-std::string comparison_text(const ScenarioRun& run, const std::string& metric, const std::string& title);
-std::string comparison_markdown(const ScenarioRun& run, const std::string& metric, const std::string& title);
+std::string comparison_text(const studies::ScenarioRun& run, const std::string& metric, const std::string& title);
+std::string comparison_markdown(const studies::ScenarioRun& run, const std::string& metric, const std::string& title);
 
 // {disturbance: {gamma: {"paper", "ours", "diff_percent", "paper_ratio", "ours_ratio"}}}
-nlohmann::json comparison_json(const ScenarioRun& run, const std::string& metric);
+nlohmann::json comparison_json(const studies::ScenarioRun& run, const std::string& metric);
 
 // Remark 2: per Gamma case the slowest mode, IAE and control effort, for
 // every disturbance case.
-std::string tradeoff_text(const ScenarioRun& run);
-std::string tradeoff_markdown(const ScenarioRun& run);
+std::string tradeoff_text(const studies::ScenarioRun& run);
+std::string tradeoff_markdown(const studies::ScenarioRun& run);
 
 }  // namespace adrc::report

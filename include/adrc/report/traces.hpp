@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "adrc/report/run.hpp"
+#include "adrc/studies/run.hpp"
 #include "adrc/sim/options.hpp"
 
 namespace adrc::report {
@@ -17,6 +17,6 @@ std::string trace_csv(const sim::Trace& tr);
 std::string slug(const std::string& name);
 
 // The CSV's path in a report folder: traces/<scenario>/<gamma>__<disturbance>.csv
-std::string trace_path(const ScenarioRun& run, const Cell& c);
+std::string trace_path(const studies::ScenarioRun& run, const studies::Cell& c);
 
 }  // namespace adrc::report

@@ -102,7 +102,7 @@ struct ParetoResult {
 ParetoResult pareto_front(const ResultTable& t, ParetoOptions options);
 
 // The parameter columns of a sweep table: those between "point" and "case"
-// (the swept key paths; io/sweep_spec.hpp); none if either is missing.
+// (the swept key paths; scenario/sweep_spec.hpp); none if either is missing.
 std::vector<std::string> parameter_columns(const ResultTable& t);
 
 }  // namespace adrc::studies

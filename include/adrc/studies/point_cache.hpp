@@ -10,7 +10,7 @@
 //
 // The key is a name-based UUID (RFC 4122 version 5: SHA-1 of the content,
 // Boost.Uuid's name_generator_sha1). Entries are <DIR>/<first 2 hex>/<key>.json,
-// written atomically (io/text_file.hpp); an entry that cannot be read, or
+// written atomically (scenario/text_file.hpp); an entry that cannot be read, or
 // whose columns are not the run's, is computed again and replaced.
 #pragma once
 
@@ -24,7 +24,7 @@ namespace adrc::studies {
 
 class PointCache {
  public:
-  // Creates dir (and its parents) if needed; an io::ScenarioError naming it otherwise.
+  // Creates dir (and its parents) if needed; an scenario::ScenarioError naming it otherwise.
   explicit PointCache(std::string dir);
 
   std::string key(std::string_view content) const;

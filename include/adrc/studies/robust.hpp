@@ -1,11 +1,11 @@
 // `adrc robust`: a Monte Carlo of one controller over plant uncertainty
 // (docs/robustness.md). The controller of every Gamma case is designed once,
 // from the scenario as written (the nominal plant); sample i of the
-// [uncertainty] table (io/uncertainty_spec.hpp, studies/sampler.hpp) then
+// [uncertainty] table (scenario/uncertainty_spec.hpp, studies/sampler.hpp) then
 // sets the sampled numbers in the text, and the sample's scenario supplies
 // the true plant, the disturbances, the noise and the run. Each sample is
 // analysed (the fixed controller on the sample's true plant, linear:
-// io/true_model.hpp) and simulated (on the true plant itself), as a sweep
+// scenario/true_model.hpp) and simulated (on the true plant itself), as a sweep
 // point is (studies/sweep.hpp): the table has the sweep's columns, with
 // "sample" first, then each sampled path, and stable_continuous after
 // stable. The table is in sample order, the same for any number of threads
@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "adrc/design/sense.hpp"
-#include "adrc/io/uncertainty_spec.hpp"
+#include "adrc/scenario/uncertainty_spec.hpp"
 #include "adrc/studies/result_table.hpp"
 #include "adrc/studies/sweep.hpp"
 
@@ -39,24 +39,24 @@ struct RobustOverrides {
   bool seed_given = false;
   std::uint64_t seed = 0;
 };
-io::UncertaintySpec robust_spec(std::string_view scenario_text, const std::string& source,
+scenario::UncertaintySpec robust_spec(std::string_view scenario_text, const std::string& source,
                                 const RobustOverrides& overrides = {});
 
 // The samples of the spec as run_points takes them: the checks below, the
 // designs of every case, the table's meta (uncertainty, method, seed).
-PointSet robust_points(std::string_view scenario_text, const std::string& source, const io::UncertaintySpec& spec);
+PointSet robust_points(std::string_view scenario_text, const std::string& source, const scenario::UncertaintySpec& spec);
 
 // The meta a robust table carries of its spec: uncertainty, method, seed.
-nlohmann::ordered_json robust_meta(const io::UncertaintySpec& spec);
+nlohmann::ordered_json robust_meta(const scenario::UncertaintySpec& spec);
 
 // A TableError naming the field unless t (read from table_source) holds
 // samples of this spec: the same uncertainty, method, seed and sample count.
-void check_robust_table(const ResultTable& t, const io::UncertaintySpec& spec, const std::string& table_source);
+void check_robust_table(const ResultTable& t, const scenario::UncertaintySpec& spec, const std::string& table_source);
 
 // The samples [options.first, options.last) of the spec. Errors before
 // anything runs: the scenario's, the spec's (a ScenarioError naming the
 // parameter), a sampled key of the controller, a design that fails.
-ResultTable run_robust(std::string_view scenario_text, const std::string& source, const io::UncertaintySpec& spec,
+ResultTable run_robust(std::string_view scenario_text, const std::string& source, const scenario::UncertaintySpec& spec,
                        const SweepOptions& options = {});
 
 // How a column's worst sample is chosen: its largest value (lower is

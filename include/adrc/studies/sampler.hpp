@@ -1,5 +1,5 @@
-// The samples of a Monte Carlo over plant uncertainty (io/uncertainty_spec.hpp):
-// sample i is a point, one (path, value) per parameter for io::set_numeric, and
+// The samples of a Monte Carlo over plant uncertainty (scenario/uncertainty_spec.hpp):
+// sample i is a point, one (path, value) per parameter for scenario::set_numeric, and
 // a pure function of (seed, N, i) and the nominals: the same on any thread,
 // shard or machine, in any order of calls.
 //
@@ -27,35 +27,35 @@
 #include <string_view>
 #include <vector>
 
-#include "adrc/io/sweep_spec.hpp"
-#include "adrc/io/uncertainty_spec.hpp"
+#include "adrc/scenario/sweep_spec.hpp"
+#include "adrc/scenario/uncertainty_spec.hpp"
 
 namespace adrc::studies {
 
 // The value of dist at u in (0, 1); nominal is the file's number (used by relative only).
-double inverse_cdf(const io::Distribution& dist, double u, double nominal);
+double inverse_cdf(const scenario::Distribution& dist, double u, double nominal);
 
 class Sampler {
  public:
-  // The spec is checked against the document (io::check_uncertainty); the
+  // The spec is checked against the document (scenario::check_uncertainty); the
   // nominals of relative parameters are read from it. Errors are ScenarioErrors.
-  Sampler(const io::UncertaintySpec& spec, std::string_view toml_text, const std::string& source = "<string>");
+  Sampler(const scenario::UncertaintySpec& spec, std::string_view toml_text, const std::string& source = "<string>");
 
   std::size_t size() const { return n_; }                 // N
   std::size_t dimension() const { return keys_.size(); }  // D
 
   // Sample i in [0, N): u and its point. Throws std::out_of_range for i >= N.
   std::vector<double> unit(std::size_t i) const;
-  io::SweepPoint point(std::size_t i) const;
+  scenario::SweepPoint point(std::size_t i) const;
 
  private:
   struct Sobol;  // Boost's engine at its first point, copied per sample
 
   std::size_t n_;
-  io::UncertaintySpec::Method method_;
+  scenario::UncertaintySpec::Method method_;
   std::uint64_t seed_;
   std::vector<std::string> keys_;
-  std::vector<io::Distribution> dists_;
+  std::vector<scenario::Distribution> dists_;
   std::vector<double> nominals_;
   std::vector<std::uint32_t> perm_;  // lhs: perm_d[i] at d N + i
   std::shared_ptr<const Sobol> sobol_;

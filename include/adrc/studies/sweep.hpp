@@ -1,6 +1,6 @@
-// `adrc sweep`: one scenario run at every point of a sweep (io/sweep_spec.hpp).
+// `adrc sweep`: one scenario run at every point of a sweep (scenario/sweep_spec.hpp).
 // Each point is a pure function of (scenario text, spec, point index): the
-// text with the point's numbers set (io/scenario_paths.hpp), parsed, designed,
+// text with the point's numbers set (scenario/scenario_paths.hpp), parsed, designed,
 // analysed (design/loop_analysis.hpp) and simulated under each disturbance
 // case. Points run on a pool of threads; the table is in point order, so it
 // is the same whatever the number of threads.
@@ -43,7 +43,7 @@
 #include <vector>
 
 #include "adrc/design/design.hpp"
-#include "adrc/io/sweep_spec.hpp"
+#include "adrc/scenario/sweep_spec.hpp"
 #include "adrc/studies/result_table.hpp"
 
 namespace adrc::studies {
@@ -71,9 +71,9 @@ class SweepCancelled : public std::runtime_error {
 
 // The sweep of a scenario's text. The base scenario is parsed first, and the
 // spec's keys, case_name and disturbance are checked against it: any error
-// there is an io::ScenarioError (nothing runs). The table's meta holds the
+// there is an scenario::ScenarioError (nothing runs). The table's meta holds the
 // scenario's name and source, the axes, the combination and the point range.
-ResultTable run_sweep(std::string_view scenario_text, const std::string& source, const io::SweepSpec& spec,
+ResultTable run_sweep(std::string_view scenario_text, const std::string& source, const scenario::SweepSpec& spec,
                       const SweepOptions& options = {});
 
 // The points of a study (a sweep's grid, a Monte Carlo's samples): run_sweep
@@ -82,12 +82,12 @@ struct PointSet {
   std::string index = "point";    // the first column's name
   std::vector<std::string> keys;  // the paths every point sets, in order: the next columns
   std::size_t count = 0;
-  std::function<io::SweepPoint(std::size_t)> at;  // point i < count: a pure function of i
+  std::function<scenario::SweepPoint(std::size_t)> at;  // point i < count: a pure function of i
   nlohmann::ordered_json meta;    // added to the table's meta (after first and last)
   // Empty: each point's scenario is designed. Else the controller is fixed:
   // designs[c] is the design of the base scenario's case c (for every case),
   // and a point changes only the true plant and the run. The loop analysed is
-  // then the controller on the point's true plant (io/true_model.hpp), and the
+  // then the controller on the point's true plant (scenario/true_model.hpp), and the
   // column stable_continuous (after stable) holds the verdict on the
   // continuous-time loop when the analysed loop is sampled.
   std::vector<design::Design> designs;

@@ -1,4 +1,4 @@
-// `adrc tune`: the scenario's numbers (named by path, io/scenario_paths.hpp)
+// `adrc tune`: the scenario's numbers (named by path, scenario/scenario_paths.hpp)
 // that minimize one column of the sweep table (studies/sweep.hpp) subject to
 // constraints on the others (studies/constraints.hpp), within a box.
 //
@@ -57,7 +57,7 @@ struct TuneResult {
   std::string objective_column; // the objective's column, as the table names it
   double objective = 0;         // its objective (as the column holds it)
   ResultTable row;              // its row of the sweep table
-  std::string tuned_toml;       // the scenario with x set (io::set_numeric)
+  std::string tuned_toml;       // the scenario with x set (scenario::set_numeric)
   std::size_t evaluations = 0, global_evaluations = 0, local_evaluations = 0;
   std::size_t failed_evaluations = 0, infeasible_evaluations = 0;
   std::string global_stop, local_stop;  // NLopt's result codes, e.g. "MAXEVAL_REACHED"

@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "adrc/io/uncertainty_spec.hpp"
+#include "adrc/scenario/uncertainty_spec.hpp"
 #include "adrc/studies/result_table.hpp"
 #include "adrc/studies/robust.hpp"
 
@@ -57,12 +57,12 @@ struct WorstCaseResult {
 // worst direction (frequencies, counts), several cases or disturbances
 // without a choice. mc_table: the Monte Carlo's table (the same scenario and
 // spec), or empty: its worst sample seeds the local phase and is compared.
-WorstCaseResult worst_case(std::string_view scenario_text, const std::string& source, const io::UncertaintySpec& spec,
+WorstCaseResult worst_case(std::string_view scenario_text, const std::string& source, const scenario::UncertaintySpec& spec,
                            const WorstCaseOptions& options, const ResultTable* mc_table = nullptr);
 
 // The same errors, from one run of the box's centre: `adrc robust` checks its
 // --worst-case options before the Monte Carlo.
-void check_worst_case(std::string_view scenario_text, const std::string& source, const io::UncertaintySpec& spec,
+void check_worst_case(std::string_view scenario_text, const std::string& source, const scenario::UncertaintySpec& spec,
                       const WorstCaseOptions& options);
 
 }  // namespace adrc::studies

@@ -69,8 +69,8 @@
 #include "adrc/core/controller.hpp"
 #include "adrc/core/status.hpp"
 #include "adrc/design/to_gains.hpp"
-#include "adrc/io/emit_header.hpp"
-#include "adrc/io/scenario.hpp"
+#include "adrc/codegen/emit_header.hpp"
+#include "adrc/scenario/scenario.hpp"
 #include "adrc/sim/fault.hpp"
 #include "adrc/sim/grid.hpp"
 #include "adrc/sim/plants/case_study.hpp"
@@ -268,9 +268,9 @@ std::unique_ptr<ChipLink> make_link(const std::string& elf, unsigned ny, unsigne
 }
 
 template <class Plant, unsigned NX>
-int run(const Plant& plant, const io::Scenario& s, const io::GammaCase& c, const sim::SimOptions& o,
+int run(const Plant& plant, const scenario::Scenario& s, const scenario::GammaCase& c, const sim::SimOptions& o,
         const std::string& elf, double u_abs_max) {
-  const design::Design d = io::design_case(s, c);
+  const design::Design d = scenario::design_case(s, c);
   sim::SimOptions ho = o;
   ho.record_every = 1;
   const sim::Result host = sim::Simulator<Plant, NX, 1, float>(plant, d, ho).run();
@@ -345,8 +345,8 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string plant = argv[1], elf = argv[2];
-    const io::Scenario s = io::load_scenario(argv[3]);
-    const io::GammaCase& c = io::find_case(s, argv[4]);
+    const scenario::Scenario s = scenario::load_scenario(argv[3]);
+    const scenario::GammaCase& c = scenario::find_case(s, argv[4]);
     sim::SimOptions o;
     o.T = std::stod(argv[5]);
     o.h = 1e-4;
