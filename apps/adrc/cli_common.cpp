@@ -8,6 +8,7 @@
 
 #include "adrc/scenario/text_file.hpp"
 #include "adrc/studies/shard.hpp"
+#include "command.hpp"
 
 namespace cli {
 namespace {
@@ -16,12 +17,6 @@ std::atomic<bool> g_cancel{false};
 extern "C" void on_signal(int) { g_cancel.store(true); }
 
 }  // namespace
-
-int error(const std::string& message, int code) {
-  std::cout.flush();
-  std::cerr << "adrc: error: " << message << "\n";
-  return code;
-}
 
 std::string write_table(const adrc::studies::ResultTable& t, const std::string& csv, const std::string& json) {
   std::string out;
@@ -34,6 +29,13 @@ std::string write_table(const adrc::studies::ResultTable& t, const std::string& 
       adrc::scenario::write_text_file(path, body);
   }
   return out;
+}
+
+void simulation_progress(std::size_t done, std::size_t total, const std::string& what) {
+  if (what == "done")
+    std::cerr << "adrc: " << total << " simulations done\n";
+  else
+    std::cerr << "adrc: [" << done + 1 << "/" << total << "] " << what << "\n";
 }
 
 std::function<void(std::size_t, std::size_t)> progress(const std::string& command, const std::string& unit) {
@@ -65,9 +67,9 @@ void watch_signals() {
   std::signal(SIGTERM, on_signal);
 }
 
-bool run_study(const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
-               const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run,
-               adrc::studies::ResultTable& table, int& code) {
+adrc::studies::ResultTable run_study(
+    const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
+    const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run) {
   if (!how.shard.empty()) {
     const adrc::studies::Shard shard = adrc::studies::parse_shard(how.shard);
     const auto [first, last] = adrc::studies::shard_range(points, shard);
@@ -81,11 +83,9 @@ bool run_study(const StudyRun& how, std::size_t points, adrc::studies::SweepOpti
   o.cancel = &cancel_flag();
   watch_signals();
   try {
-    table = run(o);
-    return true;
+    return run(o);
   } catch (const adrc::studies::SweepCancelled& e) {
-    code = error(std::string(e.what()) + "; no result written", kInterrupted);
-    return false;
+    throw Failure(std::string(e.what()) + "; no result written", kInterrupted);
   }
 }
 

@@ -1,5 +1,5 @@
-// What the subcommands of apps/adrc share: the exit codes, the error line,
-// writing a result table, progress on stderr, and stopping on a signal.
+// What the study commands of apps/adrc share (sweep, robust): writing a
+// result table, progress on stderr, and stopping on a signal.
 #pragma once
 
 #include <atomic>
@@ -12,19 +12,12 @@
 
 namespace cli {
 
-// 0 success; 2 bad input; 3 every row failed (sweep, robust) or nothing
-// feasible (tune); 130 interrupted; 1 anything unexpected.
-constexpr int kUnexpected = 1;
-constexpr int kBadInput = 2;
-constexpr int kAllFailed = 3;
-constexpr int kInterrupted = 130;
-
-// Prints "adrc: error: message" to stderr (after flushing stdout); returns code.
-int error(const std::string& message, int code);
-
 // Writes the table as CSV and/or JSON, atomically; a path "-" is returned
 // instead, for stdout.
 std::string write_table(const adrc::studies::ResultTable& t, const std::string& csv, const std::string& json);
+
+// One line per simulation on stderr (adrc run, reproduce): stdout stays the report.
+void simulation_progress(std::size_t done, std::size_t total, const std::string& what);
 
 // "1200/5000 points, 640 points/s, ETA 5.9 s" on stderr, at most once a second
 // and at the end; `what` names the command and its unit ("sweep", "points").
@@ -35,15 +28,15 @@ const std::atomic<bool>& cancel_flag();
 void watch_signals();
 
 // Runs a study of `points` points with o: only shard "K/N"'s range when
-// `shard` is not empty, progress on stderr unless quiet, stopped by a signal.
-// A stop is kInterrupted in `code` (no result written) and no table.
+// `shard` is not empty, progress on stderr unless quiet, stopped by a signal
+// (a Failure with kInterrupted: no result written).
 struct StudyRun {
   std::string command, unit;  // "sweep", "points"
   std::string shard;
   bool analysis = true, simulation = true, quiet = false;
 };
-bool run_study(const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
-               const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run,
-               adrc::studies::ResultTable& table, int& code);
+adrc::studies::ResultTable run_study(
+    const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
+    const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run);
 
 }  // namespace cli

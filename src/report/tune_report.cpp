@@ -1,6 +1,10 @@
 #include "adrc/report/tune_report.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+
+#include "adrc/studies/constraints.hpp"
 
 namespace adrc::report {
 namespace {
@@ -37,6 +41,38 @@ json tune_json(const studies::TuneOptions& o, const studies::TuneResult& r, cons
   j["stop"] = {{"global", "DIRECT-L: " + r.global_stop}, {"local", std::string(tune_local_method(o)) + ": " + r.local_stop}};
   if (!wrote.empty()) j["wrote"] = wrote;
   return j;
+}
+
+std::string tune_text(const studies::TuneOptions& o, const studies::TuneResult& r, const std::string& source,
+                      const std::string& tuned, const std::string& history) {
+  const std::string method = tune_local_method(o);
+  std::string out;
+  out += fmt::format("{}: {} {} over {} parameter{}{}\n", r.history.meta.value("scenario", source),
+                     o.maximize ? "maximize" : "minimize", r.objective_column, o.variables.size(),
+                     o.variables.size() == 1 ? "" : "s",
+                     o.constraints.empty() ? "" : ", subject to " + o.constraints);
+  for (std::size_t i = 0; i < o.variables.size(); ++i) {
+    const studies::TuneVariable& v = o.variables[i];
+    out += fmt::format("  {} = {} in [{:g}, {:g}]{}\n", v.key, r.x.empty() ? "-" : fmt::format("{:.8g}", r.x[i]),
+                       v.lo, v.hi, v.log ? " (log)" : "");
+  }
+  if (r.feasible) {
+    out += fmt::format("  {} = {:.6g}\n", r.objective_column, r.objective);
+    if (!o.constraints.empty()) {
+      studies::Constraints cs = studies::parse_constraints(o.constraints, "--subject-to");
+      studies::check_columns(cs, r.row);
+      for (const studies::Comparison& cmp : cs.items)
+        for (const studies::Operand* op : {&cmp.lhs, &cmp.rhs})
+          if (op->kind == studies::Operand::Kind::column)
+            out += fmt::format("  {} = {:.6g}  ({})\n", op->text, r.row.at(op->text).numbers[0], cmp.source);
+    }
+  }
+  out += fmt::format("evaluations: {} (global DIRECT-L {}: {}; local {} {}: {}); {} failed, {} infeasible\n",
+                     r.evaluations, r.global_evaluations, r.global_stop, method, r.local_evaluations, r.local_stop,
+                     r.failed_evaluations, r.infeasible_evaluations);
+  if (r.feasible && !tuned.empty()) out += "wrote " + tuned + "\n";
+  if (!history.empty()) out += "wrote " + history + "\n";
+  return out;
 }
 
 }  // namespace adrc::report

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "adrc/report/staged_dir.hpp"
+#include "adrc/studies/result_table.hpp"
+#include "adrc/studies/robust.hpp"
 
 namespace adrc::report {
 
@@ -41,6 +43,12 @@ struct RobustFigure {
 // and keeps "robust_figures.gp" there, which re-renders them when run in the folder.
 // Throws OutputError (gnuplot missing or failing; mismatched lengths: name the series).
 void write_robust_figures(const StagedDir& dir, const std::vector<RobustFigure>& figures);
+
+// The figures of a robust table: one per (column, disturbance case), each Gamma
+// case a series, against the parameter of the largest mean |rank correlation|
+// with the column over the cases (the title shows that mean correlation).
+std::vector<RobustFigure> robust_figure_set(const studies::ResultTable& t, const studies::RobustSummary& s,
+                                            const std::vector<std::string>& columns);
 
 // The gnuplot commands of one figure's ECDF / scatter (from "set output" on), for tests.
 std::string robust_ecdf_commands(const RobustFigure& f, const std::string& file);
