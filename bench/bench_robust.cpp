@@ -38,7 +38,7 @@ std::size_t samples() {
 void BM_robust(benchmark::State& st) {
   const std::size_t n = samples();
   const scenario::UncertaintySpec sp = bench::robust_spec(n);
-  const studies::SweepOptions o = bench::robust_options(static_cast<std::size_t>(st.range(0)), st.range(1) != 0);
+  const studies::StudyOptions o = bench::robust_options(static_cast<std::size_t>(st.range(0)), st.range(1) != 0);
   studies::ResultTable t;
   for (auto _ : st) {
     t = studies::run_robust(bench::robust_scenario(), "robust.toml", sp, o);

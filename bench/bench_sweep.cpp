@@ -31,11 +31,11 @@ using namespace adrc;
 
 const std::string& scenario() { return bench::sweep_scenario(); }
 scenario::SweepSpec spec() { return bench::sweep_spec(); }
-studies::SweepOptions options(std::size_t jobs) { return bench::sweep_options(jobs); }
+studies::StudyOptions options(std::size_t jobs) { return bench::sweep_options(jobs); }
 
 void BM_sweep(benchmark::State& st) {
   const scenario::SweepSpec sp = spec();
-  const studies::SweepOptions o = options(static_cast<std::size_t>(st.range(0)));
+  const studies::StudyOptions o = options(static_cast<std::size_t>(st.range(0)));
   const studies::ResultTable check = studies::run_sweep(scenario(), "bench.toml", sp, o);
   if (check.rows() != 1000 || !studies::failures(check).empty()) throw std::runtime_error("bench_sweep: rows failed");
   for (auto _ : st) benchmark::DoNotOptimize(studies::run_sweep(scenario(), "bench.toml", sp, o));

@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     const std::size_t jobs = argc > 3 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[3]))) : 0;
     const std::size_t n = argc > 4 ? static_cast<std::size_t>(std::max(1, std::atoi(argv[4]))) : bench::kRobustSamples;
     const scenario::UncertaintySpec sp = bench::robust_spec(n);
-    const studies::SweepOptions o = bench::robust_options(jobs);
+    const studies::StudyOptions o = bench::robust_options(jobs);
     studies::ResultTable t;
     const double per_sample = median_seconds(reps, 1, [&] {
       t = studies::run_robust(bench::robust_scenario(), "robust.toml", sp, o);

@@ -56,8 +56,8 @@ inline scenario::UncertaintySpec robust_spec(std::size_t samples = 0) {
   return studies::robust_spec(robust_scenario(), "robust.toml", o);
 }
 
-inline studies::SweepOptions robust_options(std::size_t jobs, bool analysis = true) {
-  studies::SweepOptions o;
+inline studies::StudyOptions robust_options(std::size_t jobs, bool analysis = true) {
+  studies::StudyOptions o;
   o.disturbance = "sin";  // every Gamma case ("" case_name), "sin" only
   o.analysis = analysis;
   o.jobs = jobs;

@@ -43,8 +43,8 @@ inline scenario::SweepSpec sweep_spec() {
   return s;
 }
 
-inline studies::SweepOptions sweep_options(std::size_t jobs) {
-  studies::SweepOptions o;
+inline studies::StudyOptions sweep_options(std::size_t jobs) {
+  studies::StudyOptions o;
   o.case_name = "diag(1,10)";
   o.disturbance = "sin";
   o.jobs = jobs;

@@ -68,8 +68,8 @@ void watch_signals() {
 }
 
 adrc::studies::ResultTable run_study(
-    const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
-    const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run) {
+    const StudyRun& how, std::size_t points, adrc::studies::StudyOptions& o,
+    const std::function<adrc::studies::ResultTable(const adrc::studies::StudyOptions&)>& run) {
   if (!how.shard.empty()) {
     const adrc::studies::Shard shard = adrc::studies::parse_shard(how.shard);
     const auto [first, last] = adrc::studies::shard_range(points, shard);
@@ -79,12 +79,12 @@ adrc::studies::ResultTable run_study(
   }
   o.analysis = how.analysis;
   o.simulation = how.simulation;
-  if (!how.quiet) o.progress = progress(how.command, how.unit);
+  if (!how.quiet) o.progress = progress(std::string(how.kind.name), std::string(how.kind.unit));
   o.cancel = &cancel_flag();
   watch_signals();
   try {
     return run(o);
-  } catch (const adrc::studies::SweepCancelled& e) {
+  } catch (const adrc::studies::StudyCancelled& e) {
     throw Failure(std::string(e.what()) + "; no result written", kInterrupted);
   }
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "adrc/studies/result_table.hpp"
+#include "adrc/studies/kinds.hpp"
 #include "adrc/studies/sweep.hpp"
 
 namespace cli {
@@ -31,12 +32,12 @@ void watch_signals();
 // `shard` is not empty, progress on stderr unless quiet, stopped by a signal
 // (a Failure with kInterrupted: no result written).
 struct StudyRun {
-  std::string command, unit;  // "sweep", "points"
+  const adrc::studies::StudyKind& kind;  // its name and unit name the progress
   std::string shard;
   bool analysis = true, simulation = true, quiet = false;
 };
 adrc::studies::ResultTable run_study(
-    const StudyRun& how, std::size_t points, adrc::studies::SweepOptions& o,
-    const std::function<adrc::studies::ResultTable(const adrc::studies::SweepOptions&)>& run);
+    const StudyRun& how, std::size_t points, adrc::studies::StudyOptions& o,
+    const std::function<adrc::studies::ResultTable(const adrc::studies::StudyOptions&)>& run);
 
 }  // namespace cli

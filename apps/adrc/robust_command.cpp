@@ -19,6 +19,7 @@
 #include "adrc/scenario/text_file.hpp"
 #include "adrc/studies/robust.hpp"
 #include "adrc/studies/worst_case.hpp"
+#include "adrc/studies/kinds.hpp"
 #include "cli_common.hpp"
 #include "command.hpp"
 
@@ -93,9 +94,9 @@ class RobustCommand : public cli::Command {
       t = st::read_table(adrc::scenario::read_text_file(from_, "result table"), from_);
       st::check_robust_table(t, spec, from_);
     } else {
-      const cli::StudyRun how{"robust", "samples", shard_, !no_analysis_, !no_simulation_, quiet_};
+      const cli::StudyRun how{adrc::studies::study_kind("robust"), shard_, !no_analysis_, !no_simulation_, quiet_};
       t = cli::run_study(how, spec.samples, opt_,
-                         [&](const st::SweepOptions& o) { return st::run_robust(text, file_, spec, o); });
+                         [&](const st::StudyOptions& o) { return st::run_robust(text, file_, spec, o); });
     }
     std::optional<st::WorstCaseResult> worst;  // before any output is written
     if (!worst_.empty()) worst = st::worst_case(text, file_, spec, wo, &t);
@@ -145,7 +146,7 @@ class RobustCommand : public cli::Command {
   std::uint64_t seed_ = 0;
   CLI::Option* seed_option_ = nullptr;
   bool json_ = false, quiet_ = false, no_analysis_ = false, no_simulation_ = false;
-  adrc::studies::SweepOptions opt_;
+  adrc::studies::StudyOptions opt_;
 };
 
 [[maybe_unused]] const bool registered = cli::register_as<RobustCommand>(

@@ -10,6 +10,7 @@
 #include "adrc/scenario/sweep_spec.hpp"
 #include "adrc/scenario/text_file.hpp"
 #include "adrc/studies/sweep.hpp"
+#include "adrc/studies/kinds.hpp"
 #include "cli_common.hpp"
 #include "command.hpp"
 
@@ -52,9 +53,9 @@ class SweepCommand : public cli::Command {
       throw cli::Failure("--combine \"" + combine_ + "\": expected \"product\" or \"zip\"", cli::kBadInput);
     if (!vary_.empty())
       spec.combine = combine_ == "zip" ? sc::SweepSpec::Combine::zip : sc::SweepSpec::Combine::product;
-    const cli::StudyRun how{"sweep", "points", shard_, !no_analysis_, !no_simulation_, quiet_};
+    const cli::StudyRun how{adrc::studies::study_kind("sweep"), shard_, !no_analysis_, !no_simulation_, quiet_};
     const adrc::studies::ResultTable t =
-        cli::run_study(how, sc::point_count(spec), opt_, [&](const adrc::studies::SweepOptions& o) {
+        cli::run_study(how, sc::point_count(spec), opt_, [&](const adrc::studies::StudyOptions& o) {
           return adrc::studies::run_sweep(text, file_, spec, o);
         });
     std::string out = cli::write_table(t, csv_, json_);
@@ -82,7 +83,7 @@ class SweepCommand : public cli::Command {
   std::string file_, combine_ = "product", csv_, json_, shard_;
   std::vector<std::string> vary_;
   bool no_analysis_ = false, no_simulation_ = false, quiet_ = false;
-  adrc::studies::SweepOptions opt_;
+  adrc::studies::StudyOptions opt_;
 };
 
 [[maybe_unused]] const bool registered = cli::register_as<SweepCommand>(

@@ -16,8 +16,8 @@
 
 namespace adrc::python {
 
-studies::ResultTable run_interruptible(studies::SweepOptions& o,
-                                       const std::function<studies::ResultTable(const studies::SweepOptions&)>& run) {
+studies::ResultTable run_interruptible(studies::StudyOptions& o,
+                                       const std::function<studies::ResultTable(const studies::StudyOptions&)>& run) {
   std::atomic<bool> cancel{false};
   bool interrupted = false;
   const std::thread::id main = std::this_thread::get_id();
@@ -33,16 +33,16 @@ studies::ResultTable run_interruptible(studies::SweepOptions& o,
   try {
     py::gil_scoped_release release;
     return run(o);
-  } catch (const studies::SweepCancelled&) {
+  } catch (const studies::StudyCancelled&) {
     if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt
     throw;
   }
 }
 
-studies::SweepOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
+studies::StudyOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
                                     bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
                                     const std::string& cache) {
-  studies::SweepOptions o;
+  studies::StudyOptions o;
   o.case_name = case_name;
   o.disturbance = disturbance;
   o.analysis = analysis;
@@ -76,8 +76,8 @@ void bind_robust(py::module_& m) {
          bool analysis, bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
          const std::string& cache) {
         const scenario::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
-        studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
-        return run_interruptible(o, [&](const studies::SweepOptions& so) {
+        studies::StudyOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
+        return run_interruptible(o, [&](const studies::StudyOptions& so) {
           return studies::run_robust(text, source, spec, so);
         });
       },

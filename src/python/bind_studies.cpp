@@ -48,8 +48,8 @@ ResultTable sweep(const std::string& text, const std::string& source,
     if (combine != "product" && combine != "zip") bad_choice("combine", combine, "'product', 'zip'");
     spec.combine = combine == "zip" ? scenario::SweepSpec::Combine::zip : scenario::SweepSpec::Combine::product;
   }
-  studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
-  return run_interruptible(o, [&](const studies::SweepOptions& so) {
+  studies::StudyOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
+  return run_interruptible(o, [&](const studies::StudyOptions& so) {
     return studies::run_sweep(text, source, spec, so);
   });
 }

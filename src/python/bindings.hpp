@@ -29,12 +29,12 @@ void bind_robust(py::module_& m);    // adrc.robust, the worst case (bind_robust
 // Runs a study with o's progress checking Python's signals (on the calling
 // thread, with the GIL), so that Ctrl-C stops it: the KeyboardInterrupt is
 // rethrown. The GIL is released while it runs.
-studies::ResultTable run_interruptible(studies::SweepOptions& o,
-                                       const std::function<studies::ResultTable(const studies::SweepOptions&)>& run);
+studies::ResultTable run_interruptible(studies::StudyOptions& o,
+                                       const std::function<studies::ResultTable(const studies::StudyOptions&)>& run);
 
 // The options sweep and robust share, as the Python layer passes them (cache
 // "": none).
-studies::SweepOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
+studies::StudyOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
                                     bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
                                     const std::string& cache);
 

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "evaluator.hpp"
+
 namespace adrc::studies::detail {
 
 // NLopt's name of a result code, as tune and worst_case report it.
@@ -33,7 +35,7 @@ inline const char* nlopt_name(nlopt::result r) {
 // one iteration can divide many boxes) and Broken when the search is over (a
 // worst case that cannot get worse); guard() records it and forces a stop.
 struct PhaseStop {
-  struct BudgetSpent {};
+  using BudgetSpent = detail::BudgetSpent;
   struct Broken {};
   bool budget = false, broken = false;
   std::exception_ptr error;

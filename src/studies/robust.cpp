@@ -221,7 +221,7 @@ void check_robust_table(const ResultTable& t, const scenario::UncertaintySpec& s
 }
 
 ResultTable run_robust(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
-                       const SweepOptions& o) {
+                       const StudyOptions& o) {
   return run_points(text, source, robust_points(text, source, spec), o);
 }
 

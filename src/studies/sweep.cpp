@@ -15,7 +15,9 @@
 #include "adrc/scenario/true_model.hpp"
 #include "adrc/sim/error.hpp"
 #include "adrc/sim/simulate.hpp"
+#include "adrc/studies/kinds.hpp"
 #include "adrc/studies/point_cache.hpp"
+#include "adrc/studies/pool.hpp"
 
 namespace adrc::studies {
 namespace {
@@ -42,7 +44,7 @@ std::size_t channels(const sim::MetricInfo& m, const Layout& l) {
   return m.of == sim::MetricOf::output ? l.outputs : m.of == sim::MetricOf::input ? l.true_inputs : 1;
 }
 
-Layout make_layout(const scenario::Scenario& s, const PointSet& ps, const SweepOptions& o) {
+Layout make_layout(const scenario::Scenario& s, const PointSet& ps, const StudyOptions& o) {
   Layout l;
   l.analysis = o.analysis;
   l.simulation = o.simulation && s.simulation.has_value();
@@ -270,12 +272,12 @@ void run_rows(ResultTable& t, std::size_t row0, const std::string& source, const
 namespace {
 
 ResultTable run_parsed(std::string_view text, const std::string& source, const scenario::Scenario& base,
-                       const PointSet& ps, const SweepOptions& o) {
+                       const PointSet& ps, const StudyOptions& o) {
   const std::size_t n = ps.count;
   if (!ps.designs.empty() && ps.designs.size() != base.cases.size())
     throw std::invalid_argument("run_points: " + std::to_string(ps.designs.size()) + " designs for " +
                                 std::to_string(base.cases.size()) + " Gamma cases");
-  SweepOptions opt = o;
+  StudyOptions opt = o;
   if (!ps.no_analysis.empty()) opt.analysis = false;
   const Layout layout = make_layout(base, ps, opt);
   const std::size_t first = std::min(o.first, n), last = std::min(o.last, n);
@@ -287,35 +289,17 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const s
   if (!o.cache.empty()) cache.emplace(o.cache);
   ResultTable t = layout.empty;
   for (std::size_t r = 0; r < total * per_point; ++r) t.add_row();
-  std::vector<std::exception_ptr> errors(total);
-  std::atomic<std::size_t> next{0};
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  const auto cancelled = [&] { return o.cancel && o.cancel->load(std::memory_order_relaxed); };
-  const auto worker = [&] {
-    for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
-      try {
-        run_point(t, i * per_point, text, source, ps, first + i, layout, cache ? &*cache : nullptr);
-      } catch (...) {  // not a failure of the point (those are rows): e.g. out of memory
-        errors[i] = std::current_exception();
-      }
-      if (o.progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        o.progress(++done, total);
-      }
-    }
-  };
-  const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min(std::max<std::size_t>(total, 1), o.jobs ? o.jobs : hw);
-  std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < jobs; ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
-  if (cancelled())
-    throw SweepCancelled("interrupted after " + std::to_string(done) + " of " + std::to_string(total) + " " +
-                         (ps.index == "sample" ? "samples" : "points"));
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  PoolRun how;
+  how.jobs = o.jobs;
+  how.cancel = o.cancel;
+  how.progress = o.progress;
+  // A point's failures are its rows; what throws is not one of them (e.g. out of memory).
+  const std::size_t done = parallel_for(
+      total, [&](std::size_t i) { run_point(t, i * per_point, text, source, ps, first + i, layout, cache ? &*cache : nullptr); },
+      how);
+  if (done < total)
+    throw StudyCancelled("interrupted after " + std::to_string(done) + " of " + std::to_string(total) + " " +
+                         std::string(study_unit(ps.index)));
   for (auto it = ps.meta.begin(); it != ps.meta.end(); ++it) t.meta[it.key()] = it.value();
   if (!ps.no_analysis.empty() && o.analysis) t.meta["analysis"] = ps.no_analysis;
   t.meta["points"] = n;
@@ -328,12 +312,12 @@ ResultTable run_parsed(std::string_view text, const std::string& source, const s
 }  // namespace
 
 ResultTable run_points(std::string_view text, const std::string& source, const PointSet& ps,
-                       const SweepOptions& o) {
+                       const StudyOptions& o) {
   return run_parsed(text, source, scenario::parse_scenario(text, source), ps, o);
 }
 
 ResultTable run_sweep(std::string_view text, const std::string& source, const scenario::SweepSpec& spec,
-                      const SweepOptions& o) {
+                      const StudyOptions& o) {
   const scenario::Scenario base = scenario::parse_scenario(text, source);
   PointSet ps;
   ps.count = scenario::point_count(spec);

@@ -70,15 +70,14 @@ class Problem {
       constraints_ = parse_constraints(o.constraints, "--subject-to");
       check_columns(constraints_, first);
     }
-    history_ = first.select({});
-    record(centre(), first);
+    evaluator_.record(centre(), first, [this](const std::vector<double>& s, const ResultTable& r) { return score(s, r); });
   }
 
   std::size_t dimension() const { return o_.variables.size(); }
   const Constraints& constraints() const { return constraints_; }
   const std::string& objective() const { return objective_; }
-  const ResultTable& history() const { return history_; }
-  const std::vector<Evaluation>& evaluations() const { return evals_; }
+  const ResultTable& history() const { return evaluator_.history(); }
+  const std::vector<Evaluation>& evaluations() const { return evaluator_.evaluations(); }
 
   // The search coordinates: log10 for log variables.
   std::vector<double> lower() const {
@@ -111,13 +110,11 @@ class Problem {
   // phase's budget throws BudgetSpent: DIRECT checks its budget only between
   // its iterations, and one iteration can divide many boxes.
   const Evaluation& at(const std::vector<double>& s) {
-    const auto it = cache_.find(s);
-    if (it != cache_.end()) return evals_[it->second];
-    if (evals_.size() >= budget_) throw detail::PhaseStop::BudgetSpent{};
-    record(s, run(values(s)));
-    return evals_.back();
+    return evaluator_.at(
+        s, [this](const std::vector<double>& p) { return run(values(p)); },
+        [this](const std::vector<double>& p, const ResultTable& r) { return score(p, r); });
   }
-  void set_budget(std::size_t total_evaluations) { budget_ = total_evaluations; }
+  void set_budget(std::size_t total_evaluations) { evaluator_.set_budget(total_evaluations); }
 
  private:
   ResultTable run(const std::vector<double>& x) const {
@@ -126,30 +123,26 @@ class Problem {
     return run_sweep(text_, source_, spec, sweep_);
   }
 
-  void record(const std::vector<double>& s, const ResultTable& r) {
+  // What the optimizer sees of the row r of search point s.
+  Evaluation score(const std::vector<double>& s, const ResultTable& r) const {
     Evaluation e;
     e.search = s;
-    e.row = history_.rows();
-    history_.append(r);
     const Lookup value = row_lookup(r, 0);  // the constraints' columns are resolved (check_columns)
     const double f = r.at(objective_).numbers[0];
     e.ok = r.at("status").texts[0] == "ok" && !std::isnan(f);
     if (e.ok) e.f = o_.maximize ? -f : f;
     for (const Comparison& c : constraints_.items) e.g.push_back(e.ok ? violation(c, value) : kInf);
-    cache_.emplace(s, evals_.size());
-    evals_.push_back(std::move(e));
+    return e;
   }
+
 
   std::string_view text_;
   std::string source_;
   const TuneOptions& o_;
-  SweepOptions sweep_;
+  StudyOptions sweep_;
   std::string objective_;
   Constraints constraints_;
-  ResultTable history_;
-  std::vector<Evaluation> evals_;
-  std::map<std::vector<double>, std::size_t> cache_;
-  std::size_t budget_ = static_cast<std::size_t>(-1);
+  detail::Evaluator<Evaluation> evaluator_;
 };
 
 struct Callback {

@@ -47,7 +47,7 @@ struct Evaluation {
 class Search {
  public:
   Search(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec, const PointSet& ps,
-         SweepOptions so)
+         StudyOptions so)
       : text_(text), source_(source), spec_(spec), ps_(ps), so_(std::move(so)) {
     for (const scenario::UncertainParameter& p : spec.parameters)
       nominals_.push_back(std::holds_alternative<scenario::Relative>(p.distribution)
@@ -79,47 +79,33 @@ class Search {
   }
 
   // The evaluation at u (cached). A new point beyond the phase's budget
-  // throws BudgetSpent; a point that breaks the loop throws Broken.
+  // throws BudgetSpent; a new point that breaks the loop throws Broken.
   const Evaluation& at(const std::vector<double>& u) {
-    const auto it = cache_.find(u);
-    if (it != cache_.end()) return evals_[it->second];
-    if (evals_.size() >= budget_) throw PhaseStop::BudgetSpent{};
-    return record(u, run(u));
+    const std::size_t before = evaluator_.evaluations().size();
+    const Evaluation& e = evaluator_.at(
+        u, [this](const std::vector<double>& p) { return run(p); },
+        [this](const std::vector<double>& p, const ResultTable& r) { return score(p, r); });
+    if (evaluator_.evaluations().size() > before && e.bad == kInf) throw PhaseStop::Broken{};
+    return e;
   }
 
   // Keeps r, the row of u, as an evaluation of the column set.
   const Evaluation& record(const std::vector<double>& u, const ResultTable& r) {
-    Evaluation e;
-    e.unit = u;
-    e.row = history_.rows();
-    if (history_.columns() == 0)
-      history_ = r;
-    else
-      history_.append(r);
-    const std::string& status = r.at("status").texts.at(0);
-    const double v = r.at(column_).numbers.at(0);
-    if (status == "unstable" || status == "simulation") {
-      e.bad = kInf;
-    } else if (status == "ok" && !std::isnan(v)) {
-      e.bad = badness(sense_, v);
-    } else {
-      ++failed_;
-    }
-    cache_.emplace(u, evals_.size());
-    evals_.push_back(std::move(e));
-    if (evals_.back().bad == kInf) throw PhaseStop::Broken{};
-    return evals_.back();
+    const Evaluation& e =
+        evaluator_.record(u, r, [this](const std::vector<double>& p, const ResultTable& row) { return score(p, row); });
+    if (e.bad == kInf) throw PhaseStop::Broken{};
+    return e;
   }
 
-  void set_budget(std::size_t b) { budget_ = b; }
-  const std::vector<Evaluation>& evaluations() const { return evals_; }
-  const ResultTable& history() const { return history_; }
+  void set_budget(std::size_t b) { evaluator_.set_budget(b); }
+  const std::vector<Evaluation>& evaluations() const { return evaluator_.evaluations(); }
+  const ResultTable& history() const { return evaluator_.history(); }
   std::size_t failed() const { return failed_; }
 
   // The worst evaluation so far (by bad; the first on a tie), or null.
   const Evaluation* worst() const {
     const Evaluation* w = nullptr;
-    for (const Evaluation& e : evals_)
+    for (const Evaluation& e : evaluator_.evaluations())
       if (!std::isnan(e.bad) && (!w || e.bad > w->bad)) w = &e;
     return w;
   }
@@ -129,14 +115,28 @@ class Search {
   std::string source_;
   const scenario::UncertaintySpec& spec_;
   const PointSet& ps_;
-  SweepOptions so_;
+  StudyOptions so_;
   std::vector<double> nominals_;
   std::string column_;
   Sense sense_ = Sense::lower;
-  std::map<std::vector<double>, std::size_t> cache_;
-  std::vector<Evaluation> evals_;
-  ResultTable history_;
-  std::size_t budget_ = static_cast<std::size_t>(-1), failed_ = 0;
+  detail::Evaluator<Evaluation> evaluator_;
+  std::size_t failed_ = 0;
+
+  // How bad the row r of u is: NaN for a failed point (counted), +inf when the loop broke.
+  Evaluation score(const std::vector<double>& u, const ResultTable& r) {
+    Evaluation e;
+    e.unit = u;
+    const std::string& status = r.at("status").texts.at(0);
+    const double v = r.at(column_).numbers.at(0);
+    if (status == "unstable" || status == "simulation") {
+      e.bad = kInf;
+    } else if (status == "ok" && !std::isnan(v)) {
+      e.bad = badness(sense_, v);
+    } else {
+      ++failed_;
+    }
+    return e;
+  }
 };
 
 struct CallbackData {
@@ -183,7 +183,7 @@ std::string one_of(const std::vector<std::string>& names, const std::string& ask
 // What a search needs before it runs: the options of its one-row runs (the
 // case and disturbance chosen), the samples' point set and the unit box.
 struct Setup {
-  SweepOptions so;
+  StudyOptions so;
   PointSet ps;
   std::vector<double> lo, hi, centre;
 };

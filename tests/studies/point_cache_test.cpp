@@ -54,9 +54,9 @@ scenario::SweepSpec grid() {
 }
 
 TEST_F(CacheDir, SweepResumesByteForByte) {
-  SweepOptions plain;
+  StudyOptions plain;
   const std::string whole = to_json(run_sweep(kScenario, "s.toml", grid(), plain)).dump();
-  SweepOptions o;
+  StudyOptions o;
   o.cache = dir.string();
   EXPECT_EQ(to_json(run_sweep(kScenario, "s.toml", grid(), o)).dump(), whole);
   std::vector<fs::path> e = entries(dir);
@@ -77,7 +77,7 @@ TEST_F(CacheDir, SweepResumesByteForByte) {
 }
 
 TEST_F(CacheDir, KeysChangeWithWhatTheRowsDependOn) {
-  SweepOptions o;
+  StudyOptions o;
   o.cache = dir.string();
   run_sweep(kScenario, "s.toml", grid(), o);
   o.disturbance = "sin";  // other rows: other keys
@@ -95,14 +95,14 @@ TEST_F(CacheDir, RobustKeysIncludeTheNominalController) {
                           "key = \"simulation.disturbance[sin].terms[0].amp\"\nuniform = [1.0, 3.0]\n";
   const std::string a = kScenario + unc;
   const std::string b = scenario::set_numeric(a, {{"lq.R[0][0]", 50.0}});
-  SweepOptions o;
+  StudyOptions o;
   o.cache = dir.string();
   o.disturbance = "sin";
   const std::string ta = to_json(run_robust(a, "a.toml", robust_spec(a, "a.toml"), o)).dump();
   EXPECT_EQ(entries(dir).size(), 6u);
   const std::string tb = to_json(run_robust(b, "b.toml", robust_spec(b, "b.toml"), o)).dump();
   EXPECT_EQ(entries(dir).size(), 12u);
-  SweepOptions plain;
+  StudyOptions plain;
   plain.disturbance = "sin";
   EXPECT_EQ(tb, to_json(run_robust(b, "b.toml", robust_spec(b, "b.toml"), plain)).dump());
   EXPECT_NE(ta, tb);
@@ -111,7 +111,7 @@ TEST_F(CacheDir, RobustKeysIncludeTheNominalController) {
 TEST_F(CacheDir, AFileIsNotAFolder) {
   fs::create_directories(dir);
   std::ofstream(dir / "f") << "x";
-  SweepOptions o;
+  StudyOptions o;
   o.cache = (dir / "f").string();
   EXPECT_THAT(test::error_of([&] { run_sweep(kScenario, "s.toml", grid(), o); }),
               HasSubstr("--cache \"" + (dir / "f").string() + "\": cannot create the folder"));

@@ -53,8 +53,8 @@ key = "simulation.plant.b"
 uniform = [8.0, 13.0]
 )";
 
-SweepOptions one(const char* c, const char* d) {
-  SweepOptions o;
+StudyOptions one(const char* c, const char* d) {
+  StudyOptions o;
   o.case_name = c;
   o.disturbance = d;
   return o;
@@ -287,7 +287,7 @@ TEST(Robust, IwpTruthLoopWithItsMotorLosesPhase) {
 TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
   const std::string text = case_study(kGain);
   const scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
-  SweepOptions o = one("diag(1,10)", "sin");
+  StudyOptions o = one("diag(1,10)", "sin");
   const ResultTable t = run_robust(text, "cs.toml", spec, o);
   ASSERT_EQ(t.rows(), 24u);
   EXPECT_EQ(t.column(0).name, "sample");
@@ -312,7 +312,7 @@ TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
   // Shards, merged, are the whole table byte for byte; so are two threads.
   std::vector<ResultTable> parts;
   for (std::size_t k = 0; k < 3; ++k) {
-    SweepOptions p = o;
+    StudyOptions p = o;
     std::tie(p.first, p.last) = shard_range(24, {k, 3});
     p.jobs = 2;
     parts.push_back(run_robust(text, "cs.toml", spec, p));
@@ -325,7 +325,7 @@ TEST(Robust, MonotoneGainGivesExtremeSamplesAndSharesAreExact) {
 TEST(Robust, MergeRefusesShardsOfAnotherSeed) {
   const std::string text = case_study(kGain);
   scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
-  SweepOptions o = one("conventional", "pulse");
+  StudyOptions o = one("conventional", "pulse");
   o.simulation = false;
   o.disturbance.clear();
   std::tie(o.first, o.last) = shard_range(24, {0, 2});
@@ -339,7 +339,7 @@ TEST(Robust, MergeRefusesShardsOfAnotherSeed) {
 TEST(Robust, AReversedGainIsUnstable) {
   // b < 0: the controller, designed for b0 = +10, pushes the wrong way.
   const std::string text = case_study(uncertain_b(8, "values = [-10.0, 10.0]"));
-  SweepOptions o = one("diag(1,1)", "pulse");
+  StudyOptions o = one("diag(1,1)", "pulse");
   o.simulation = false;
   o.disturbance.clear();
   const ResultTable t = run_robust(text, "cs.toml", robust_spec(text, "cs.toml"), o);
@@ -361,7 +361,7 @@ TEST(Robust, SaturationProbabilityMatchesTheUnsaturatedRuns) {
   const std::string free = case_study(kGain);
   const double limit = 0.2;  // max|u| of the sine case spans about 0.16 .. 0.25 over b in [8, 13]
   const std::string limited = scenario::set_numeric(free, {{"limits.u_min[0]", -limit}, {"limits.u_max[0]", limit}});
-  const SweepOptions o = one("conventional", "sin");
+  const StudyOptions o = one("conventional", "sin");
   const ResultTable a = run_robust(free, "free.toml", robust_spec(free, "free.toml"), o);
   const ResultTable b = run_robust(limited, "lim.toml", robust_spec(limited, "lim.toml"), o);
   std::size_t over = 0;
@@ -443,7 +443,7 @@ TEST(Robust, BadInputIsNamed) {
 
 TEST(Robust, ReportsNameEveryGroup) {
   const std::string text = case_study(kGain);
-  SweepOptions o = one("diag(1,10)", "");
+  StudyOptions o = one("diag(1,10)", "");
   o.disturbance.clear();
   const ResultTable t = run_robust(text, "cs.toml", robust_spec(text, "cs.toml"), o);
   const RobustSummary s = summarize(t);
@@ -480,7 +480,7 @@ TEST(Robust, CheckWorstCaseRefusesBeforeAnythingRuns) {
 TEST(Robust, ATableOfAnotherMonteCarloIsRefused) {
   const std::string text = case_study(kGain);
   scenario::UncertaintySpec spec = robust_spec(text, "cs.toml");
-  SweepOptions o = one("conventional", "pulse");
+  StudyOptions o = one("conventional", "pulse");
   o.simulation = false;
   o.disturbance.clear();
   o.last = 2;

@@ -68,7 +68,7 @@ TEST(Shard, MergedShardsAreTheWholeSweepByteForByte) {
     std::vector<ResultTable> parts;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < n; ++k) {
-      SweepOptions o;
+      StudyOptions o;
       std::tie(o.first, o.last) = shard_range(10, {k, n});
       parts.push_back(run_sweep(kScenario, "s.toml", spec, o));
       names.push_back("shard" + std::to_string(k));
@@ -93,7 +93,7 @@ TEST(Shard, MergeRefusesGapsOverlapsAndOtherSweeps) {
   spec.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..100:6")};
   std::vector<ResultTable> p;
   for (std::size_t k = 0; k < 3; ++k) {
-    SweepOptions o;
+    StudyOptions o;
     std::tie(o.first, o.last) = shard_range(6, {k, 3});
     p.push_back(run_sweep(kScenario, "s.toml", spec, o));
   }
@@ -104,7 +104,7 @@ TEST(Shard, MergeRefusesGapsOverlapsAndOtherSweeps) {
               HasSubstr("points [2, 4) are in two tables: b and b2"));
   scenario::SweepSpec other;
   other.axes = {scenario::parse_vary("compensator.Gamma[g].value[1][1]=0..50:6")};
-  SweepOptions o;
+  StudyOptions o;
   std::tie(o.first, o.last) = shard_range(6, {1, 3});
   const ResultTable q = run_sweep(kScenario, "s.toml", other, o);
   EXPECT_THAT(error_of([&] { merge_tables({p[0], q, p[2]}, {"a", "q", "c"}); }),

@@ -50,7 +50,7 @@ const std::string kGamma = "compensator.Gamma[g].value[1][1]";
 
 TEST(Sweep, RowsArePointMajorWithTheAxisValues) {
   const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,10,100", "observer.bandwidth=200,400"});
-  SweepOptions o;
+  StudyOptions o;
   o.jobs = 2;
   const ResultTable t = run_sweep(scenario(), "lin.toml", spec, o);
   // 6 points x 2 cases x 2 disturbances
@@ -75,7 +75,7 @@ TEST(Sweep, RowsArePointMajorWithTheAxisValues) {
 
 TEST(Sweep, TheTableIsTheSameWhateverTheThreads) {
   const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:7", "observer.bandwidth=100..800:3:log"});
-  SweepOptions o;
+  StudyOptions o;
   o.case_name = "g";
   o.jobs = 1;
   const std::string one = to_csv(run_sweep(scenario(), "lin.toml", spec, o));
@@ -87,7 +87,7 @@ TEST(Sweep, TheTableIsTheSameWhateverTheThreads) {
 
 TEST(Sweep, AShardedRunConcatenatesToTheWholeRun) {
   const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:5"});
-  SweepOptions o;
+  StudyOptions o;
   o.disturbance = "pulse";
   const ResultTable whole = run_sweep(scenario(), "lin.toml", spec, o);
   o.last = 2;
@@ -102,7 +102,7 @@ TEST(Sweep, AShardedRunConcatenatesToTheWholeRun) {
 // hand with that Gamma, designed, analysed and simulated directly.
 TEST(Sweep, EachRowIsItsScenarioRunAlone) {
   const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0,3.5,40"});
-  SweepOptions o;
+  StudyOptions o;
   o.case_name = "g";
   o.disturbance = "sin";
   const ResultTable t = run_sweep(scenario(), "lin.toml", spec, o);
@@ -129,7 +129,7 @@ TEST(Sweep, EachRowIsItsScenarioRunAlone) {
 // rtol 1e-8 integrates the two runs with different steps.
 TEST(Sweep, ALinearLoopsMetricsScaleWithTheDisturbance) {
   const scenario::SweepSpec spec = spec_of({"simulation.disturbance[sin].terms[0].amp=1,2,8"});
-  SweepOptions o;
+  StudyOptions o;
   o.disturbance = "sin";
   o.analysis = false;
   const ResultTable t = run_sweep(scenario(), "lin.toml", spec, o);
@@ -153,7 +153,7 @@ TEST(Sweep, FailuresAreRowsWithTheirReason) {
   // by the scenario's checks (Gamma >= 0).
   const std::string sampled = scenario("10.0", "2.0", "[sampling]\nTs = 0.001\n");
   const scenario::SweepSpec spec = spec_of({"lq.R[0][0]=100,-1", "sampling.Ts=0.001,0.05"});
-  SweepOptions o;
+  StudyOptions o;
   o.case_name = "g";
   o.disturbance = "pulse";
   const ResultTable t = run_sweep(sampled, "s.toml", spec, o);
@@ -188,7 +188,7 @@ TEST(Sweep, FailuresAreRowsWithTheirReason) {
 TEST(Sweep, ADivergentRunIsASimulationFailure) {
   std::string text = scenario();
   text.replace(text.find("[simulation]\n"), 13, "[simulation]\ndivergence_bound = 1e6\n");
-  SweepOptions o;
+  StudyOptions o;
   o.case_name = "g";
   o.disturbance = "pulse";
   const ResultTable t = run_sweep(text, "d.toml", spec_of({"simulation.divergence_bound=1e6,1e-9"}), o);
@@ -201,7 +201,7 @@ TEST(Sweep, ADivergentRunIsASimulationFailure) {
 }
 
 TEST(Sweep, BadInputIsRefusedBeforeAnythingRuns) {
-  SweepOptions o;
+  StudyOptions o;
   EXPECT_THAT(error_of([&] { run_sweep(scenario(), "b.toml", spec_of({"lq.Q[5][0]=1,2"}), o); }),
               HasSubstr("lq.Q[5][0]"));
   o.case_name = "nope";
@@ -232,7 +232,7 @@ TEST(Sweep, ProgressCountsEveryPointAndCancelStops) {
   const scenario::SweepSpec spec = spec_of({"compensator.Gamma[g].value[1][1]=0..100:12"});
   std::atomic<bool> cancel{false};
   std::size_t calls = 0, last_done = 0, total_seen = 0;
-  SweepOptions o;
+  StudyOptions o;
   o.case_name = "g";
   o.disturbance = "pulse";
   o.analysis = false;

@@ -51,7 +51,7 @@ GridBest grid_best(const std::string& text, const TuneOptions& o, std::size_t pe
     }
     spec.axes.push_back(a);
   }
-  SweepOptions so;
+  StudyOptions so;
   so.case_name = o.case_name;
   so.disturbance = o.disturbance;
   const ResultTable t = run_sweep(text, "grid.toml", spec, so);
@@ -90,7 +90,7 @@ TEST(Tune, CaseStudyBeatsADenseGridWithFewerEvaluations) {
   // The tuned file reads back, and its point is the reported row.
   const scenario::Scenario s = scenario::parse_scenario(r.tuned_toml, "tuned.toml");
   EXPECT_EQ(scenario::numeric_value(r.tuned_toml, "compensator.Gamma[diag(1,10)].value[1][1]"), r.x[0]);
-  SweepOptions so;
+  StudyOptions so;
   so.case_name = o.case_name;
   so.disturbance = o.disturbance;
   EXPECT_EQ(run_sweep(r.tuned_toml, "tuned.toml", {}, so).at("iae").numbers[0], r.objective);

@@ -57,7 +57,7 @@ void check_robust_table(const ResultTable& t, const scenario::UncertaintySpec& s
 // anything runs: the scenario's, the spec's (a ScenarioError naming the
 // parameter), a sampled key of the controller, a design that fails.
 ResultTable run_robust(std::string_view scenario_text, const std::string& source, const scenario::UncertaintySpec& spec,
-                       const SweepOptions& options = {});
+                       const StudyOptions& options = {});
 
 // How a column's worst sample is chosen: its largest value (lower is
 // better: IAE, Ms, ...), its smallest (higher is better: margins, stable),

@@ -44,37 +44,17 @@
 
 #include "adrc/design/design.hpp"
 #include "adrc/scenario/sweep_spec.hpp"
+#include "adrc/studies/options.hpp"
 #include "adrc/studies/result_table.hpp"
 
 namespace adrc::studies {
-
-struct SweepOptions {
-  std::string case_name;    // only this Gamma case ("": every case)
-  std::string disturbance;  // only this disturbance case ("": every one)
-  bool analysis = true;     // the loop columns
-  bool simulation = true;   // the metric columns (needs [simulation])
-  std::size_t jobs = 0;     // threads; 0: std::thread::hardware_concurrency()
-  std::size_t first = 0, last = static_cast<std::size_t>(-1);  // the points [first, last) to run
-  // Called after each point, serialized, with (points done, points to run).
-  std::function<void(std::size_t, std::size_t)> progress;
-  const std::atomic<bool>* cancel = nullptr;  // set: stop; run_sweep throws SweepCancelled
-  std::string cache;  // a folder of finished points (point_cache.hpp): "" none
-  // > 0: the run is one of this many shards (shard.hpp); the meta's "shards"
-  // says so, and merge_tables refuses shards of different counts.
-  std::size_t shards = 0;
-};
-
-class SweepCancelled : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // The sweep of a scenario's text. The base scenario is parsed first, and the
 // spec's keys, case_name and disturbance are checked against it: any error
 // there is an scenario::ScenarioError (nothing runs). The table's meta holds the
 // scenario's name and source, the axes, the combination and the point range.
 ResultTable run_sweep(std::string_view scenario_text, const std::string& source, const scenario::SweepSpec& spec,
-                      const SweepOptions& options = {});
+                      const StudyOptions& options = {});
 
 // The points of a study (a sweep's grid, a Monte Carlo's samples): run_sweep
 // and run_robust (robust.hpp) are run_points over theirs.
@@ -93,7 +73,7 @@ struct PointSet {
   std::vector<design::Design> designs;
   // Not empty: why the loop analysis cannot run (the true plant has no linear
   // model of the design model's shape); the columns are left out, as with
-  // SweepOptions::analysis = false, and the meta's "analysis" says why.
+  // StudyOptions::analysis = false, and the meta's "analysis" says why.
   std::string no_analysis;
 };
 
@@ -101,7 +81,7 @@ struct PointSet {
 // base scenario is parsed first and the options checked against it (errors
 // are ScenarioErrors; nothing runs).
 ResultTable run_points(std::string_view scenario_text, const std::string& source, const PointSet& points,
-                       const SweepOptions& options = {});
+                       const StudyOptions& options = {});
 
 // How many rows failed, by status, in the table's order of first appearance,
 // with the first reason of each ("ok" is not listed).
