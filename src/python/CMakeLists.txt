@@ -32,7 +32,7 @@ message(STATUS "adrc python: pybind11 ${pybind11_VERSION}, ${Python_EXECUTABLE}"
 set_target_properties(adrc_design adrc_sim adrc_io adrc_studies adrc_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ADRC_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/adrc)
-pybind11_add_module(_adrc module.cpp bind_design.cpp bind_plants.cpp bind_sim.cpp bind_controller.cpp
+pybind11_add_module(_adrc module.cpp bind_options.cpp bind_design.cpp bind_plants.cpp bind_sim.cpp bind_controller.cpp
                    bind_analysis.cpp bind_studies.cpp bind_robust.cpp)
 target_link_libraries(_adrc PRIVATE adrc::report adrc::studies adrc::io adrc::sim adrc::design)
 target_compile_options(_adrc PRIVATE ${ADRC_WARNINGS})

@@ -76,16 +76,49 @@ std::string format(double v) {
 
 }  // namespace
 
+// adrc.StateSpace's docstring (numpydoc).
+constexpr const char* kStateSpaceDoc = R"(A linear system, continuous (``Ts = 0``) or discrete (``Ts > 0`` [s]).
+
+``x' = A x + B u`` (or ``x[k+1] = A x[k] + B u[k]``), ``y = C x + D u``,
+as python-control's ``StateSpace`` and MATLAB's ``ss`` (C++
+``adrc::design::StateSpace``, include/adrc/design/state_space.hpp).
+
+Parameters
+----------
+A : array_like, (n, n)
+B : array_like, (n, m); a 1-D array is one column
+C : array_like, (p, n); a 1-D array is one row
+D : array_like, (p, m); a scalar 0 is the zero matrix. Default 0.
+Ts : float
+    Sample time [s]; 0 (default) for a continuous system.
+
+Attributes
+----------
+A, B, C, D : ndarray
+Ts : float
+order, inputs, outputs : int
+discrete : bool
+
+Raises
+------
+ValueError
+    A shape mismatch (the message names the matrix), a non-finite entry,
+    or ``Ts < 0`` (:class:`DesignError` from the C++ check).
+)";
+
 void bind_analysis(py::module_& m) {
-  py::class_<StateSpace>(m, "StateSpace",
-                         "A linear system x' = A x + B u (x+ = ... if Ts > 0), y = C x + D u "
-                         "(include/adrc/design/state_space.hpp).")
-      .def(py::init([](const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D, double Ts) {
-             StateSpace s{A, B, C, D, Ts};
+  // The arguments are read as python-control reads them (1-D B a column,
+  // 1-D C a row, D = 0 the zero matrix) by adrc._analysis, at call time.
+  py::class_<StateSpace>(m, "StateSpace", kStateSpaceDoc)
+      .def(py::init([](const py::object& A, const py::object& B, const py::object& C, const py::object& D,
+                       const py::object& Ts) {
+             const py::tuple a = py::module_::import("adrc._analysis").attr("_state_space_arguments")(A, B, C, D, Ts);
+             StateSpace s{a[0].cast<Matrix>(), a[1].cast<Matrix>(), a[2].cast<Matrix>(), a[3].cast<Matrix>(),
+                          a[4].cast<double>()};
              design::validate(s);
              return s;
            }),
-           py::arg("A"), py::arg("B"), py::arg("C"), py::arg("D"), py::arg("Ts") = 0.0)
+           py::arg("A"), py::arg("B"), py::arg("C"), py::arg("D") = 0.0, py::arg("Ts") = 0.0)
       .def_readonly("A", &StateSpace::A)
       .def_readonly("B", &StateSpace::B)
       .def_readonly("C", &StateSpace::C)

@@ -196,8 +196,54 @@ struct PyController {
 
 }  // namespace
 
+// adrc.Controller's docstring (numpydoc).
+constexpr const char* kControllerDoc = R"(The runtime controller, ``core::Controller`` (include/adrc/core/controller.hpp).
+
+The same header-only code that runs on the microcontroller: per sample, one
+observer update, one matrix-vector product and the saturation. ``step`` never
+raises on bad numbers; a non-finite measurement holds the last output and
+sets :attr:`fault`.
+
+Parameters
+----------
+design : Design
+    A sampled design (``design(..., Ts=...)``) with n <= 12 plant states,
+    q <= 4 extended states, m <= 4 inputs and r <= 4 outputs (SISO designs
+    with n <= 4, q <= n run at their own sizes, the others zero-padded, with
+    the same u); larger ones raise DesignError naming the sizes.
+
+Notes
+-----
+``u = c.step(y, r)`` feeds the core the measured output error ``y - r``
+(the paper's error-based form, eq. 2: the core regulates e = y - r to zero),
+updates the ESO and returns the saturated input u, which it also feeds back
+into the ESO. ``step(y, r, x, x_ref=None)`` is for designs whose Gamma acts
+on the measured state (``acts_on='measured'``, eq. 23): the core gets the
+measured state error ``x - x_ref``. After each step, :attr:`status` holds
+the core's status bits (``STATUS_SATURATED``, ``STATUS_INPUT_FAULT``,
+``STATUS_STATE_FAULT``), :attr:`saturated` and :attr:`fault` the flags.
+``reset(xhat0=None, u0=0.0)`` sets the estimate and the held output.
+:attr:`state` is the ESO estimate (n + q,); :attr:`n`, :attr:`q`,
+:attr:`m`, :attr:`r` are the design's sizes.
+
+For MIMO designs ``y`` and ``r`` are sequences or arrays of r numbers (a
+number as ``r`` is every output's reference), ``x`` and ``x_ref`` of n,
+``xhat0`` of n + q and ``u0`` of m (or one number for all); ``step`` and
+:attr:`held_output` return an array (m,), a float when m = 1. A wrong size
+raises ValueError naming the argument and both shapes, a non-number
+TypeError.
+
+Examples
+--------
+>>> import numpy as np, adrc
+>>> d = adrc.design("case_study", np.diag([20, 1]), 100, observer=[-400] * 3,
+...                 Ts=1e-3, u_min=[-10], u_max=[10])
+>>> c = adrc.Controller(d)
+>>> u = c.step(0.1, 0.0)
+)";
+
 void bind_controller(py::module_& m) {
-  py::class_<PyController>(m, "Controller")
+  py::class_<PyController>(m, "Controller", kControllerDoc)
       .def(py::init([](const design::Design& d) {
              PyController c;
              c.impl = make_controller(d);

@@ -34,35 +34,6 @@ py::tuple riccati_tuple(const design::RiccatiSolution& s) {
 
 py::tuple lqr_tuple(const design::LqrResult& r) { return py::make_tuple(r.K, r.P, r.poles, r.residual); }
 
-design::Design make_design(const design::PlantModel& plant, const Matrix& Q, const Matrix& R,
-                           const std::optional<ComplexVector>& poles, std::optional<double> bandwidth,
-                           const std::optional<Matrix>& L, const Matrix& Gamma, const std::string& acts_on,
-                           const Vector& u_min, const Vector& u_max, std::optional<double> Ts,
-                           const std::string& discretization, const std::string& form) {
-  design::DesignSpec s;
-  s.plant = plant;
-  s.Q = Q;
-  s.R = R;
-  s.observer.poles = poles;
-  s.observer.bandwidth = bandwidth;
-  s.observer.gain = L;
-  s.Gamma = Gamma;
-  if (acts_on == "estimate") s.gamma_acts_on = design::ActsOn::estimate;
-  else if (acts_on == "measured") s.gamma_acts_on = design::ActsOn::measured;
-  else bad_choice("acts_on", acts_on, "'estimate', 'measured'");
-  s.u_min = u_min;
-  s.u_max = u_max;
-  s.Ts = Ts;
-  if (discretization == "euler") s.discretization = design::EsoDiscretization::euler;
-  else if (discretization == "zoh") s.discretization = design::EsoDiscretization::zoh;
-  else if (discretization == "matched") s.discretization = design::EsoDiscretization::matched;
-  else bad_choice("discretization", discretization, "'euler', 'zoh', 'matched'");
-  if (form == "predictor") s.form = core::EsoForm::predictor;
-  else if (form == "current") s.form = core::EsoForm::current;
-  else bad_choice("form", form, "'predictor', 'current'");
-  return design::design(s);
-}
-
 }  // namespace
 
 void bind_design(py::module_& m) {
@@ -202,9 +173,8 @@ void bind_design(py::module_& m) {
         return s + ")";
       });
 
-  m.def("design", &make_design, py::arg("plant"), py::arg("Q"), py::arg("R"), py::arg("poles"),
-        py::arg("bandwidth"), py::arg("L"), py::arg("Gamma"), py::arg("acts_on"), py::arg("u_min"),
-        py::arg("u_max"), py::arg("Ts"), py::arg("discretization"), py::arg("form"));
+  // adrc.design fills a DesignSpec (bind_options.cpp) and passes it.
+  m.def("design", &design::design, py::arg("spec"));
 }
 
 }  // namespace adrc::python

@@ -39,51 +39,17 @@ studies::ResultTable run_interruptible(studies::SweepOptions& o,
   }
 }
 
-studies::SweepOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
-                                    bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
-                                    const std::string& cache) {
-  studies::SweepOptions o;
-  o.case_name = case_name;
-  o.disturbance = disturbance;
-  o.analysis = analysis;
-  o.simulation = simulation;
-  o.jobs = jobs;
-  o.first = first;
-  o.last = last;
-  o.cache = cache;
-  return o;
-}
-
-namespace {
-
-io::UncertaintySpec spec_of(const std::string& text, const std::string& source, std::size_t samples,
-                            const std::string& method, std::optional<std::uint64_t> seed) {
-  studies::RobustOverrides ov;
-  ov.samples = samples;
-  ov.method = method;
-  ov.seed_given = seed.has_value();
-  ov.seed = seed.value_or(0);
-  return studies::robust_spec(text, source, ov);
-}
-
-}  // namespace
-
 void bind_robust(py::module_& m) {
   m.def(
       "robust",
-      [](const std::string& text, const std::string& source, std::size_t samples, const std::string& method,
-         std::optional<std::uint64_t> seed, const std::string& case_name, const std::string& disturbance,
-         bool analysis, bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
-         const std::string& cache) {
-        const io::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
-        studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
+      [](const std::string& text, const std::string& source, const studies::RobustOverrides& overrides,
+         studies::SweepOptions o) {
+        const io::UncertaintySpec spec = studies::robust_spec(text, source, overrides);
         return run_interruptible(o, [&](const studies::SweepOptions& so) {
           return studies::run_robust(text, source, spec, so);
         });
       },
-      py::arg("text"), py::arg("source"), py::arg("samples"), py::arg("method"), py::arg("seed"),
-      py::arg("case_name"), py::arg("disturbance"), py::arg("analysis"), py::arg("simulation"), py::arg("jobs"),
-      py::arg("first"), py::arg("last"), py::arg("cache"));
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("options"));
   // robust_report.hpp's JSON object, as text (the CLI's `adrc robust --json`).
   m.def(
       "robust_report",
@@ -94,26 +60,14 @@ void bind_robust(py::module_& m) {
       py::arg("table"));
   m.def(
       "worst_case",
-      [](const std::string& text, const std::string& source, std::size_t samples, const std::string& method,
-         std::optional<std::uint64_t> seed, const std::string& column, const std::string& case_name,
-         const std::string& disturbance, bool analysis, bool simulation, std::size_t global_evaluations,
-         std::size_t local_evaluations, const std::optional<studies::ResultTable>& table) {
-        const io::UncertaintySpec spec = spec_of(text, source, samples, method, seed);
-        studies::WorstCaseOptions o;
-        o.column = column;
-        o.case_name = case_name;
-        o.disturbance = disturbance;
-        o.analysis = analysis;
-        o.simulation = simulation;
-        o.global_evaluations = global_evaluations;
-        o.local_evaluations = local_evaluations;
+      [](const std::string& text, const std::string& source, const studies::RobustOverrides& overrides,
+         const studies::WorstCaseOptions& o, const std::optional<studies::ResultTable>& table) {
+        const io::UncertaintySpec spec = studies::robust_spec(text, source, overrides);
         py::gil_scoped_release release;
         const studies::WorstCaseResult r = studies::worst_case(text, source, spec, o, table ? &*table : nullptr);
         return studies::worst_case_json(r, spec).dump();
       },
-      py::arg("text"), py::arg("source"), py::arg("samples"), py::arg("method"), py::arg("seed"), py::arg("column"),
-      py::arg("case_name"), py::arg("disturbance"), py::arg("analysis"), py::arg("simulation"),
-      py::arg("global_evaluations"), py::arg("local_evaluations"), py::arg("table"));
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("options"), py::arg("table"));
 }
 
 }  // namespace adrc::python

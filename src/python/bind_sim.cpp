@@ -27,28 +27,6 @@ namespace adrc::python {
 
 namespace {
 
-// ------------------------------------------------------------ simulation
-sim::Integrator integrator_from(const std::string& s) {
-  if (s == "rk4") return sim::Integrator::rk4;
-  if (s == "dopri5") return sim::Integrator::dopri5;
-  bad_choice("integrator", s, "'rk4', 'dopri5'");
-}
-std::string integrator_name(sim::Integrator i) { return i == sim::Integrator::rk4 ? "rk4" : "dopri5"; }
-
-sim::ControllerMode mode_from(const std::string& s) {
-  if (s == "auto") return sim::ControllerMode::automatic;  // the spelling of TOML and the CLI
-  if (s == "continuous") return sim::ControllerMode::continuous;
-  if (s == "sampled") return sim::ControllerMode::sampled;
-  bad_choice("mode", s, "'auto', 'continuous', 'sampled'");
-}
-std::string mode_name(sim::ControllerMode m) {
-  switch (m) {
-    case sim::ControllerMode::continuous: return "continuous";
-    case sim::ControllerMode::sampled: return "sampled";
-    default: return "auto";
-  }
-}
-
 py::dict run_to_dict(report::ScenarioRun&& run) {
   py::dict out;
   out["name"] = run.scenario.name;
@@ -173,32 +151,6 @@ void bind_sim(py::module_& m) {
                std::to_string(f.channel) + "], " + sim::detail::num(f.start) + " <= t < " + sim::detail::num(f.end) +
                ")";
       });
-
-  py::class_<sim::SimOptions>(m, "SimOptions")
-      .def(py::init<>())
-      .def_readwrite("T", &sim::SimOptions::T)
-      .def_readwrite("h", &sim::SimOptions::h)
-      .def_property("integrator", [](const sim::SimOptions& o) { return integrator_name(o.integrator); },
-                    [](sim::SimOptions& o, const std::string& s) { o.integrator = integrator_from(s); })
-      .def_readwrite("rtol", &sim::SimOptions::rtol)
-      .def_readwrite("atol", &sim::SimOptions::atol)
-      .def_property("mode", [](const sim::SimOptions& o) { return mode_name(o.mode); },
-                    [](sim::SimOptions& o, const std::string& s) { o.mode = mode_from(s); })
-      .def_readwrite("one_sample_delay", &sim::SimOptions::one_sample_delay)
-      .def_readwrite("input_delay", &sim::SimOptions::input_delay)
-      .def_readwrite("x0", &sim::SimOptions::x0)
-      .def_readwrite("xhat0", &sim::SimOptions::xhat0)
-      .def_readwrite("disturbance", &sim::SimOptions::disturbance)
-      .def_readwrite("output_noise", &sim::SimOptions::output_noise)
-      .def_readwrite("state_noise", &sim::SimOptions::state_noise)
-      .def_readwrite("reference", &sim::SimOptions::reference)
-      .def_readwrite("record_every", &sim::SimOptions::record_every)
-      .def_property("settle_relative", [](const sim::SimOptions& o) { return o.settle.relative; },
-                    [](sim::SimOptions& o, double v) { o.settle.relative = v; })
-      .def_property("settle_absolute", [](const sim::SimOptions& o) { return o.settle.absolute; },
-                    [](sim::SimOptions& o, double v) { o.settle.absolute = v; })
-      .def_readwrite("divergence_bound", &sim::SimOptions::divergence_bound)
-      .def_readwrite("faults", &sim::SimOptions::faults);
 
   m.def("simulate", [](const sim::PlantSpec& p, const design::Design& d, const sim::SimOptions& o) {
     sim::Result r;

@@ -34,23 +34,12 @@ py::object column_values(const Column& c) {
   return std::move(a);
 }
 
-// axes: (key, values, spec) per axis. Ctrl-C stops the sweep (run_interruptible).
-ResultTable sweep(const std::string& text, const std::string& source,
-                  const std::vector<std::tuple<std::string, std::vector<double>, std::string>>& axes,
-                  const std::string& combine, const std::string& case_name, const std::string& disturbance,
-                  bool analysis, bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
-                  const std::string& cache) {
-  io::SweepSpec spec;
-  if (axes.empty()) {
-    spec = io::parse_sweep_table(text, source);
-  } else {
-    for (const auto& [key, values, s] : axes) spec.axes.push_back({key, values, s});
-    if (combine != "product" && combine != "zip") bad_choice("combine", combine, "'product', 'zip'");
-    spec.combine = combine == "zip" ? io::SweepSpec::Combine::zip : io::SweepSpec::Combine::product;
-  }
-  studies::SweepOptions o = study_options(case_name, disturbance, analysis, simulation, jobs, first, last, cache);
+// spec without axes: the file's [sweep] table. Ctrl-C stops the sweep (run_interruptible).
+ResultTable sweep(const std::string& text, const std::string& source, const io::SweepSpec& spec,
+                  studies::SweepOptions o) {
+  const io::SweepSpec s = spec.axes.empty() ? io::parse_sweep_table(text, source) : spec;
   return run_interruptible(o, [&](const studies::SweepOptions& so) {
-    return studies::run_sweep(text, source, spec, so);
+    return studies::run_sweep(text, source, s, so);
   });
 }
 
@@ -58,12 +47,7 @@ ResultTable sweep(const std::string& text, const std::string& source,
 // object, as text: the objectives, the front, the knee, the counts) and the
 // rows it lists only as counts. An empty front is the CLI's TableError. The
 // GIL is released while it computes.
-py::dict pareto(const ResultTable& t, const std::string& minimize, const std::optional<std::string>& where,
-                const std::optional<std::string>& subject_to, const std::string& source) {
-  studies::ParetoOptions opt;
-  opt.objectives = studies::parse_objectives(minimize, "minimize");
-  if (where) opt.where = studies::parse_constraints(*where, "where");
-  if (subject_to) opt.subject_to = studies::parse_constraints(*subject_to, "subject_to");
+py::dict pareto(const ResultTable& t, studies::ParetoOptions opt, const std::string& source) {
   studies::ParetoResult r;
   std::string json;
   {
@@ -83,19 +67,12 @@ py::dict pareto(const ResultTable& t, const std::string& minimize, const std::op
                   py::arg("rejected") = rejected);
 }
 
-// `adrc tune`: vary holds "KEY=LO..HI[:log]" (parse_tune_variable). "json"
+// `adrc tune`: "json"
 // (tune_report.hpp's object, as text), and what it does not hold: the best
 // row and the history as ResultTables, the tuned TOML, the objective (JSON
 // spells infinities as text). The GIL is released while it runs (no Ctrl-C:
 // tune has no cancel hook).
-py::dict tune(const std::string& text, const std::string& source, const std::vector<std::string>& vary,
-              const std::string& objective, bool maximize, const std::string& constraints,
-              const std::string& case_name, const std::string& disturbance, std::size_t global_evaluations,
-              std::size_t local_evaluations) {
-  std::vector<studies::TuneVariable> variables;
-  for (const std::string& v : vary) variables.push_back(studies::parse_tune_variable(v));
-  const studies::TuneOptions o{std::move(variables), objective,   maximize,           constraints,
-                               case_name,            disturbance, global_evaluations, local_evaluations};
+py::dict tune(const std::string& text, const std::string& source, const studies::TuneOptions& o) {
   studies::TuneResult r;
   std::string json;
   {
@@ -111,6 +88,7 @@ py::dict tune(const std::string& text, const std::string& source, const std::vec
 
 void bind_studies(py::module_& m) {
   py::register_exception<studies::TableError>(m, "TableError", m.attr("Error"));
+  m.attr("TableError").attr("__module__") = "adrc";
   py::class_<ResultTable>(m, "ResultTable")
       .def_property_readonly("rows", &ResultTable::rows)
       .def_property_readonly("names",
@@ -135,14 +113,9 @@ void bind_studies(py::module_& m) {
     const io::SweepAxis a = io::parse_vary(s);
     return py::make_tuple(a.key, a.values, a.spec);
   });
-  m.def("sweep", &sweep, py::arg("text"), py::arg("source"), py::arg("axes"), py::arg("combine"),
-        py::arg("case_name"), py::arg("disturbance"), py::arg("analysis"), py::arg("simulation"), py::arg("jobs"),
-        py::arg("first"), py::arg("last"), py::arg("cache"));
-  m.def("pareto", &pareto, py::arg("table"), py::arg("minimize"), py::arg("where"), py::arg("subject_to"),
-        py::arg("source"));
-  m.def("tune", &tune, py::arg("text"), py::arg("source"), py::arg("vary"), py::arg("objective"),
-        py::arg("maximize"), py::arg("constraints"), py::arg("case_name"), py::arg("disturbance"),
-        py::arg("global_evaluations"), py::arg("local_evaluations"));
+  m.def("sweep", &sweep, py::arg("text"), py::arg("source"), py::arg("spec"), py::arg("options"));
+  m.def("pareto", &pareto, py::arg("table"), py::arg("options"), py::arg("source"));
+  m.def("tune", &tune, py::arg("text"), py::arg("source"), py::arg("options"));
   // The tables of a sweep's shards (any order) as the whole run's table
   // (studies/shard.hpp): python/adrc/_executor.py merges its chunks with it.
   m.def(

@@ -1,7 +1,7 @@
 // Internal to the Python extension adrc._adrc: the pieces shared by its
 // translation units. The bindings are a thin layer over the C++ library;
-// argument normalization (1-D/2-D shapes, dtypes) and the numpydoc
-// docstrings live in python/adrc/__init__.py.
+// argument normalization (1-D/2-D shapes, dtypes) and most numpydoc
+// docstrings live in python/adrc/ (one module per topic).
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -18,6 +18,7 @@ namespace adrc::python {
 
 namespace py = pybind11;
 
+void bind_options(py::module_& m);  // the option structs as classes (bind_options.cpp), first
 void bind_design(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_controller(py::module_& m);  // adrc.Controller (bind_controller.cpp)
@@ -31,12 +32,6 @@ void bind_robust(py::module_& m);    // adrc.robust, the worst case (bind_robust
 // rethrown. The GIL is released while it runs.
 studies::ResultTable run_interruptible(studies::SweepOptions& o,
                                        const std::function<studies::ResultTable(const studies::SweepOptions&)>& run);
-
-// The options sweep and robust share, as the Python layer passes them (cache
-// "": none).
-studies::SweepOptions study_options(const std::string& case_name, const std::string& disturbance, bool analysis,
-                                    bool simulation, std::size_t jobs, std::size_t first, std::size_t last,
-                                    const std::string& cache);
 
 // A numpy array that owns `v` (moved, no copy), with the given shape.
 py::array take_vector(std::vector<double>&& v, const std::vector<py::ssize_t>& shape);

@@ -1,5 +1,5 @@
-// The extension module adrc._adrc: exceptions, then the design and
-// simulation bindings (bind_design.cpp, bind_sim.cpp).
+// The extension module adrc._adrc: exceptions, the option structs
+// (bind_options.cpp), then the design, simulation and study bindings.
 #include <pybind11/numpy.h>
 
 #include "adrc/design/error.hpp"
@@ -94,9 +94,13 @@ PYBIND11_MODULE(_adrc, m) {
   py::register_exception<adrc::sim::SimError>(m, "SimError", base);
   py::register_exception<adrc::report::OutputError>(m, "OutputError", base);
   py::register_exception<adrc::sim::EquationError>(m, "EquationError", base);
+  // The package re-exports them: their repr and pickles name adrc.
+  for (const char* name : {"Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError"})
+    m.attr(name).attr("__module__") = "adrc";
   m.def("metric_table", &adrc::python::metric_table,
         "The metric table (include/adrc/sim/metrics.hpp): name, label, unit, description, of");
 
+  adrc::python::bind_options(m);
   adrc::python::bind_design(m);
   adrc::python::bind_plants(m);
   adrc::python::bind_sim(m);
