@@ -4,12 +4,11 @@ margins.hpp, ss_margins.hpp, loop_analysis.hpp; src/io/loop_report.cpp).
 Re-exported by the package: use ``adrc.StateSpace``, ``adrc.analyze``, ...
 """
 
-import os
-
 import numpy as np
 
 from . import _adrc
 from . import _arrays
+from ._scenario import as_scenario
 
 StateSpace = _adrc.StateSpace
 StabilityMargins = _adrc.StabilityMargins
@@ -17,37 +16,13 @@ LoopAnalysis = _adrc.LoopAnalysis
 LoopSystems = _adrc.LoopSystems
 CaseAnalysis = _adrc.CaseAnalysis
 
-_state_space_init = _adrc.StateSpace.__init__
 
+def _state_space_arguments(A, B, C, D, Ts):
+    """StateSpace(A, B, C, D=0, Ts=0)'s arguments as C++ takes them, read as python-control reads them.
 
-def _state_space(self, A, B, C, D=0.0, Ts=0.0):
-    """A linear system, continuous (``Ts = 0``) or discrete (``Ts > 0`` [s]).
-
-    ``x' = A x + B u`` (or ``x[k+1] = A x[k] + B u[k]``), ``y = C x + D u``,
-    as python-control's ``StateSpace`` and MATLAB's ``ss`` (C++
-    ``adrc::design::StateSpace``, include/adrc/design/state_space.hpp).
-
-    Parameters
-    ----------
-    A : array_like, (n, n)
-    B : array_like, (n, m); a 1-D array is one column
-    C : array_like, (p, n); a 1-D array is one row
-    D : array_like, (p, m); a scalar 0 is the zero matrix. Default 0.
-    Ts : float
-        Sample time [s]; 0 (default) for a continuous system.
-
-    Attributes
-    ----------
-    A, B, C, D : ndarray
-    Ts : float
-    order, inputs, outputs : int
-    discrete : bool
-
-    Raises
-    ------
-    ValueError
-        A shape mismatch (the message names the matrix), a non-finite entry,
-        or ``Ts < 0`` (:class:`DesignError` from the C++ check).
+    Called by the C++ constructor (src/python/bind_analysis.cpp, which holds
+    the class's docstring): A square, a 1-D B one column, a 1-D C one row, a
+    scalar 0 as D the zero matrix; a ValueError naming the matrix otherwise.
     """
     A = _arrays.matrix(A, "A", "square")
     B = _arrays.matrix(B, "B", "column")
@@ -58,11 +33,7 @@ def _state_space(self, A, B, C, D=0.0, Ts=0.0):
     if D.shape != (C.shape[0], B.shape[1]):
         raise ValueError(f"StateSpace: D must have shape (outputs, inputs) = {(C.shape[0], B.shape[1])} "
                          f"from C and B, got {D.shape}")
-    _state_space_init(self, A, B, C, D, _arrays.real_scalar(Ts, "Ts"))
-
-
-StateSpace.__init__ = _state_space
-StateSpace.__doc__ = _state_space.__doc__
+    return A, B, C, D, _arrays.real_scalar(Ts, "Ts")
 
 
 def _system(sys, fn):
@@ -208,5 +179,4 @@ def analyze(scenario, case=None):
     ``complementary(w)`` (L_i, S_i, T_i at the plant input, arrays (N, m, m)),
     ``systems`` (:class:`LoopSystems`) and ``to_dict()``.
     """
-    from . import _scenario  # the package's scenario argument rule
-    return _adrc.analyze(_scenario(scenario), "" if case is None else str(case))
+    return _adrc.analyze(as_scenario(scenario), "" if case is None else str(case))

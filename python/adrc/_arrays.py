@@ -96,3 +96,18 @@ def real_scalar(x, name):
             raise TypeError(f"{name} must be a real number, got {type(x).__name__}")
         x = a.item()
     return float(x)
+
+
+def ab(A, B):
+    """(A, B) of x' = A x + B u: A square, a 1-D B one column."""
+    return matrix(A, "A", "square"), matrix(B, "B", "column")
+
+
+def split_sys(name, args, count):
+    """python-control's fn(sys, ...) form: a first argument with .A and .B."""
+    if len(args) == count - 1 and hasattr(args[0], "A") and hasattr(args[0], "B"):
+        return (args[0].A, args[0].B) + tuple(args[1:])
+    if len(args) != count:
+        raise TypeError(f"{name}() takes {count} arguments (A, B, ...), or a system and "
+                        f"{count - 2} more; got {len(args)}")
+    return args

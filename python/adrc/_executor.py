@@ -4,8 +4,8 @@ A study whose points are pure functions of (scenario text, options, point
 index), as ``adrc sweep``'s are (include/adrc/studies/sweep.hpp), is split into
 chunks of points [first, last). A task carries only text and numbers: the
 study's kind (a key of :data:`KINDS`), the scenario's TOML text, its source
-name, the options (plain str, float, bool, int, lists and tuples of them) and
-the chunk's range. The worker imports adrc, runs the chunk with the same C++
+name, the options (plain str, float, bool, int, lists and tuples of them:
+adrc._keywords.plain) and the chunk's range. The worker imports adrc, runs the chunk with the same C++
 code as the in-process run and returns its table as JSON text
 (``ResultTable.to_json``); native objects never cross a process boundary.
 The driver reads the chunks back (bit for bit) and merges them with the C++
@@ -18,6 +18,7 @@ A chunk that fails (its worker died: ``BrokenProcessPool``, Dask's
 ``resume=`` runs only those.
 """
 import concurrent.futures as _cf
+import importlib as _importlib
 import json as _json
 import math as _math
 import operator as _operator
@@ -25,27 +26,29 @@ import sys as _sys
 import uuid as _uuid
 
 from . import _adrc
+from ._table import SweepResult
+
+#: kind -> the module (of this package) that runs it. Each has
+#: ``table(text, source, options, jobs, first, last)``: the native ResultTable
+#: of the points [first, last) (last None: to the end; ``jobs``: threads, which
+#: the table does not depend on), ``options`` being the study's plain values.
+#: A static table: the modules are imported when a study of theirs runs (they
+#: import this one), and a worker process finds them by name.
+KINDS = {"sweep": "._sweep", "robust": "._robust"}
 
 
-def _sweep_chunk(text, source, options, jobs, first, last):
-    from . import _sweep
-    return _sweep._table(text, source, jobs=jobs, first=first, last=last, **options).to_json()
-
-
-#: kind -> fn(text, source, options, jobs, first, last) -> the table of the
-#: points [first, last) as JSON text (``jobs``: threads, which the table does
-#: not depend on). Module-level functions of the adrc package, so that a
-#: worker process finds them by name.
-KINDS = {"sweep": _sweep_chunk}
+def study(kind):
+    """The module of a study kind (a key of :data:`KINDS`)."""
+    try:
+        name = KINDS[kind]
+    except KeyError:
+        raise ValueError(f"unknown study kind {kind!r}; known: {', '.join(sorted(KINDS))}") from None
+    return _importlib.import_module(name, __package__)
 
 
 def run_chunk(kind, text, source, options, jobs, first, last):
     """The task a worker runs: the points [first, last) of a study, as JSON text."""
-    try:
-        fn = KINDS[kind]
-    except KeyError:
-        raise ValueError(f"unknown study kind {kind!r}; known: {', '.join(sorted(KINDS))}") from None
-    return fn(text, source, dict(options), int(jobs), int(first), int(last))
+    return study(kind).table(text, source, dict(options), int(jobs), int(first), int(last)).to_json()
 
 
 class IncompleteRun(RuntimeError):
@@ -89,7 +92,6 @@ class IncompleteRun(RuntimeError):
 
     @property
     def chunks(self):
-        from ._sweep import SweepResult
         return [SweepResult(_adrc.read_table(t, _chunk_source(r))) for r, t in self._texts.items()]
 
 
@@ -159,13 +161,14 @@ def _chunks(ranges, size):
             yield k, min(k + size, b)
 
 
-def run_study(kind, table, text, source, options, *, jobs, first, last, executor, chunk_size, resume, whole):
+def run_study(kind, text, source, options, *, jobs, first, last, executor, chunk_size, resume, whole):
     """A study's table: in this process (the points [first, last)), or in chunks on ``executor``.
 
-    ``table(text, source, jobs=, first=, last=, **options)`` is the study's
-    native run of a range (the same function its :data:`KINDS` entry calls);
-    ``whole`` names the study in the error for a shard with an executor.
+    The native run of a range is the ``table`` of the study's module
+    (:data:`KINDS`), in this process as in a worker; ``whole`` names the study
+    in the error for a shard with an executor.
     """
+    table = study(kind).table
     if int(jobs) < 0:
         raise ValueError(f"jobs = {jobs}: expected >= 0 (0: all cores)")
     check_executor(executor)
@@ -173,12 +176,12 @@ def run_study(kind, table, text, source, options, *, jobs, first, last, executor
     if executor is None and resume is None:
         if chunk_size is not None:
             raise TypeError(f"{kind}: chunk_size= needs executor= (or resume=)")
-        return table(text, source, jobs=jobs, first=first, last=last, **options)
+        return table(text, source, options, jobs, first, last)
     if first != 0 or last is not None:
         raise ValueError(f"{kind}: first= and last= choose a shard of one process; executor= and resume= run the "
                          f"whole {whole} in chunks")
     # the points (and every ScenarioError) from an empty range, before anything is submitted
-    points = _json.loads(table(text, source, jobs=1, first=0, last=0, **options).meta)["points"]
+    points = _json.loads(table(text, source, options, 1, 0, 0).meta)["points"]
     jobs = int(jobs) if executor is None or int(jobs) > 0 else 1
     return run_chunked(kind, text, source, options, points, executor, jobs, chunk_size, resume)
 

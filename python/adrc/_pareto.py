@@ -1,7 +1,9 @@
 """Pareto fronts of result tables (``adrc pareto``).
 
 C++ ``adrc::studies::pareto_front`` (include/adrc/studies/pareto.hpp) and
-``pareto_json`` (include/adrc/studies/pareto_report.hpp); docs/pareto.md.
+``pareto_json`` (include/adrc/studies/pareto_report.hpp); docs/pareto.md. The
+keywords are the table ``PARETO`` of _keywords.py, filled into a
+``ParetoOptions``.
 """
 import json as _json
 import os as _os
@@ -9,7 +11,8 @@ import os as _os
 import numpy as _np
 
 from . import _adrc
-from ._sweep import SweepResult, read_table
+from . import _keywords
+from ._table import SweepResult, read_table
 
 _WHICH = ("front", "dominated", "candidates", "rejected")
 
@@ -95,24 +98,6 @@ class ParetoResult:
         return _json.loads(self._json)
 
 
-def _objectives(minimize):
-    if isinstance(minimize, str):
-        return minimize
-    if not isinstance(minimize, (list, tuple)):
-        raise TypeError(f"minimize must be a str ('iae,int_u2') or a list of column names, "
-                        f"got {type(minimize).__name__}")
-    for i, m in enumerate(minimize):
-        if not isinstance(m, str):
-            raise TypeError(f"minimize[{i}] must be a column name (str), got {type(m).__name__}")
-    return ",".join(minimize)
-
-
-def _constraint(expr, name):
-    if expr is None or isinstance(expr, str):
-        return expr
-    raise TypeError(f"{name} must be a str (e.g. 'disk_margin >= 0.5, Ms <= 2'), got {type(expr).__name__}")
-
-
 def pareto(results, minimize, subject_to=None, where=None):
     """The Pareto front of a result table, as ``adrc pareto RESULTS --minimize ...``.
 
@@ -154,6 +139,7 @@ def pareto(results, minimize, subject_to=None, where=None):
         table = read_table(results)
     else:
         raise TypeError(f"results must be an adrc.SweepResult or a result table's path, got {type(results).__name__}")
-    r = _adrc.pareto(table._table, _objectives(minimize), _constraint(where, "where"),
-                     _constraint(subject_to, "subject_to"), table.source or "<table>")
+    given = _keywords.plain(_keywords.PARETO, {"minimize": minimize, "where": where, "subject_to": subject_to})
+    options = _keywords.fill(_adrc.ParetoOptions(), _keywords.PARETO, given)
+    r = _adrc.pareto(table._table, options, table.source or "<table>")
     return ParetoResult(table, r)

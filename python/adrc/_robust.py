@@ -2,13 +2,16 @@
 
 C++ ``adrc::studies::run_robust`` (include/adrc/studies/robust.hpp),
 ``worst_case`` (worst_case.hpp) and the report of robust_report.hpp;
-docs/robustness.md.
+docs/robustness.md. The keywords are the tables ``ROBUST``, ``STUDY`` and
+``WORST_CASE`` of _keywords.py, filled into a ``RobustOverrides``, a
+``SweepOptions`` and a ``WorstCaseOptions``.
 """
 import json as _json
-import sys as _sys
 
-from . import _adrc, _executor
-from ._sweep import SweepResult, _scenario_text
+from . import _adrc
+from . import _executor
+from . import _keywords
+from ._table import SweepResult, scenario_text
 
 
 def _number(v):
@@ -58,19 +61,10 @@ class RobustResult(SweepResult):
         raise KeyError(f"no group case={case!r}, disturbance={disturbance!r}")
 
 
-def _table(text, source, *, samples, method, seed, case, disturbance, analysis, simulation, cache, jobs, first,
-           last):
-    return _adrc.robust(text, source, int(samples or 0), method or "", None if seed is None else int(seed),
-                        "" if case is None else str(case), "" if disturbance is None else str(disturbance),
-                        bool(analysis), bool(simulation), int(jobs), int(first),
-                        _sys.maxsize if last is None else int(last), "" if cache is None else str(cache))
-
-
-def _robust_chunk(text, source, options, jobs, first, last):
-    return _table(text, source, jobs=jobs, first=first, last=last, **options).to_json()
-
-
-_executor.KINDS["robust"] = _robust_chunk
+def table(text, source, options, jobs, first, last):
+    """The native ResultTable of the samples [first, last) (last None: to the end); options: plain values."""
+    overrides = _keywords.fill(_adrc.RobustOverrides(), _keywords.ROBUST, options)
+    return _adrc.robust(text, source, overrides, _keywords.study_options(options, jobs, first, last))
 
 
 def robust(scenario, *, samples=None, method=None, seed=None, case=None, disturbance=None, analysis=True,
@@ -106,11 +100,12 @@ def robust(scenario, *, samples=None, method=None, seed=None, case=None, disturb
     -------
     RobustResult
     """
-    text, src = _scenario_text(scenario, source)
-    options = {"samples": None if samples is None else int(samples), "method": method, "seed": seed,
-               "case": case, "disturbance": disturbance, "analysis": bool(analysis),
-               "simulation": bool(simulation), "cache": None if cache is None else str(cache)}
-    return RobustResult(_executor.run_study("robust", _table, text, src, options, jobs=jobs, first=first, last=last,
+    text, src = scenario_text(scenario, source)
+    options = _keywords.plain(_keywords.ROBUST + _keywords.STUDY,
+                              {"samples": samples, "method": method, "seed": seed, "case": case,
+                               "disturbance": disturbance, "analysis": analysis, "simulation": simulation,
+                               "cache": cache})
+    return RobustResult(_executor.run_study("robust", text, src, options, jobs=jobs, first=first, last=last,
                                             executor=executor, chunk_size=chunk_size, resume=resume,
                                             whole="Monte Carlo"))
 
@@ -126,9 +121,11 @@ def worst_case(scenario, column, *, case=None, disturbance=None, samples=None, m
     ("unstable" or "simulation" when the loop breaks there), ``monte_carlo``
     (``worse_by``) and the evaluations.
     """
-    text, src = _scenario_text(scenario, source)
+    text, src = scenario_text(scenario, source)
     table = None if monte_carlo is None else monte_carlo._table
-    return _numbers(_json.loads(_adrc.worst_case(
-        text, src, int(samples or 0), method or "", None if seed is None else int(seed), str(column),
-        "" if case is None else str(case), "" if disturbance is None else str(disturbance), bool(analysis),
-        bool(simulation), int(global_evaluations), int(local_evaluations), table)))
+    given = {"samples": samples, "method": method, "seed": seed, "column": column, "case": case,
+             "disturbance": disturbance, "analysis": analysis, "simulation": simulation,
+             "global_evaluations": global_evaluations, "local_evaluations": local_evaluations}
+    overrides = _keywords.fill(_adrc.RobustOverrides(), _keywords.ROBUST, given)
+    options = _keywords.fill(_adrc.WorstCaseOptions(), _keywords.WORST_CASE, given)
+    return _numbers(_json.loads(_adrc.worst_case(text, src, overrides, options, table)))

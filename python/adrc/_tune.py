@@ -1,13 +1,16 @@
 """Tuning a box of scenario numbers (``adrc tune``).
 
 C++ ``adrc::studies::tune`` (include/adrc/studies/tune.hpp) and ``tune_json``
-(include/adrc/studies/tune_report.hpp); docs/tuning.md.
+(include/adrc/studies/tune_report.hpp); docs/tuning.md. The keywords are the
+table ``TUNE`` of _keywords.py, filled into a ``TuneOptions`` with the
+objective and the variables.
 """
 import json as _json
 import numbers as _numbers
 
 from . import _adrc
-from ._sweep import SweepResult, _scenario_text, _write_text
+from . import _keywords
+from ._table import SweepResult, scenario_text, write_text
 
 
 class TuneResult:
@@ -83,21 +86,18 @@ class TuneResult:
         """
         if not self.feasible:
             raise ValueError(f"no feasible point in {self.evaluations['total']} evaluations: no tuned scenario to write")
-        return _write_text(self.tuned_toml, path)
+        return write_text(self.tuned_toml, path)
 
     def to_dict(self):
         """The object of ``adrc tune --json`` (the same JSON, without ``wrote``)."""
         return _json.loads(self._json)
 
 
-def _number(v, what, integral=False):
-    """v as a float (an int if integral, >= 0); a TypeError or ValueError naming it otherwise."""
-    kind = _numbers.Integral if integral else _numbers.Real
-    if isinstance(v, bool) or not isinstance(v, kind):
-        raise TypeError(f"{what} must be {'an int' if integral else 'a number'}, got {type(v).__name__}")
-    if integral and v < 0:
-        raise ValueError(f"{what} = {v}: expected >= 0 (0: the default budget)")
-    return int(v) if integral else float(v)
+def _number(v, what):
+    """v as a float; a TypeError naming it otherwise."""
+    if isinstance(v, bool) or not isinstance(v, _numbers.Real):
+        raise TypeError(f"{what} must be a number, got {type(v).__name__}")
+    return float(v)
 
 
 def _variables(vary):
@@ -179,8 +179,11 @@ def tune(scenario, vary, minimize=None, maximize=None, subject_to=None, case=Non
         raise TypeError(f"the objective must be a column name (str), got {type(objective).__name__}")
     if subject_to is not None and not isinstance(subject_to, str):
         raise TypeError(f"subject_to must be a str (e.g. 'disk_margin >= 0.5'), got {type(subject_to).__name__}")
-    text, src = _scenario_text(scenario, source)
-    r = _adrc.tune(text, src, _variables(vary), objective, maximize is not None, subject_to or "",
-                   "" if case is None else str(case), "" if disturbance is None else str(disturbance),
-                   _number(global_evals, "global_evals", True), _number(local_evals, "local_evals", True))
-    return TuneResult(r)
+    text, src = scenario_text(scenario, source)
+    variables = _variables(vary)
+    o = _keywords.fill(_adrc.TuneOptions(), _keywords.TUNE,
+                       {"subject_to": subject_to, "case": case, "disturbance": disturbance,
+                        "global_evals": global_evals, "local_evals": local_evals})
+    o.variables = [_adrc.TuneVariable.parse(v) for v in variables]
+    o.objective, o.maximize = objective, maximize is not None
+    return TuneResult(_adrc.tune(text, src, o))

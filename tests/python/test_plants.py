@@ -66,7 +66,7 @@ def test_every_registered_plant_is_reachable(name):
         if not p["derived"]:
             again = adrc.PlantSpec.builtin(name, **{p["name"]: p["default"]})
             assert again.parameters == spec.parameters
-    model = adrc._plant(name)  # the design model design(name, ...) uses
+    model = adrc._plants.design_model(name)  # the design model design(name, ...) uses
     # Its inputs and outputs are the plant's; it may have fewer states (the
     # IWP's model leaves out its actuator).
     assert (model.m, model.r) == (spec.m, spec.r) and model.n <= spec.n
@@ -79,7 +79,7 @@ def test_every_registered_plant_simulates_under_its_design(name):
     spec = adrc.PlantSpec.builtin(name)
     # LQ with Q = I, R = 1 on the design model; the observer 5x faster than
     # the fastest LQ pole (and at least 50 rad/s).
-    model = adrc._plant(name)
+    model = adrc._plants.design_model(name)
     n = model.n
     _, _, lq = adrc.lqr(model.A, model.Bu, np.eye(n), 1.0)
     omega = 5 * max(10.0, np.abs(lq).max())
@@ -127,15 +127,15 @@ def test_design_by_linearization_of_equations():
     # truncation and ~eps/h rounding (h ~ 6e-6), about 1e-10 here.
     spec = case_study_equations()
     for a in (0.0, 0.5):
-        m = adrc._plant(spec, operating_point={"x": [a, 0.0]})
+        m = adrc._plants.design_model(spec, operating_point={"x": [a, 0.0]})
         np.testing.assert_allclose(m.A, [[0, 1], [(1 + math.cos(a)) / 40, 2 / 40]], rtol=0, atol=1e-8)
         np.testing.assert_allclose(m.Bu, [[0], [10.5]], rtol=0, atol=1e-8)
         np.testing.assert_array_equal(m.Bf, [[0], [1]])  # the input's channel (sim::input_channels)
         np.testing.assert_allclose(m.C, [[1, 0]], rtol=0, atol=1e-8)
     # The same point as a tuple (x, u, d); Bf given; the builtin linearized on request.
-    m = adrc._plant(spec, operating_point=([0.5, 0.0], [0.0], [0.0]), Bf=np.eye(2))
+    m = adrc._plants.design_model(spec, operating_point=([0.5, 0.0], [0.0], [0.0]), Bf=np.eye(2))
     assert m.Bf.shape == (2, 2) and m.A[1, 0] == pytest.approx((1 + math.cos(0.5)) / 40, abs=1e-8)
-    lin = adrc._plant("case_study", model="linearized")
+    lin = adrc._plants.design_model("case_study", model="linearized")
     np.testing.assert_allclose(lin.A, [[0, 1], [2 / 40, 2 / 40]], rtol=0, atol=1e-8)
     np.testing.assert_allclose(lin.Bu, [[0], [10.5]], rtol=0, atol=1e-8)  # the true gain, not b0 = 10
     # design() takes the linearization: the LQ gain of the hand-written model.
@@ -281,7 +281,7 @@ def test_callable_arrays_kept_or_changed_by_f_are_not_reused(builtin_iae):
 
 def test_callable_design_by_linearization():
     spec = adrc.callable_plant(case_study_f, 2, 1, 1)
-    m = adrc._plant(spec, operating_point={"x": [0.5, 0.0]})
+    m = adrc._plants.design_model(spec, operating_point={"x": [0.5, 0.0]})
     # Eq. (15)'s Jacobians by hand, as for the equations (same tolerance).
     np.testing.assert_allclose(m.A, [[0, 1], [(1 + math.cos(0.5)) / 40, 2 / 40]], rtol=0, atol=1e-8)
     np.testing.assert_allclose(m.Bu, [[0], [10.5]], rtol=0, atol=1e-8)
