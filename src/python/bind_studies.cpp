@@ -1,6 +1,6 @@
 // Bindings of the studies layer: the result table (studies/result_table.hpp),
 // `adrc sweep` (studies/sweep.hpp), `adrc pareto` (studies/pareto.hpp) and
-// `adrc tune` (studies/tune.hpp). The Python layer (python/adrc/_sweep.py,
+// `adrc tune` (studies/tune.hpp). The Python layer (python/adrc/_table.py,
 // _pareto.py, _tune.py) builds the SweepResult, ParetoResult and TuneResult,
 // numpy columns and pandas.
 #include <pybind11/numpy.h>
