@@ -96,7 +96,7 @@ class Result:
 
 
 class ScenarioRun:
-    """Every Gamma case under every disturbance case of a scenario (``report::ScenarioRun``).
+    """Every Gamma case under every disturbance case of a scenario (``studies::ScenarioRun``).
 
     Attributes
     ----------
