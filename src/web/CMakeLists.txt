@@ -7,9 +7,18 @@
 if(NOT EMSCRIPTEN AND (NOT ADRC_BUILD_TESTS OR ADRC_SANITIZE))
   return()
 endif()
-add_library(adrc_web_facade STATIC facade.cpp)
+# The result-table reader of the studies library (result_table.cpp: fmt and
+# nlohmann-json only) is compiled in: the module has no adrc_studies (NLopt,
+# threads), and the twin compiles the same source. Under emscripten it is
+# given std::from_chars for double (wasm_from_chars.hpp).
+set(ADRC_WEB_TABLE_READER ${PROJECT_SOURCE_DIR}/src/studies/result_table.cpp)
+add_library(adrc_web_facade STATIC facade.cpp ${ADRC_WEB_TABLE_READER})
+if(EMSCRIPTEN)
+  set_source_files_properties(${ADRC_WEB_TABLE_READER} PROPERTIES COMPILE_OPTIONS
+                              "-include;${CMAKE_CURRENT_SOURCE_DIR}/wasm_from_chars.hpp")
+endif()
 target_link_libraries(adrc_web_facade PUBLIC adrc::report adrc::io PRIVATE nlohmann_json::nlohmann_json
-                      tomlplusplus::tomlplusplus)
+                      tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_options(adrc_web_facade PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(adrc_web_facade PRIVATE ADRC_WEB_VERSION="${PROJECT_VERSION}")
 

@@ -6,7 +6,9 @@
 
 EMSCRIPTEN_BINDINGS(adrc_web) {
   emscripten::function("version", &adrc::web::version);
+  emscripten::function("describe", &adrc::web::describe);
   emscripten::function("controls", &adrc::web::controls);
   emscripten::function("evaluate", &adrc::web::evaluate);
   emscripten::function("emit_header", &adrc::web::emit_header);
+  emscripten::function("read_table", &adrc::web::read_table);
 }

@@ -20,6 +20,8 @@
 #include "adrc/report/loop_figures.hpp"
 #include "adrc/report/run.hpp"
 #include "adrc/report/tables.hpp"
+#include "adrc/sim/metrics.hpp"
+#include "adrc/studies/result_table.hpp"
 
 namespace adrc::web {
 namespace {
@@ -49,7 +51,8 @@ struct Request {
   std::string text, source;
 };
 
-Request read_request(const std::string& request_json) {
+// The request's object, its "text" and "source", nothing applied.
+Request read_body(const std::string& request_json) {
   Request r;
   try {
     r.body = json::parse(request_json);
@@ -61,6 +64,11 @@ Request read_request(const std::string& request_json) {
   if (text == r.body.end() || !text->is_string()) throw Failure{"request", "the request has no \"text\" string"};
   r.source = r.body.value("source", std::string("<string>"));
   r.text = text->get<std::string>();
+  return r;
+}
+
+Request read_request(const std::string& request_json) {
+  Request r = read_body(request_json);
   const auto text_set = r.body.find("set_text");
   if (text_set != r.body.end()) {
     if (!text_set->is_array()) throw Failure{"request", "\"set_text\" is not an array of [path, string]"};
@@ -233,9 +241,55 @@ json loops_json(const std::vector<io::CaseAnalysis>& cases, bool both) {
   return out;
 }
 
+const char* of_name(sim::MetricOf of) {
+  switch (of) {
+    case sim::MetricOf::output: return "output";
+    case sim::MetricOf::input: return "input";
+    case sim::MetricOf::run: break;
+  }
+  return "run";
+}
+
+const char* format_name(sim::MetricFormat f) {
+  switch (f) {
+    case sim::MetricFormat::sci: return "sci";
+    case sim::MetricFormat::seconds: return "seconds";
+    case sim::MetricFormat::percent: return "percent";
+    case sim::MetricFormat::flag: break;
+  }
+  return "flag";
+}
+
 }  // namespace
 
 std::string version() { return ADRC_WEB_VERSION; }
+
+std::string describe() {
+  return reply([] {
+    json metrics = json::array();
+    for (const sim::MetricInfo& m : sim::kMetrics)
+      metrics.push_back(json{{"name", std::string(m.name)},
+                             {"label", std::string(m.label)},
+                             {"unit", std::string(m.unit)},
+                             {"description", std::string(m.description)},
+                             {"of", of_name(m.of)},
+                             {"format", format_name(m.format)}});
+    // The loop analysis's descriptor table goes here, as "loop_outputs": one
+    // entry per output in the same form (the page takes columns from either).
+    return json{{"version", ADRC_WEB_VERSION}, {"metrics", metrics}};
+  });
+}
+
+std::string read_table(const std::string& request_json) {
+  return reply([&] {
+    const Request r = read_body(request_json);
+    try {
+      return studies::to_json(studies::read_table(r.text, r.source));
+    } catch (const studies::TableError& e) {
+      throw Failure{"table", e.what()};
+    }
+  });
+}
 
 std::string controls(const std::string& request_json) {
   return reply([&] {

@@ -10,7 +10,7 @@
 // before it is parsed, and "set_text": [[path, string], ...], strings replaced
 // by io::set_string (the discretization, the integrator). Every reply is an object with "ok": true, or "ok":
 // false with "error" (the message the CLI prints after "adrc: error: ") and
-// "stage" (request, scenario, design, simulation, analysis, header). No
+// "stage" (request, scenario, design, simulation, analysis, header, table). No
 // function throws; numbers that are not finite are written as null.
 #pragma once
 
@@ -46,6 +46,24 @@ std::string evaluate(const std::string& request_json);
 // `adrc design --emit-header` of one case: {"ok", "header", "file_name"}.
 // Optional: "case" (the Gamma case's name), "double" (bool), "fixed_point" (bool).
 std::string emit_header(const std::string& request_json);
+
+// A result table of `adrc sweep` (CSV or JSON), read by the studies library's
+// reader (studies::read_table, result_table.hpp): the request {"text",
+// "source"} (the name messages start with), the reply the table as the
+// sweep's JSON writes it: {"ok", "meta", "columns": [{"name", "kind": "number"
+// | "text"}], "rows": [{name: value}]}, a number cell a number, null when
+// missing, "inf" / "-inf"; a text cell a string. A table the reader refuses
+// is stage "table" with the reader's message (what `adrc merge` prints).
+std::string read_table(const std::string& request_json);
+
+// The descriptor tables the page builds its columns from:
+//   {"ok", "version", "metrics": [{"name", "label", "unit", "description",
+//    "of": "output" | "input" | "run", "format": "sci" | "seconds" |
+//    "percent" | "flag"}]}  (sim::kMetrics, in its order: the keys of
+//    evaluate's "metrics" cases; "of" says whether the value is an array per
+//    output, per input, or one number)
+// The loop analysis's outputs will follow as "loop_outputs", in the same form.
+std::string describe();
 
 // The library's version ("0.1.0").
 std::string version();
