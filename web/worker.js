@@ -1,7 +1,8 @@
 // The web tuner's worker: owns the WebAssembly module (adrc_web.js, the
 // facade of src/web/facade.hpp) and runs its functions off the page's thread.
 //
-// Messages in:  {id, fn: 'controls'|'evaluate'|'emit_header'|'version', request, lane?}
+// Messages in:  {id, fn: 'controls'|'evaluate'|'emit_header'|'read_table'|'describe'|'version', request, lane?}
+//               (describe and version take no request)
 // Messages out: {id, fn, reply (parsed JSON), ms (time in the module)}
 //               {id, fn, superseded: true} for a request dropped unrun
 //               {ready: true, version, ms} once, when the module is loaded
@@ -16,6 +17,7 @@ const t0 = performance.now();
 let M = null;
 const queue = [];
 let scheduled = false;
+const FUNCTIONS = ['controls', 'evaluate', 'emit_header', 'read_table', 'describe', 'version'];
 
 createAdrc().then(
   (m) => {
@@ -40,7 +42,9 @@ function pump() {
   const start = performance.now();
   let reply;
   try {
-    const out = job.fn === 'version' ? JSON.stringify({ ok: true, version: M.version() }) : M[job.fn](JSON.stringify(job.request));
+    const out = job.fn === 'version' ? JSON.stringify({ ok: true, version: M.version() })
+      : job.fn === 'describe' ? M.describe()
+      : M[job.fn](JSON.stringify(job.request));
     reply = JSON.parse(out);
   } catch (e) {
     reply = { ok: false, stage: 'request', error: 'the module failed: ' + (e && e.message ? e.message : e) };
@@ -51,7 +55,7 @@ function pump() {
 
 onmessage = (ev) => {
   const job = ev.data;
-  if (!['controls', 'evaluate', 'emit_header', 'version'].includes(job.fn)) {
+  if (!FUNCTIONS.includes(job.fn)) {
     postMessage({ id: job.id, fn: job.fn, reply: { ok: false, stage: 'request', error: 'unknown function ' + job.fn } });
     return;
   }
