@@ -44,7 +44,8 @@
 //                      evaluate replies applied (ok or not), body[data-good]
 //                      the good ones (the test waits on them)
 //   #plot-y, #plot-e, #plot-u, #plot-dhat, #plot-mag, #plot-phase, #plot-poles
-//   window.adrcTuner.result  the last good evaluate reply (read-only)
+//   window.adrcTuner.result  the last good evaluate reply (read-only);
+//   window.adrcTuner.sweep   the sweep overlay's table, as read_table() replied
 import { $, fillSelect } from './app/dom.js';
 import { ready, call } from './app/rpc.js';
 import { S, T } from './app/state.js';
@@ -56,7 +57,7 @@ import { drawAll, drawFrames } from './app/draw.js';
 import { setDescriptors } from './app/columns.js';
 import { pin, unpin } from './app/compare.js';
 import { exportToml, exportHeader } from './app/export.js';
-import { loadSweep, drawSweep } from './app/sweep.js';
+import { loadSweep, drawSweep, sweepTable } from './app/sweep.js';
 
 // The default: the sampled case study, with the plant integrated at h = Ts
 // (examples/web_case_study.toml) where the site has it.
@@ -145,7 +146,13 @@ async function main() {
   }
 }
 
-// Read-only access for tests and the console: the last good evaluate reply.
-window.adrcTuner = { timings: T, get result() { return S.result && S.result.reply; }, get set() { return [...S.set.entries()]; } };
+// Read-only access for tests and the console: the last good evaluate reply,
+// the values set, the sweep overlay's table (the read_table reply).
+window.adrcTuner = {
+  timings: T,
+  get result() { return S.result && S.result.reply; },
+  get set() { return [...S.set.entries()]; },
+  get sweep() { return sweepTable(); },
+};
 
 main();

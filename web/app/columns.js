@@ -27,8 +27,11 @@ const LOOP_OUTPUTS = [
     description: 'the phase margin at plant input 1, loop at a time' },
 ];
 
-const OF = { output: ', of output 0', input: ', of input 0', run: '' };
-const headTitle = (d) => `${d.name}: ${d.description}${d.unit ? ` [${d.unit}]` : ''}${OF[d.of] || ''}`;
+const OF = { output: 'output 0', input: 'input 0' };
+const headTitle = (d) => {
+  const what = [d.unit, OF[d.of]].filter(Boolean).join(', ');
+  return `${d.name}: ${d.description}${what ? ` (${what})` : ''}`;
+};
 
 // A value as the table writes it, by the descriptor's format.
 function formatted(d, v) {

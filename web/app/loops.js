@@ -75,7 +75,7 @@ export function drawLoops(r, styles) {
     series: phS, logx: true, title: "phase L [deg]; PM marked (values in the table)", xlabel: 'ω [rad/s]',
     marks: phMarks, hlines: [{ y: -180, color: '#888' }, { y: 180, color: '#888' }], vlines: vl,
   });
-  drawPoles(r, styles, kind, analysis);
+  drawPoles(r, styles, kind);
   drawSlowest(r, kind, analysis);
 }
 

@@ -36,6 +36,9 @@ export async function loadSweep(file) {
   drawSweep();
 }
 
+// The table shown (the read_table reply), or null.
+export const sweepTable = () => sweep;
+
 // The canvas to measure with the others (drawAll), when it is drawn.
 export const sweepCanvases = () => (sweep && $('sweep-panel').open ? [$('plot-sweep')] : []);
 
