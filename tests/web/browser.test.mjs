@@ -2,8 +2,8 @@
 // by a static server of its own, driven by playwright-core in Debian's
 // chromium. It checks that the page is interactive, that a slider's result
 // equals the native CLI's on the exported TOML, the warnings and the error
-// messages (the CLI's words), the exports, and takes the screenshot of
-// docs/web_tuner.md.
+// messages (the CLI's words), the exports, the sweep overlay's tables (read
+// by the module's reader), and takes the screenshot of docs/web_tuner.md.
 //
 //   cd /work/main && node --test tests/web/browser.test.mjs
 //
@@ -390,6 +390,45 @@ else describe('web tuner in chromium', { timeout: 120000 }, () => {
     assert.equal(await visibleText('#error-text'), native.error);
     assert.equal(await metricsHtml(), before);
     assert.equal(await page.$eval('#scenario-select', (s) => s.value), SCENARIO);
+  });
+
+  it('reads a sweep table (CSV and JSON of adrc sweep) with the library reader, and shows its message for a bad one', async () => {
+    // A small sweep of the scenario's Γ entry, written by the CLI in both forms.
+    const sweep = cli(['sweep', '--case', 'diag(1,10)', '--disturbance', 'sin', '--vary', `${GAMMA}=0..100:3`,
+      '--csv', 'sweep.csv', '--json', 'sweep.json', '-q'], SCENARIO, original);
+    assert.equal(sweep.status, 0, sweep.stderr);
+    const table = JSON.parse(fs.readFileSync(path.join(tmp, 'sweep.json'), 'utf8'));
+    assert.equal(table.rows.length, 3);
+    await page.click('#sweep-panel summary');
+    for (const file of ['sweep.csv', 'sweep.json']) {
+      await page.setInputFiles('#sweep-file', path.join(tmp, file));
+      await page.waitForFunction((t) => document.getElementById('sweep-info').textContent === t, `${file}: 3 rows`);
+      // The page's table is the CLI's, read back by the module (numbers bit for bit).
+      const shown = await page.evaluate(() => window.adrcTuner.sweep);
+      assert.deepEqual(shown.columns, table.columns, file);
+      assert.deepEqual(shown.rows, table.rows, file);
+      if (file.endsWith('.json')) assert.deepEqual(shown.meta, table.meta);
+      // x: the sweep's axis, y: the IAE; the number columns only.
+      assert.equal(await page.$eval('#sweep-x', (s) => s.value), GAMMA);
+      assert.equal(await page.$eval('#sweep-y', (s) => s.value), 'iae');
+      const options = await page.$$eval('#sweep-x option', (o) => o.map((x) => x.value));
+      assert.ok(!options.includes('case') && !options.includes('status') && options.includes('max_abs_u'), options.join());
+    }
+    // A bad table: the reader's message, as `adrc merge` prints it; the overlay keeps its table.
+    const bad = [['bad.csv', `point,case,iae\n0,"diag(1,10)",1\n1,"diag(1,10)"\n`],
+      ['bad.json', '{"columns": [{"name": "iae", "kind": "number"}], "rows": [{"iae": "abc"}]}']];
+    for (const [name, text] of bad) {
+      const native = cli(['merge'], name, text);
+      assert.notEqual(native.status, 0);
+      assert.ok(native.error && native.error.startsWith(`${name}:`), native.stderr);
+      await page.setInputFiles('#sweep-file', { name, mimeType: 'text/plain', buffer: Buffer.from(text) });
+      await page.waitForSelector('#error:not([hidden])');
+      assert.equal(await visibleText('#error-text'), native.error);
+      assert.equal(await page.$eval('#error-stage', (e) => e.textContent), ' (table)');
+      assert.equal(await page.$eval('#sweep-info', (e) => e.textContent), 'sweep.json: 3 rows');
+      await page.click('#error-close');
+    }
+    await page.click('#sweep-panel summary');
   });
 
   it('downloads a header, and shows why a continuous design has none', async () => {

@@ -363,3 +363,101 @@ test('bad requests: the same error, with the stage and the CLI wording, from bot
   assert.equal(ok.ok, true, ok.error);
   assert.equal(ok.header, okNative.header, 'the same header from both builds');
 });
+
+test('describe: the same descriptor tables from both builds, the keys of the metrics evaluate returns', async () => {
+  const M = await loadModule();
+  const w = JSON.parse(M.describe());
+  const n = JSON.parse(execFileSync(nativeEval, ['describe']).toString());
+  assert.deepEqual(w, n);
+  assert.equal(w.ok, true);
+  assert.equal(w.version, M.version());
+  assert.ok(w.metrics.length >= 10, `${w.metrics.length} metrics`);
+  for (const d of w.metrics) {
+    assert.deepEqual(Object.keys(d), ['name', 'label', 'unit', 'description', 'of', 'format'], d.name);
+    assert.ok(['output', 'input', 'run'].includes(d.of), `${d.name}: of ${d.of}`);
+    assert.ok(['sci', 'seconds', 'percent', 'flag'].includes(d.format), `${d.name}: format ${d.format}`);
+  }
+  assert.deepEqual(w.metrics.find((d) => d.name === 'iae'),
+    { name: 'iae', label: 'IAE', unit: '[e] s', description: 'integral of |e| dt, eq. (19)', of: 'output', format: 'sci' });
+  // Every metric is a key of evaluate's metrics cases, in the table's order:
+  // an array per output or input, one number (or null) for the run.
+  const file = 'paper_case_study_sampled.toml';
+  const text = fs.readFileSync(path.join(webDir, 'scenarios', file), 'utf8');
+  const r = JSON.parse(M.evaluate(JSON.stringify({ text, source: file, points: 50, analyze: false })));
+  assert.equal(r.ok, true, r.error);
+  const c = r.metrics.cases[0];
+  const names = w.metrics.map((d) => d.name);
+  assert.deepEqual(Object.keys(c).filter((k) => names.includes(k)), names);
+  for (const d of w.metrics) assert.equal(Array.isArray(c[d.name]), d.of !== 'run', d.name);
+});
+
+test('read_table: the studies reader in both builds, the same tables and the same messages', async () => {
+  const M = await loadModule();
+  const both = (text, source) => {
+    const req = { text, source };
+    const w = JSON.parse(M.read_table(JSON.stringify(req)));
+    const n = native('read_table', req);
+    assert.deepEqual(w, n, `${source}: the builds differ`);
+    return w;
+  };
+  // CSV: quoting, missing numbers, infinities, a leading '+', subnormals, CRLF,
+  // text columns (quoted, or a field that is not a whole number: hex, nan).
+  const csv = 'point,axis,case,"a,b",iae,note\r\n' +
+    '0,0.1,"diag(1,10)",1e-320,inf,"say ""hi"""\r\n' +
+    '1,+2.5e3,conventional,,-inf,0x1\r\n' +
+    '\r\n' +
+    '2,1.7976931348623157e308,"x\ny",5e-324,4.9406564584124654e-324,nan\r\n';
+  const t = both(csv, 'sweep.csv');
+  assert.equal(t.ok, true, t.error);
+  assert.deepEqual(t.columns, [
+    { name: 'point', kind: 'number' }, { name: 'axis', kind: 'number' }, { name: 'case', kind: 'text' },
+    { name: 'a,b', kind: 'number' }, { name: 'iae', kind: 'number' }, { name: 'note', kind: 'text' }]);
+  assert.deepEqual(t.rows.map((r) => r.case), ['diag(1,10)', 'conventional', 'x\ny']);
+  assert.deepEqual(t.rows.map((r) => r.iae), ['inf', '-inf', 5e-324]);
+  assert.deepEqual(t.rows.map((r) => r['a,b']), [1e-320, null, 5e-324]);
+  assert.deepEqual(t.rows.map((r) => r.axis), [0.1, 2500, 1.7976931348623157e308]);
+  assert.deepEqual(t.rows.map((r) => r.note), ['say "hi"', '0x1', 'nan']);
+  // JSON (adrc sweep --json): the declared kinds, null and "inf" kept, the meta.
+  const json = JSON.stringify({
+    meta: { scenario: 'x', axes: ['axis'] },
+    columns: [{ name: 'point', kind: 'number' }, { name: 'case', kind: 'text' }, { name: 'iae', kind: 'number' }],
+    rows: [{ point: 0, case: '1', iae: 0.5 }, { point: 1, case: 'b', iae: null }, { point: 2, case: 'c', iae: '-inf' }, { point: 3 }],
+  });
+  const j = both('  \n' + json, 'sweep.json');
+  assert.equal(j.ok, true, j.error);
+  assert.deepEqual(j.meta, { scenario: 'x', axes: ['axis'] });
+  assert.deepEqual(j.rows, [{ point: 0, case: '1', iae: 0.5 }, { point: 1, case: 'b', iae: null },
+    { point: 2, case: 'c', iae: '-inf' }, { point: 3, case: '', iae: null }]);
+  // The CSV of a table reads back as its JSON (the numbers bit for bit).
+  const header = 'point,case,iae\n';
+  const fromCsv = both(header + j.rows.map((r) => [r.point, `"${r.case}"`, r.iae ?? ''].join(',')).join('\n'), 'back.csv');
+  assert.deepEqual(fromCsv.rows, j.rows);
+  assert.deepEqual(fromCsv.columns, j.columns);
+  // Refused tables: the reader's message (source, line, what was expected), stage "table".
+  const bad = [
+    ['', 'empty.csv', /^empty\.csv: empty: expected a header row/],
+    ['a,b\n1,2\n3\n', 'short.csv', /^short\.csv:3: 1 fields, expected 2 \(the header's\)$/],
+    ['a,b\n1,"2\n', 'open.csv', /^open\.csv:2: a quoted field is not closed$/],
+    ['a,b\n1,x"y"\n', 'quote.csv', /^quote\.csv:2: a quote inside an unquoted field$/],
+    ['a,a\n1,2\n', 'twice.csv', /^twice\.csv:1: column "a" appears twice$/],
+    ['a,,c\n1,2,3\n', 'noname.csv', /^noname\.csv:1: column 2 has no name$/],
+    ['{"columns": [', 'broken.json', /^broken\.json: not valid JSON: /],
+    ['{"rows": []}', 'nocols.json', /^nocols\.json: expected an object with "columns" \(an array\)$/],
+    ['{"columns": [{"name": "x", "kind": "date"}], "rows": []}', 'kind.json', /^kind\.json: columns\[0\]: expected/],
+    ['{"columns": [{"name": "x", "kind": "number"}], "rows": [{"x": "abc"}]}', 'cell.json',
+      /^cell\.json: rows\[0\]\["x"\]: expected a number, null, "inf" or "-inf", found "abc"$/],
+    ['{"columns": [{"name": "x", "kind": "number"}], "rows": [{"y": 1}]}', 'key.json', /^key\.json: rows\[0\]: "y" is not a column$/],
+  ];
+  for (const [text, source, message] of bad) {
+    const r = both(text, source);
+    assert.equal(r.ok, false, source);
+    assert.equal(r.stage, 'table', `${source}: ${r.error}`);
+    assert.match(r.error, message);
+  }
+  // A request that is not one: the facade's own stage.
+  for (const req of ['{not json', JSON.stringify({ source: 'x.csv' })]) {
+    const w = JSON.parse(M.read_table(req));
+    assert.deepEqual(w, JSON.parse(execFileSync(nativeEval, ['read_table'], { input: req }).toString()));
+    assert.equal(w.stage, 'request');
+  }
+});
