@@ -379,15 +379,15 @@ test('describe: the same descriptor tables from both builds, the keys of the met
   }
   assert.deepEqual(w.metrics.find((d) => d.name === 'iae'),
     { name: 'iae', label: 'IAE', unit: '[e] s', description: 'integral of |e| dt, eq. (19)', of: 'output', format: 'sci' });
-  // Every metric is a key of evaluate's metrics cases, in the table's order:
-  // an array per output or input, one number (or null) for the run.
+  // Every metric is a key of evaluate's metrics cases (which has its keys
+  // sorted): an array per output or input, one number (or null) for the run.
   const file = 'paper_case_study_sampled.toml';
   const text = fs.readFileSync(path.join(webDir, 'scenarios', file), 'utf8');
   const r = JSON.parse(M.evaluate(JSON.stringify({ text, source: file, points: 50, analyze: false })));
   assert.equal(r.ok, true, r.error);
   const c = r.metrics.cases[0];
   const names = w.metrics.map((d) => d.name);
-  assert.deepEqual(Object.keys(c).filter((k) => names.includes(k)), names);
+  assert.deepEqual(Object.keys(c).filter((k) => names.includes(k)).sort(), [...names].sort());
   for (const d of w.metrics) assert.equal(Array.isArray(c[d.name]), d.of !== 'run', d.name);
 });
 
