@@ -1,11 +1,13 @@
 // std::from_chars for double, and where the standard library lacks it
 // (emscripten 3.1.6's libc++, the web tuner's build) the same contract from
 // strtod in the C locale: no leading space or '+', no hex ("0x1" stops after
-// the 0), a result out of range is std::errc::result_out_of_range.
+// the 0), a result out of range is std::errc::result_out_of_range; a subnormal
+// result (strtod sets ERANGE for it, std::from_chars does not) is a value.
 #pragma once
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <system_error>
@@ -29,7 +31,7 @@ inline std::from_chars_result from_chars(const char* first, const char* last, do
   const double r = std::strtod(p, &end);
   if (end == p) return {first, std::errc::invalid_argument};
   const char* ptr = first + (end - p);
-  if (errno == ERANGE) return {ptr, std::errc::result_out_of_range};
+  if (errno == ERANGE && !(std::isfinite(r) && r != 0)) return {ptr, std::errc::result_out_of_range};
   v = r;
   return {ptr, std::errc()};
 #else

@@ -1,8 +1,9 @@
 # studies: running scenarios (run, analyze) and studies over many points (sweep,
 # robust, tune, the worst case, Pareto). The WebAssembly build (the web tuner)
-# takes only what the page runs: no NLopt, no threads.
+# takes only what the page runs (a scenario's run and analysis, the result
+# table's reader): no NLopt, no threads.
 if(EMSCRIPTEN)
-  add_library(adrc_studies STATIC run.cpp analyze.cpp)
+  add_library(adrc_studies STATIC run.cpp analyze.cpp pool.cpp result_table.cpp)
 else()
   file(GLOB ADRC_STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(adrc_studies STATIC ${ADRC_STUDIES_SOURCES})

@@ -1,4 +1,5 @@
 #include "adrc/studies/result_table.hpp"
+#include "../scenario/from_chars.hpp"
 
 #include <fmt/format.h>
 
@@ -191,7 +192,7 @@ ResultTable read_json(std::string_view text, const std::string& source) {
 bool parse_number(std::string_view s, double& v) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  const auto r = scenario::detail::from_chars(s.data(), s.data() + s.size(), v);  // emscripten has no std:: one
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && !std::isnan(v);
 }
 
