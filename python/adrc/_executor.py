@@ -28,13 +28,14 @@ import uuid as _uuid
 from . import _adrc
 from ._table import SweepResult
 
-#: kind -> the module (of this package) that runs it. Each has
-#: ``table(text, source, options, jobs, first, last)``: the native ResultTable
-#: of the points [first, last) (last None: to the end; ``jobs``: threads, which
-#: the table does not depend on), ``options`` being the study's plain values.
-#: A static table: the modules are imported when a study of theirs runs (they
-#: import this one), and a worker process finds them by name.
-KINDS = {"sweep": "._sweep", "robust": "._robust"}
+#: kind -> the module (of this package) that runs it: the kinds are the C++
+#: engine's registry (include/adrc/studies/kinds.hpp), kind K run by module
+#: ``_K``. Each has ``table(text, source, options, jobs, first, last)``: the
+#: native ResultTable of the points [first, last) (last None: to the end;
+#: ``jobs``: threads, which the table does not depend on), ``options`` being
+#: the study's plain values. The modules are imported when a study of theirs
+#: runs (they import this one), and a worker process finds them by name.
+KINDS = {kind: "._" + kind for kind in _adrc.study_kinds()}
 
 
 def study(kind):

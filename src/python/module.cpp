@@ -3,10 +3,12 @@
 #include <pybind11/numpy.h>
 
 #include "adrc/design/error.hpp"
+#include "adrc/design/loop_outputs.hpp"
 #include "adrc/scenario/scenario.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/sim/equations.hpp"
 #include "adrc/sim/error.hpp"
+#include "adrc/studies/kinds.hpp"
 #include "bindings.hpp"
 
 namespace adrc::python {
@@ -73,6 +75,32 @@ py::list metric_table() {
   return out;
 }
 
+// design::kLoopOutputs as dicts (the loop analysis's outputs, described once).
+py::list loop_output_table() {
+  py::list out;
+  for (const design::LoopOutputInfo& o : design::kLoopOutputs) {
+    py::dict d;
+    d["name"] = std::string(o.name);
+    d["label"] = std::string(o.label);
+    d["unit"] = std::string(o.unit);
+    d["description"] = std::string(o.description);
+    d["of"] = o.of == design::LoopOutputOf::input ? "input" : "loop";
+    d["better"] = o.better == design::Sense::lower    ? "lower"
+                  : o.better == design::Sense::higher ? "higher"
+                  : o.better == design::Sense::magnitude ? "magnitude"
+                                                         : "none";
+    d["sampled_only"] = o.sampled_only;
+    out.append(d);
+  }
+  return out;
+}
+
+py::list study_kinds() {
+  py::list out;
+  for (const studies::StudyKind& k : studies::study_kinds()) out.append(std::string(k.name));
+  return out;
+}
+
 void bad_choice(const std::string& what, const std::string& got, const std::string& accepted) {
   throw py::value_error(what + " must be one of " + accepted + ", got '" + got + "'");
 }
@@ -99,6 +127,11 @@ PYBIND11_MODULE(_adrc, m) {
     m.attr(name).attr("__module__") = "adrc";
   m.def("metric_table", &adrc::python::metric_table,
         "The metric table (include/adrc/sim/metrics.hpp): name, label, unit, description, of");
+  m.def("loop_output_table", &adrc::python::loop_output_table,
+        "The loop analysis's outputs (include/adrc/design/loop_outputs.hpp): name, label, unit, description, of, "
+        "better, sampled_only");
+  m.def("study_kinds", &adrc::python::study_kinds,
+        "The study kinds of the engine's registry (include/adrc/studies/kinds.hpp), by name");
 
   adrc::python::bind_options(m);
   adrc::python::bind_design(m);
