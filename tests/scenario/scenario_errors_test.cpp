@@ -1,13 +1,20 @@
 // Bad input: every error is a ScenarioError naming the file, the key and the
 // value. Parse-time errors (schema, shapes, Gamma >= 0) carry the line; design
 // errors (Assumptions 1-2, Q, R, observer) come from the design layer,
-// prefixed with the file and the Gamma case.
+// prefixed with the file and the Gamma case. Most cases are one row of a
+// table (a part of the valid scenario Toml replaced, and the substrings the
+// message must hold); the ones that check more than one message's text are
+// plain tests below it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
+#include <vector>
 
 #include "adrc/scenario/scenario.hpp"
+#include "adrc/sim/plant_registry.hpp"
 #include "scenario_test_util.hpp"
 
 namespace adrc::scenario {
@@ -19,61 +26,261 @@ using test::Toml;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
+const char* kSim =
+    "[simulation]\nT = 1.0\nh = 1e-3\n"
+    "[[simulation.disturbance]]\nname = \"pulse\"\n"
+    "terms = [{kind = \"pulse\", amp = 1.0, t0 = 0.1, t1 = 0.5}]\n";
+
+// Where the broken scenario is refused: parse_scenario, or design_all after
+// it parsed.
+enum class Stage { parse, design };
+
+// One part of the valid Toml replaced by a section's text. Toml::str() puts
+// extra right after compensator, so an extra of [[compensator.Gamma]] adds a
+// Gamma case.
+struct Edit {
+  std::string Toml::*part;
+  std::string text;
+};
+
+// A scenario broken in one way, and the substrings its error message holds.
+struct BadScenario {
+  const char* name;
+  Stage stage;
+  std::vector<Edit> edits;
+  std::vector<std::string> expected;
+};
+
+void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.name; }
+
+std::vector<BadScenario> bad_scenarios() {
+  return {
+      // ---------------------------------------------------------------- design errors
+      {"UncontrollablePlant", Stage::design,
+       {{&Toml::plant, "[plant]\nA = [[1, 0], [0, 2]]\nB_u = [[1], [0]]\nB_f = [[1], [0]]\nC = [[1, 1]]\n"}},
+       {"bad.toml", "Gamma case \"g\"", "(A, B_u) must be controllable", "rank(ctrb) = 1"}},
+      // Double integrator measured by its velocity: e1 never reaches y = e2.
+      {"UnobservableAugmentedPlant", Stage::design,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nB_f = [[0], [1]]\nC = [[0, 1]]\n"}},
+       {"bad.toml", "Gamma case \"g\"", "(A~, C~) must be observable", "rank(obsv) = 2"}},
+      {"SingularBuTransposeBu", Stage::design,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0, 0], [1, 1]]\nB_f = [[0], [1]]\nC = [[1, 0]]\n"},
+        {&Toml::lq, "[lq]\nQ = [[1, 0], [0, 1]]\nR = [[1, 0], [0, 1]]\n"}},
+       {"bad.toml", "compensator: B_u'B_u must be invertible", "B_u = [[0, 0], [1, 1]]"}},
+      {"QNotPositiveSemidefinite", Stage::design,
+       {{&Toml::lq, "[lq]\nQ = [[-1, 0], [0, 1]]\nR = [[100]]\n"}},
+       {"bad.toml", "Q must be positive semidefinite", "[[-1, 0], [0, 1]]"}},
+      {"RNotPositiveDefinite", Stage::design,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[-3]]\n"}},
+       {"bad.toml", "R must be symmetric positive definite", "-3"}},
+      {"UnstableObserverPole", Stage::design,
+       {{&Toml::observer, "[observer]\npoles = [1, -400, -400]\n"}},
+       {"bad.toml", "observer: poles must be stable", "[1, -400, -400]"}},
+      // The paper's printed L = [60, 1100, 6e6] for the IWP is not stabilizing.
+      {"NonHurwitzObserverGain", Stage::design,
+       {{&Toml::plant, "[plant]\nbuiltin = \"iwp\"\n"}, {&Toml::observer, "[observer]\nL = [60, 1100, 6e6]\n"}},
+       {"Gamma case \"g\"", "A~ - L C~ must be Hurwitz", "6e+06"}},
+
+      // ---------------------------------------------------------------- Gamma
+      {"GammaNotPositiveSemidefinite", Stage::parse,
+       {{&Toml::compensator, "[compensator]\n[[compensator.Gamma]]\nname = \"bad\"\nvalue = [[0, 0], [1, 20]]\n"}},
+       {"bad.toml: [[compensator.Gamma]][0] (\"bad\") value", "must be positive semidefinite", "got [[0, 0], [1, 20]]",
+        "(line 15)"}},
+      {"GammaWrongDimensions", Stage::parse,
+       {{&Toml::compensator,
+         "[compensator]\n[[compensator.Gamma]]\nname = \"g3\"\nvalue = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"}},
+       {"[[compensator.Gamma]][0] (\"g3\") value", "expected a 2x2 matrix", "got 3x3 [[1, 0, 0],"}},
+      {"GammaDuplicateNames", Stage::parse,
+       {{&Toml::extra, "[[compensator.Gamma]]\nname = \"g\"\nvalue = [[0, 0], [0, 0]]\n"}},
+       {"[[compensator.Gamma]][1] name", "unique", "\"g\"", "[[compensator.Gamma]][0]"}},
+      {"GammaMissing", Stage::parse,
+       {{&Toml::compensator, "[compensator]\nacts_on = \"estimate\"\n"}},
+       {"[compensator] Gamma", "missing required key"}},
+      {"GammaGivenAsAMatrix", Stage::parse,
+       {{&Toml::compensator, "[compensator]\nGamma = [[1, 0], [0, 1]]\n"}},
+       {"[compensator] Gamma", "array of tables", "[[1, 0], [0, 1]]"}},
+      {"GammaEmptyArray", Stage::parse,
+       {{&Toml::compensator, "[compensator]\nGamma = []\n"}},
+       {"[compensator] Gamma", "at least one"}},
+      {"GammaCaseWithoutName", Stage::parse,
+       {{&Toml::compensator, "[compensator]\n[[compensator.Gamma]]\nvalue = [[0, 0], [0, 0]]\n"}},
+       {"[[compensator.Gamma]][0] name", "missing"}},
+      {"ActsOnUnknown", Stage::parse,
+       {{&Toml::compensator,
+         "[compensator]\nacts_on = \"both\"\n[[compensator.Gamma]]\nname = \"g\"\nvalue = [[0, 0], [0, 0]]\n"}},
+       {"[compensator] acts_on", "\"both\"", "\"estimate\", \"measured\""}},
+
+      // ---------------------------------------------------------------- dimensions
+      {"QWrongDimensions", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\nR = [[100]]\n"}},
+       {"bad.toml: [lq] Q", "expected a 2x2 matrix (n x n, n = 2)", "got 3x3", "(line 8)"}},
+      {"RWrongDimensions", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[1, 0], [0, 1]]\n"}},
+       {"[lq] R", "expected a 1x1 matrix (m x m, m = 1)", "got 2x2 [[1, 0], [0, 1]]"}},
+      {"ObserverGainWrongRows", Stage::parse,
+       {{&Toml::observer, "[observer]\nL = [[60], [1100]]\n"}},
+       {"[observer] L", "expected a 3x1 matrix", "got 2x1 [[60], [1100]]"}},
+      {"ObserverColumnNeedsOneOutput", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nB_f = [[0], [1]]\nC = [[1, 0], [0, 1]]\n"},
+        {&Toml::observer, "[observer]\nL = [1, 2, 3]\n"}},
+       {"[observer] L", "r = 2", "[1, 2, 3]"}},
+      {"ObserverPoleCount", Stage::parse,
+       {{&Toml::observer, "[observer]\npoles = [-1, -2]\n"}},
+       {"[observer] poles", "n + q = 3 poles", "got 2 [-1, -2]"}},
+      {"ObserverPoleBadEntry", Stage::parse,
+       {{&Toml::observer, "[observer]\npoles = [-1, [-2, 1, 0], -3]\n"}},
+       {"[observer] poles", "entry 1", "[re, im]", "[-2, 1, 0]"}},
+      {"ObserverNeedsExactlyOneGotTwo", Stage::parse,
+       {{&Toml::observer, "[observer]\npoles = [-1, -2, -3]\nbandwidth = 10\n"}},
+       {"[observer]", "exactly one of poles, bandwidth, L", "got poles and bandwidth"}},
+      {"ObserverNeedsExactlyOneGotNone", Stage::parse,
+       {{&Toml::observer, "[observer]\n"}},
+       {"exactly one", "got none"}},
+      {"BandwidthNotPositive", Stage::parse,
+       {{&Toml::observer, "[observer]\nbandwidth = -5\n"}},
+       {"[observer] bandwidth", "> 0", "-5"}},
+      {"PlantMatricesDisagreeBuRows", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1], [2]]\nC = [[1, 0]]\n"}},
+       {"[plant] B_u", "n = 2 rows", "3x1"}},
+      {"PlantMatricesDisagreeANotSquare", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1, 0], [0, 0, 1]]\nB_u = [[0], [1]]\nC = [[1, 0]]\n"}},
+       {"[plant] A", "square", "2x3"}},
+      {"PlantMatricesDisagreeCColumns", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nC = [[1, 0, 0]]\n"}},
+       {"[plant] C", "n = 2 columns", "1x3"}},
+      {"LimitsWrongCount", Stage::parse,
+       {{&Toml::extra, "[limits]\nu_min = [-1, -1]\nu_max = [1, 1]\n"}},
+       {"[limits] u_min", "m = 1 entries", "[-1, -1]"}},
+      {"LimitsOnlyOneGiven", Stage::parse,
+       {{&Toml::extra, "[limits]\nu_max = [1]\n"}},
+       {"[limits] u_min", "both u_min and u_max"}},
+      {"LimitsOutOfOrder", Stage::parse,
+       {{&Toml::extra, "[limits]\nu_min = [10]\nu_max = [-10]\n"}},
+       {"[limits] u_min", "u_min(0) < u_max(0)", "got 10 and -10"}},
+      {"LimitsNan", Stage::parse,
+       {{&Toml::extra, "[limits]\nu_min = [nan]\nu_max = [1]\n"}},
+       {"[limits] u_min", "entry 0", "nan"}},
+      {"SamplingTsNotPositive", Stage::parse,
+       {{&Toml::extra, "[sampling]\nTs = 0\n"}},
+       {"[sampling] Ts", "> 0", "got 0"}},
+      {"SamplingTsMissing", Stage::parse,
+       {{&Toml::extra, "[sampling]\nform = \"current\"\n"}},
+       {"[sampling] Ts", "missing required key"}},
+      {"SamplingUnknownDiscretization", Stage::parse,
+       {{&Toml::extra, "[sampling]\nTs = 0.001\ndiscretization = \"tustin\"\n"}},
+       {"[sampling] discretization", "\"tustin\"", "\"euler\", \"zoh\", \"matched\""}},
+
+      // ---------------------------------------------------------------- numbers
+      {"NanInA", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, nan], [0.025, 0.025]]\nB_u = [[0], [10]]\nB_f = [[0], [1]]\nC = [[1, 0]]\n"}},
+       {"bad.toml: [plant] A", "row 0, column 1", "expected a finite number, got nan", "(line 3)"}},
+      {"InfInQ", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, inf]]\nR = [[100]]\n"}},
+       {"[lq] Q", "row 1, column 1", "got inf"}},
+      {"RaggedRows", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0]]\nR = [[100]]\n"}},
+       {"[lq] Q", "row 1 has 1 entries, row 0 has 2", "got [0]"}},
+      {"EmptyMatrix", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = []\nR = [[100]]\n"}},
+       {"[lq] Q", "non-empty", "[]"}},
+      {"OneDimensionalArrayForAMatrix", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\nR = [100]\n"}},
+       {"[lq] R", "1-D array [100]", "[[100]]"}},
+      {"NonNumericEntry", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, \"one\"]]\nR = [[100]]\n"}},
+       {"[lq] Q", "row 1, column 1", "expected a number, got string \"one\""}},
+      {"StringWhereAMatrixIsWanted", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = \"identity\"\nR = [[100]]\n"}},
+       {"bad.toml: [lq] Q", "expected a matrix", "got string \"identity\"", "(line 8)"}},
+      {"WrongTypesNameIsAnInteger", Stage::parse,
+       {{&Toml::head, "name = 42\n"}},
+       {"name", "expected a string, got integer 42"}},
+      {"WrongTypesTableIsAnInteger", Stage::parse,
+       {{&Toml::head, "name = \"t\"\nlq = 3\n"}, {&Toml::lq, ""}},
+       {"[lq]", "expected a table, got integer 3"}},
+      {"WrongTypesBandwidthIsAString", Stage::parse,
+       {{&Toml::observer, "[observer]\nbandwidth = \"fast\"\n"}},
+       {"[observer] bandwidth", "string \"fast\""}},
+
+      // ---------------------------------------------------------------- keys
+      {"UnknownTopLevelKeyTable", Stage::parse,
+       {{&Toml::extra, "[simulate]\nT = 5\n"}},
+       {"bad.toml: [simulate]", "unknown top-level key", "table {T}", "known keys: name, description"}},
+      {"UnknownTopLevelKeyInteger", Stage::parse,
+       {{&Toml::head, "seed = 3\nname = \"t\"\n"}},
+       {"bad.toml: seed", "integer 3", "(line 1)"}},
+      {"UnknownKeyInATable", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[100]]\nS = [[0], [0]]\n"}},
+       {"bad.toml: [lq] S", "unknown key", "[[0], [0]]", "known keys: Q, R", "(line 10)"}},
+      {"UnknownIwpParameter", Stage::parse,
+       {{&Toml::plant, "[plant]\nbuiltin = \"iwp\"\n[plant.parameters]\nmass = 1.0\n"}},
+       {"[plant.parameters] mass", "unknown parameter", "float 1", "builtin \"iwp\"", "m_b [kg], m_w [kg]",
+        "(line 5)"}},
+      {"BadIwpParameterValue", Stage::parse,
+       {{&Toml::plant, "[plant]\nbuiltin = \"iwp\"\n[plant.parameters]\nI_w = -1.0\n"}},
+       {"[plant.parameters]", "I_w", "-1"}},
+      {"MissingRequiredKey", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\n"}},
+       {"bad.toml: [lq] R", "missing required key", "1x1 input weight R > 0"}},
+      {"MissingRequiredTable", Stage::parse,
+       {{&Toml::lq, ""}},
+       {"bad.toml: [lq]", "missing required table"}},
+      {"MissingRequiredName", Stage::parse,
+       {{&Toml::head, ""}},
+       {"bad.toml: name", "missing required key"}},
+      {"MissingPlantMatrix", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nC = [[1, 0]]\n"}},
+       {"[plant] B_u", "missing required key"}},
+      // The list is the registry's (sim::plant_names(), sorted), which holds at least the paper's two.
+      {"UnknownBuiltin", Stage::parse,
+       {{&Toml::plant, "[plant]\nbuiltin = \"pendulum\"\n"}},
+       {"bad.toml: [plant] builtin", "\"pendulum\"", "expected one of " + adrc::sim::plant_names(), "\"case_study\"",
+        "\"iwp\"", "(line 3)"}},
+      {"BuiltinAndMatrices", Stage::parse,
+       {{&Toml::plant, "[plant]\nbuiltin = \"case_study\"\nA = [[0, 1], [0, 0]]\n"}},
+       {"[plant] A", "not both", "case_study"}},
+      {"ParametersForTheWrongBuiltin", Stage::parse,
+       {{&Toml::plant, "[plant]\nbuiltin = \"case_study\"\n[plant.parameters]\ng = 9.8\n"}},
+       {"[plant.parameters] g", "unknown parameter", "builtin \"case_study\"", "its parameters: b, b0"}},
+      {"ParametersForAMatrixPlant", Stage::parse,
+       {{&Toml::plant, "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nC = [[1, 0]]\n[plant.parameters]\ng = 9.8\n"}},
+       {"[plant.parameters]", "needs builtin", "given by matrices"}},
+
+      // ---------------------------------------------------------------- files and syntax
+      {"BadTomlSyntax", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]\nR = [[100]]\n"}},
+       {"bad.toml: invalid TOML at line 9", "column"}},
+      {"DuplicateKeyIsATomlError", Stage::parse,
+       {{&Toml::lq, "[lq]\nQ = [[20, 0], [0, 1]]\nQ = [[1, 0], [0, 1]]\nR = [[100]]\n"}},
+       {"invalid TOML at line 9", "Q"}},
+
+      // ---------------------------------------------------------------- [simulation], [reference]
+      {"ReferenceUnknownGammaCase", Stage::parse,
+       {{&Toml::extra, std::string(kSim) + "[reference.iae.pulse]\nnobody = 1.0\n"}},
+       {"unknown Gamma case", "nobody"}},
+      {"ReferenceUnknownDisturbanceCase", Stage::parse,
+       {{&Toml::extra, std::string(kSim) + "[reference.iae.sine]\n"}},
+       {"unknown disturbance case", "\"pulse\""}},
+      {"ReferenceUnknownKey", Stage::parse,
+       {{&Toml::extra, std::string(kSim) + "[reference.area]\n"}},
+       {"[reference] area", "known keys"}},
+  };
+}
+
+class ScenarioErrorTable : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(ScenarioErrorTable, IsRefused) {
+  const BadScenario& c = GetParam();
+  Toml t;
+  for (const Edit& e : c.edits) t.*e.part = e.text;
+  const std::string msg = c.stage == Stage::parse ? parse_error(t.str()) : design_error(t.str());
+  for (const std::string& s : c.expected) EXPECT_THAT(msg, HasSubstr(s));
+}
+
+INSTANTIATE_TEST_SUITE_P(ScenarioErrors, ScenarioErrorTable, ::testing::ValuesIn(bad_scenarios()),
+                         [](const ::testing::TestParamInfo<BadScenario>& i) { return std::string(i.param.name); });
+
 // ---------------------------------------------------------------- design errors
-
-TEST(ScenarioErrors, UncontrollablePlant) {
-  Toml t;
-  t.plant = "[plant]\nA = [[1, 0], [0, 2]]\nB_u = [[1], [0]]\nB_f = [[1], [0]]\nC = [[1, 1]]\n";
-  EXPECT_THAT(design_error(t.str()), AllOf(HasSubstr("bad.toml"), HasSubstr("Gamma case \"g\""),
-                                           HasSubstr("(A, B_u) must be controllable"), HasSubstr("rank(ctrb) = 1")));
-}
-
-TEST(ScenarioErrors, UnobservableAugmentedPlant) {
-  // Double integrator measured by its velocity: e1 never reaches y = e2.
-  Toml t;
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nB_f = [[0], [1]]\nC = [[0, 1]]\n";
-  EXPECT_THAT(design_error(t.str()), AllOf(HasSubstr("bad.toml"), HasSubstr("Gamma case \"g\""),
-                                           HasSubstr("(A~, C~) must be observable"), HasSubstr("rank(obsv) = 2")));
-}
-
-TEST(ScenarioErrors, SingularBuTransposeBu) {
-  Toml t;
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0, 0], [1, 1]]\nB_f = [[0], [1]]\nC = [[1, 0]]\n";
-  t.lq = "[lq]\nQ = [[1, 0], [0, 1]]\nR = [[1, 0], [0, 1]]\n";
-  EXPECT_THAT(design_error(t.str()),
-              AllOf(HasSubstr("bad.toml"), HasSubstr("compensator: B_u'B_u must be invertible"),
-                    HasSubstr("B_u = [[0, 0], [1, 1]]")));
-}
-
-TEST(ScenarioErrors, QNotPositiveSemidefinite) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[-1, 0], [0, 1]]\nR = [[100]]\n";
-  EXPECT_THAT(design_error(t.str()), AllOf(HasSubstr("bad.toml"), HasSubstr("Q must be positive semidefinite"),
-                                           HasSubstr("[[-1, 0], [0, 1]]")));
-}
-
-TEST(ScenarioErrors, RNotPositiveDefinite) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[-3]]\n";
-  EXPECT_THAT(design_error(t.str()),
-              AllOf(HasSubstr("bad.toml"), HasSubstr("R must be symmetric positive definite"), HasSubstr("-3")));
-}
-
-TEST(ScenarioErrors, UnstableObserverPole) {
-  Toml t;
-  t.observer = "[observer]\npoles = [1, -400, -400]\n";
-  EXPECT_THAT(design_error(t.str()),
-              AllOf(HasSubstr("bad.toml"), HasSubstr("observer: poles must be stable"), HasSubstr("[1, -400, -400]")));
-}
-
-TEST(ScenarioErrors, NonHurwitzObserverGain) {
-  // The paper's printed L = [60, 1100, 6e6] for the IWP is not stabilizing.
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"iwp\"\n";
-  t.observer = "[observer]\nL = [60, 1100, 6e6]\n";
-  EXPECT_THAT(design_error(t.str()), AllOf(HasSubstr("Gamma case \"g\""), HasSubstr("A~ - L C~ must be Hurwitz"),
-                                           HasSubstr("6e+06")));
-}
 
 TEST(ScenarioErrors, DesignErrorIsPrefixedWithSourceAndCase) {
   Toml t;
@@ -90,328 +297,7 @@ TEST(ScenarioErrors, DesignErrorIsPrefixedWithSourceAndCase) {
   }
 }
 
-// ---------------------------------------------------------------- Gamma
-
-TEST(ScenarioErrors, GammaNotPositiveSemidefinite) {
-  Toml t;
-  t.compensator = "[compensator]\n[[compensator.Gamma]]\nname = \"bad\"\nvalue = [[0, 0], [1, 20]]\n";
-  EXPECT_THAT(parse_error(t.str()),
-              AllOf(HasSubstr("bad.toml: [[compensator.Gamma]][0] (\"bad\") value"),
-                    HasSubstr("must be positive semidefinite"), HasSubstr("got [[0, 0], [1, 20]]"),
-                    HasSubstr("(line 15)")));
-}
-
-TEST(ScenarioErrors, GammaWrongDimensions) {
-  Toml t;
-  t.compensator = "[compensator]\n[[compensator.Gamma]]\nname = \"g3\"\nvalue = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[[compensator.Gamma]][0] (\"g3\") value"),
-                                          HasSubstr("expected a 2x2 matrix"), HasSubstr("got 3x3 [[1, 0, 0],")));
-}
-
-TEST(ScenarioErrors, GammaDuplicateNames) {
-  Toml t;
-  t.compensator += "[[compensator.Gamma]]\nname = \"g\"\nvalue = [[0, 0], [0, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[[compensator.Gamma]][1] name"), HasSubstr("unique"),
-                                          HasSubstr("\"g\""), HasSubstr("[[compensator.Gamma]][0]")));
-}
-
-TEST(ScenarioErrors, GammaMissing) {
-  Toml t;
-  t.compensator = "[compensator]\nacts_on = \"estimate\"\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[compensator] Gamma"), HasSubstr("missing required key")));
-}
-
-TEST(ScenarioErrors, GammaGivenAsAMatrix) {
-  Toml t;
-  t.compensator = "[compensator]\nGamma = [[1, 0], [0, 1]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[compensator] Gamma"), HasSubstr("array of tables"),
-                                          HasSubstr("[[1, 0], [0, 1]]")));
-}
-
-TEST(ScenarioErrors, GammaEmptyArray) {
-  Toml t;
-  t.compensator = "[compensator]\nGamma = []\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[compensator] Gamma"), HasSubstr("at least one")));
-}
-
-TEST(ScenarioErrors, GammaCaseWithoutName) {
-  Toml t;
-  t.compensator = "[compensator]\n[[compensator.Gamma]]\nvalue = [[0, 0], [0, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[[compensator.Gamma]][0] name"), HasSubstr("missing")));
-}
-
-TEST(ScenarioErrors, ActsOnUnknown) {
-  Toml t;
-  t.compensator = "[compensator]\nacts_on = \"both\"\n[[compensator.Gamma]]\nname = \"g\"\nvalue = [[0, 0], [0, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[compensator] acts_on"), HasSubstr("\"both\""),
-                                          HasSubstr("\"estimate\", \"measured\"")));
-}
-
-// ---------------------------------------------------------------- dimensions
-
-TEST(ScenarioErrors, QWrongDimensions) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [lq] Q"), HasSubstr("expected a 2x2 matrix (n x n, n = 2)"),
-                                          HasSubstr("got 3x3"), HasSubstr("(line 8)")));
-}
-
-TEST(ScenarioErrors, RWrongDimensions) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[1, 0], [0, 1]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[lq] R"), HasSubstr("expected a 1x1 matrix (m x m, m = 1)"),
-                                          HasSubstr("got 2x2 [[1, 0], [0, 1]]")));
-}
-
-TEST(ScenarioErrors, ObserverGainWrongRows) {
-  Toml t;
-  t.observer = "[observer]\nL = [[60], [1100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer] L"), HasSubstr("expected a 3x1 matrix"),
-                                          HasSubstr("got 2x1 [[60], [1100]]")));
-}
-
-TEST(ScenarioErrors, ObserverColumnNeedsOneOutput) {
-  Toml t;
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nB_f = [[0], [1]]\nC = [[1, 0], [0, 1]]\n";
-  t.observer = "[observer]\nL = [1, 2, 3]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer] L"), HasSubstr("r = 2"), HasSubstr("[1, 2, 3]")));
-}
-
-TEST(ScenarioErrors, ObserverPoleCount) {
-  Toml t;
-  t.observer = "[observer]\npoles = [-1, -2]\n";
-  EXPECT_THAT(parse_error(t.str()),
-              AllOf(HasSubstr("[observer] poles"), HasSubstr("n + q = 3 poles"), HasSubstr("got 2 [-1, -2]")));
-}
-
-TEST(ScenarioErrors, ObserverPoleBadEntry) {
-  Toml t;
-  t.observer = "[observer]\npoles = [-1, [-2, 1, 0], -3]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer] poles"), HasSubstr("entry 1"),
-                                          HasSubstr("[re, im]"), HasSubstr("[-2, 1, 0]")));
-}
-
-TEST(ScenarioErrors, ObserverNeedsExactlyOne) {
-  Toml t;
-  t.observer = "[observer]\npoles = [-1, -2, -3]\nbandwidth = 10\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer]"), HasSubstr("exactly one of poles, bandwidth, L"),
-                                          HasSubstr("got poles and bandwidth")));
-  t.observer = "[observer]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("exactly one"), HasSubstr("got none")));
-}
-
-TEST(ScenarioErrors, BandwidthNotPositive) {
-  Toml t;
-  t.observer = "[observer]\nbandwidth = -5\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer] bandwidth"), HasSubstr("> 0"), HasSubstr("-5")));
-}
-
-TEST(ScenarioErrors, PlantMatricesDisagree) {
-  Toml t;
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1], [2]]\nC = [[1, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant] B_u"), HasSubstr("n = 2 rows"), HasSubstr("3x1")));
-  t.plant = "[plant]\nA = [[0, 1, 0], [0, 0, 1]]\nB_u = [[0], [1]]\nC = [[1, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant] A"), HasSubstr("square"), HasSubstr("2x3")));
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nC = [[1, 0, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant] C"), HasSubstr("n = 2 columns"), HasSubstr("1x3")));
-}
-
-TEST(ScenarioErrors, LimitsWrongCount) {
-  Toml t;
-  t.extra = "[limits]\nu_min = [-1, -1]\nu_max = [1, 1]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[limits] u_min"), HasSubstr("m = 1 entries"), HasSubstr("[-1, -1]")));
-}
-
-TEST(ScenarioErrors, LimitsOnlyOneGiven) {
-  Toml t;
-  t.extra = "[limits]\nu_max = [1]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[limits] u_min"), HasSubstr("both u_min and u_max")));
-}
-
-TEST(ScenarioErrors, LimitsOutOfOrder) {
-  Toml t;
-  t.extra = "[limits]\nu_min = [10]\nu_max = [-10]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[limits] u_min"), HasSubstr("u_min(0) < u_max(0)"),
-                                          HasSubstr("got 10 and -10")));
-}
-
-TEST(ScenarioErrors, LimitsNan) {
-  Toml t;
-  t.extra = "[limits]\nu_min = [nan]\nu_max = [1]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[limits] u_min"), HasSubstr("entry 0"), HasSubstr("nan")));
-}
-
-TEST(ScenarioErrors, SamplingTsNotPositive) {
-  Toml t;
-  t.extra = "[sampling]\nTs = 0\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[sampling] Ts"), HasSubstr("> 0"), HasSubstr("got 0")));
-  t.extra = "[sampling]\nform = \"current\"\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[sampling] Ts"), HasSubstr("missing required key")));
-}
-
-TEST(ScenarioErrors, SamplingUnknownDiscretization) {
-  Toml t;
-  t.extra = "[sampling]\nTs = 0.001\ndiscretization = \"tustin\"\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[sampling] discretization"), HasSubstr("\"tustin\""),
-                                          HasSubstr("\"euler\", \"zoh\", \"matched\"")));
-}
-
-// ---------------------------------------------------------------- numbers
-
-TEST(ScenarioErrors, NanInA) {
-  Toml t;
-  t.plant = "[plant]\nA = [[0, nan], [0.025, 0.025]]\nB_u = [[0], [10]]\nB_f = [[0], [1]]\nC = [[1, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [plant] A"), HasSubstr("row 0, column 1"),
-                                          HasSubstr("expected a finite number, got nan"), HasSubstr("(line 3)")));
-}
-
-TEST(ScenarioErrors, InfInQ) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, inf]]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[lq] Q"), HasSubstr("row 1, column 1"), HasSubstr("got inf")));
-}
-
-TEST(ScenarioErrors, RaggedRows) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0]]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()),
-              AllOf(HasSubstr("[lq] Q"), HasSubstr("row 1 has 1 entries, row 0 has 2"), HasSubstr("got [0]")));
-}
-
-TEST(ScenarioErrors, EmptyMatrix) {
-  Toml t;
-  t.lq = "[lq]\nQ = []\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[lq] Q"), HasSubstr("non-empty"), HasSubstr("[]")));
-}
-
-TEST(ScenarioErrors, OneDimensionalArrayForAMatrix) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\nR = [100]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[lq] R"), HasSubstr("1-D array [100]"), HasSubstr("[[100]]")));
-}
-
-TEST(ScenarioErrors, NonNumericEntry) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, \"one\"]]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()),
-              AllOf(HasSubstr("[lq] Q"), HasSubstr("row 1, column 1"), HasSubstr("expected a number, got string \"one\"")));
-}
-
-TEST(ScenarioErrors, StringWhereAMatrixIsWanted) {
-  Toml t;
-  t.lq = "[lq]\nQ = \"identity\"\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [lq] Q"), HasSubstr("expected a matrix"),
-                                          HasSubstr("got string \"identity\""), HasSubstr("(line 8)")));
-}
-
-TEST(ScenarioErrors, WrongTypes) {
-  Toml t;
-  t.head = "name = 42\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("name"), HasSubstr("expected a string, got integer 42")));
-  t = Toml{};
-  t.head = "name = \"t\"\nlq = 3\n";
-  t.lq = "";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[lq]"), HasSubstr("expected a table, got integer 3")));
-  t = Toml{};
-  t.observer = "[observer]\nbandwidth = \"fast\"\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[observer] bandwidth"), HasSubstr("string \"fast\"")));
-}
-
-// ---------------------------------------------------------------- keys
-
-TEST(ScenarioErrors, UnknownTopLevelKey) {
-  Toml t;
-  t.extra = "[simulate]\nT = 5\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [simulate]"), HasSubstr("unknown top-level key"),
-                                          HasSubstr("table {T}"), HasSubstr("known keys: name, description")));
-  t.extra = "seed = 3\n";
-  t.head = "seed = 3\nname = \"t\"\n";
-  t.extra = "";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: seed"), HasSubstr("integer 3"), HasSubstr("(line 1)")));
-}
-
-TEST(ScenarioErrors, UnknownKeyInATable) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\nR = [[100]]\nS = [[0], [0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [lq] S"), HasSubstr("unknown key"),
-                                          HasSubstr("[[0], [0]]"), HasSubstr("known keys: Q, R"), HasSubstr("(line 10)")));
-}
-
-TEST(ScenarioErrors, UnknownIwpParameter) {
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"iwp\"\n[plant.parameters]\nmass = 1.0\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters] mass"), HasSubstr("unknown parameter"),
-                                          HasSubstr("float 1"), HasSubstr("builtin \"iwp\""),
-                                          HasSubstr("m_b [kg], m_w [kg]"), HasSubstr("(line 5)")));
-}
-
-TEST(ScenarioErrors, BadIwpParameterValue) {
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"iwp\"\n[plant.parameters]\nI_w = -1.0\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters]"), HasSubstr("I_w"), HasSubstr("-1")));
-}
-
-TEST(ScenarioErrors, MissingRequiredKey) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [lq] R"), HasSubstr("missing required key"),
-                                          HasSubstr("1x1 input weight R > 0")));
-}
-
-TEST(ScenarioErrors, MissingRequiredTable) {
-  Toml t;
-  t.lq = "";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [lq]"), HasSubstr("missing required table")));
-  t = Toml{};
-  t.head = "";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: name"), HasSubstr("missing required key")));
-}
-
-TEST(ScenarioErrors, MissingPlantMatrix) {
-  Toml t;
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nC = [[1, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant] B_u"), HasSubstr("missing required key")));
-}
-
-TEST(ScenarioErrors, UnknownBuiltin) {
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"pendulum\"\n";
-  // The list is the registry's (sim::plant_names(), sorted), which holds at least the paper's two.
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: [plant] builtin"), HasSubstr("\"pendulum\""),
-                                          HasSubstr("expected one of " + adrc::sim::plant_names()),
-                                          HasSubstr("\"case_study\""), HasSubstr("\"iwp\""), HasSubstr("(line 3)")));
-}
-
-TEST(ScenarioErrors, BuiltinAndMatrices) {
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"case_study\"\nA = [[0, 1], [0, 0]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant] A"), HasSubstr("not both"), HasSubstr("case_study")));
-}
-
-TEST(ScenarioErrors, ParametersForTheWrongPlant) {
-  Toml t;
-  t.plant = "[plant]\nbuiltin = \"case_study\"\n[plant.parameters]\ng = 9.8\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters] g"), HasSubstr("unknown parameter"),
-                                          HasSubstr("builtin \"case_study\""), HasSubstr("its parameters: b, b0")));
-  t.plant += "";
-  t.plant = "[plant]\nA = [[0, 1], [0, 0]]\nB_u = [[0], [1]]\nC = [[1, 0]]\n[plant.parameters]\ng = 9.8\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[plant.parameters]"), HasSubstr("needs builtin"),
-                                          HasSubstr("given by matrices")));
-}
-
-// ---------------------------------------------------------------- files and syntax
-
-TEST(ScenarioErrors, BadTomlSyntax) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("bad.toml: invalid TOML at line 9"), HasSubstr("column")));
-}
-
-TEST(ScenarioErrors, DuplicateKeyIsATomlError) {
-  Toml t;
-  t.lq = "[lq]\nQ = [[20, 0], [0, 1]]\nQ = [[1, 0], [0, 1]]\nR = [[100]]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("invalid TOML at line 9"), HasSubstr("Q")));
-}
+// ---------------------------------------------------------------- files
 
 TEST(ScenarioErrors, MissingFile) {
   try {
@@ -424,11 +310,6 @@ TEST(ScenarioErrors, MissingFile) {
 }
 
 // ---------------------------------------------------------------- [simulation], [reference]
-
-const char* kSim =
-    "[simulation]\nT = 1.0\nh = 1e-3\n"
-    "[[simulation.disturbance]]\nname = \"pulse\"\n"
-    "terms = [{kind = \"pulse\", amp = 1.0, t0 = 0.1, t1 = 0.5}]\n";
 
 TEST(ScenarioErrors, SimulationTableIsChecked) {
   Toml t;
@@ -519,16 +400,6 @@ TEST(ScenarioErrors, FaultsAreChecked) {
               AllOf(HasSubstr("unknown key"), HasSubstr("when")));
   EXPECT_THAT(parse_error(scenario("kind = \"nan\"\non = \"z\"\nstart = 0.1\n")),
               AllOf(HasSubstr("[[simulation.fault]] 0 on"), HasSubstr("\"y\", \"x\", \"u\"")));
-}
-
-TEST(ScenarioErrors, ReferenceNamesMustExist) {
-  Toml t;
-  t.extra = std::string(kSim) + "[reference.iae.pulse]\nnobody = 1.0\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("unknown Gamma case"), HasSubstr("nobody")));
-  t.extra = std::string(kSim) + "[reference.iae.sine]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("unknown disturbance case"), HasSubstr("\"pulse\"")));
-  t.extra = std::string(kSim) + "[reference.area]\n";
-  EXPECT_THAT(parse_error(t.str()), AllOf(HasSubstr("[reference] area"), HasSubstr("known keys")));
 }
 
 // ---------------------------------------------------------------- [simulation.reference]
