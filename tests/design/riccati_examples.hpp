@@ -3,7 +3,7 @@
 // Riccati equations I: continuous-time case", SPC 95_22, 1995, v2.0 1999;
 // "... II: discrete-time case", SPC 95_23; SLICOT BB01AD / BB02AD), as data
 // for tests that run every example through two solvers. Numbering and
-// parameter values as in test_care.cpp, which derives each example's
+// parameter values as in test_care*.cpp, which derives each example's
 // reference solution; built from the reports' formulas.
 #pragma once
 

@@ -162,7 +162,7 @@ TEST(LqrDiscrete, ScalarClosedForm) {
 
 // The LQ problem needs Q >= 0: lqr and dlqr refuse an indefinite Q, naming Q
 // and its smallest eigenvalue, although care and dare solve these equations
-// (test_care.cpp: CAREX 2.5, CareValidation.IndefiniteQAccepted). A singular
+// (test_care_carex.cpp: CAREX 2.5, CareValidation.IndefiniteQAccepted). A singular
 // semidefinite Q (closed-form smallest eigenvalue exactly 0) is accepted, and
 // an asymmetric Q is refused as such.
 TEST(LqrValidation, IndefiniteQRefused) {

@@ -13,7 +13,7 @@
 // (the worst, a single-input draw with ||X|| = 1.4e5 and small X
 // eigenvalues, is ill conditioned itself). Each test prints its measured
 // maximum. An ill-conditioned example gets a looser tolerance stated with
-// it, tied to its condition (the accuracy test_care.cpp finds for SLICOT
+// it, tied to its condition (the accuracy test_care_carex.cpp finds for SLICOT
 // itself against a 60-digit reference).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ constexpr double kXRtol = 1e-10;
 constexpr const char* kNoSlicot = "built without SLICOT (ADRC_WITH_SLICOT=OFF): the public solver is the portable one";
 
 // Looser, stated tolerances for the ill-conditioned examples (else kXRtol):
-// the accuracy test_care.cpp documents for SLICOT's X against a 60-digit
+// the accuracy test_care_carex.cpp documents for SLICOT's X against a 60-digit
 // reference, which bounds how far two correct solvers can be apart.
 double carex_tol(const std::string& name) {
   if (name == "CAREX 2.4 eps=0.000000") return 2e-9;  // cond(X) ~ 1/eps = 1e7: eps_mach/eps
