@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "adrc/design/loop_outputs.hpp"
 #include "adrc/design/loop_analysis.hpp"
 #include "adrc/design/norms.hpp"
 #include "adrc/design/ss_margins.hpp"
@@ -185,10 +186,10 @@ void bind_analysis(py::module_& m) {
       .def("noise_to_u", &LoopSystems::noise_to_u)
       .def("disturbance_to_y", &LoopSystems::disturbance_to_y);
 
-  py::class_<LoopAnalysis>(m, "LoopAnalysis",
+  py::class_<LoopAnalysis> loop_analysis(m, "LoopAnalysis",
                            "The loop analysis of a design, continuous or sampled "
-                           "(include/adrc/design/loop_analysis.hpp).")
-      .def_readonly("sampled", &LoopAnalysis::sampled)
+                           "(include/adrc/design/loop_analysis.hpp).");
+  loop_analysis.def_readonly("sampled", &LoopAnalysis::sampled)
       .def_readonly("Ts", &LoopAnalysis::Ts)
       .def_readonly("one_sample_delay", &LoopAnalysis::one_sample_delay)
       .def_readonly("input_delay", &LoopAnalysis::input_delay)
@@ -232,6 +233,13 @@ void bind_analysis(py::module_& m) {
                (a.stable ? ", stable" : ", UNSTABLE") + ", Ms " + format(a.Ms.value) + ", disk margin " +
                format(a.disk_margin) + ")";
       });
+  // Every loop-level output of the descriptor table (design::kLoopOutputs) is
+  // an attribute: those bound above keep their form (a peak as (value,
+  // frequency)); a new entry of the table needs no line here.
+  for (const design::LoopOutputInfo& o : design::kLoopOutputs)
+    if (o.of == design::LoopOutputOf::loop && !py::hasattr(loop_analysis, std::string(o.name).c_str()))
+      loop_analysis.def_property_readonly(std::string(o.name).c_str(),
+                                          [f = o.value](const LoopAnalysis& a) { return f(a, 0); });
 
   py::class_<CaseResult>(m, "CaseAnalysis", "One Gamma case of `adrc analyze` (include/adrc/report/loop_report.hpp).")
       .def_property_readonly("name", [](const CaseResult& c) { return c.analysis.name; })
