@@ -1,4 +1,4 @@
-// The web tuner's facade (issue 15): the library behind a few functions of
+// The web tuner's facade: the library behind a few functions of
 // JSON text in and JSON text out, the same kind of thin layer as src/python/.
 // The WebAssembly module (bind.cpp) exports them to the page's Web Worker
 // (web/worker.js); the native twin adrc_web_eval (eval_main.cpp) runs the same

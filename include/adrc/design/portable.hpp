@@ -1,4 +1,4 @@
-// Eigen-only versions of the design layer's numerical kernels (issue 15: a
+// Eigen-only versions of the design layer's numerical kernels (a
 // WebAssembly build has no Fortran, so no SLICOT or LAPACK). With
 // ADRC_WITH_SLICOT=OFF the public care, dare, place, hinfnorm and h2norm are
 // these; with it ON (native) the public ones use SLICOT and these stay

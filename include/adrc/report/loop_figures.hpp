@@ -1,4 +1,4 @@
-// The figures and data of `adrc analyze --out DIR` (issue 12, part 1): for
+// The figures and data of `adrc analyze --out DIR`: for
 // each loop kind of the analysis (continuous, and sampled when the scenario
 // has [sampling] Ts), one CSV of the frequency responses per Gamma case and
 // three PNGs with one curve per case, rendered by gnuplot (pngcairo):

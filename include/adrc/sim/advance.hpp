@@ -38,10 +38,8 @@ struct Rk4Advance {
 // right-hand side changed at t0 (a breakpoint or a new sample). What is left
 // of the interval is split into ceil(left / dt) equal steps, instead of full
 // steps of the proposed dt and a short last one: on a grid a few dt wide that
-// saves the short step (the case study's Monte Carlo at rtol 1e-6, atol 1e-8:
-// 20,671 -> 17,652 right-hand sides per run, 0.90 -> 0.81 ms; two halves at
-// the end instead, 19,555), and each step is only shorter than the
-// controller asked for.
+// saves the short step (docs/performance.md has the figures), and each step
+// is only shorter than the controller asked for.
 template <class State>
 struct Dopri5Advance {
   using state_type = State;
