@@ -25,8 +25,10 @@ adrc_test_binary(test_sim sim adrc::sim)
 adrc_test_binary(test_report report adrc::report)
 adrc_test_binary(test_studies studies adrc::studies adrc::report)
 
-# The include graph keeps the layers (docs/architecture.md).
+# The include graph keeps the layers, and no source file is over 600 lines (docs/architecture.md).
 add_test(NAME Architecture.Layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME Architecture.FileSizes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_sizes.py
          ${PROJECT_SOURCE_DIR})
 
 if(ADRC_EMBEDDED_CHECKS)
