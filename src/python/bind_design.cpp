@@ -99,10 +99,7 @@ void bind_design(py::module_& m) {
   m.def("obsv", &design::obsv);
   m.def("rank", [](const Matrix& M) { return design::rank(M); });
   m.def("c2d", [](const Matrix& A, const Matrix& B, double Ts, const std::string& method) {
-    design::C2dMethod k = design::C2dMethod::zoh;
-    if (method == "euler") k = design::C2dMethod::euler;
-    else if (method != "zoh") bad_choice("method", method, "'zoh', 'euler'");
-    const design::Discretized d = design::c2d(A, B, Ts, k);
+    const design::Discretized d = design::c2d(A, B, Ts, option_from(scenario::kC2dMethods, "method", method));
     return py::make_tuple(d.Ad, d.Bd);
   });
   m.def("bandwidth_poles", [](double omega_o, Eigen::Index count) {
@@ -154,7 +151,7 @@ void bind_design(py::module_& m) {
       .def_property_readonly("eso", [](const D& d) -> py::object {
         if (!d.eso) return py::none();
         py::dict e;
-        e["form"] = d.eso->form == core::EsoForm::current ? "current" : "predictor";
+        e["form"] = std::string(scenario::option_name(scenario::kEsoForms, d.eso->form));
         e["Ts"] = d.eso->Ts;
         e["Phi"] = d.eso->Phi;
         e["Gam"] = d.eso->Gam;

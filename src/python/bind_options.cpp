@@ -40,26 +40,11 @@ namespace adrc::python {
 
 namespace {
 
-sim::Integrator integrator_from(const std::string& s) {
-  if (s == "rk4") return sim::Integrator::rk4;
-  if (s == "dopri5") return sim::Integrator::dopri5;
-  bad_choice("integrator", s, "'rk4', 'dopri5'");
-}
-std::string integrator_name(sim::Integrator i) { return i == sim::Integrator::rk4 ? "rk4" : "dopri5"; }
+sim::Integrator integrator_from(const std::string& s) { return option_from(scenario::kIntegrators, "integrator", s); }
+std::string integrator_name(sim::Integrator i) { return std::string(scenario::option_name(scenario::kIntegrators, i)); }
 
-sim::ControllerMode mode_from(const std::string& s) {
-  if (s == "auto") return sim::ControllerMode::automatic;  // the spelling of TOML and the CLI
-  if (s == "continuous") return sim::ControllerMode::continuous;
-  if (s == "sampled") return sim::ControllerMode::sampled;
-  bad_choice("mode", s, "'auto', 'continuous', 'sampled'");
-}
-std::string mode_name(sim::ControllerMode m) {
-  switch (m) {
-    case sim::ControllerMode::continuous: return "continuous";
-    case sim::ControllerMode::sampled: return "sampled";
-    default: return "auto";
-  }
-}
+sim::ControllerMode mode_from(const std::string& s) { return option_from(scenario::kControllerModes, "mode", s); }
+std::string mode_name(sim::ControllerMode m) { return std::string(scenario::option_name(scenario::kControllerModes, m)); }
 
 void bind_sim_options(py::module_& m) {
   using O = sim::SimOptions;
@@ -106,36 +91,21 @@ void bind_design_spec(py::module_& m) {
       .def_property("observer_gain", [](const S& s) { return s.observer.gain; },
                     [](S& s, const std::optional<design::Matrix>& v) { s.observer.gain = v; })
       .def_readwrite("Gamma", &S::Gamma)
-      .def_property("acts_on",
-                    [](const S& s) { return s.gamma_acts_on == design::ActsOn::measured ? "measured" : "estimate"; },
-                    [](S& s, const std::string& v) {
-                      if (v == "estimate") s.gamma_acts_on = design::ActsOn::estimate;
-                      else if (v == "measured") s.gamma_acts_on = design::ActsOn::measured;
-                      else bad_choice("acts_on", v, "'estimate', 'measured'");
-                    })
+      .def_property(
+          "acts_on", [](const S& s) { return std::string(scenario::option_name(scenario::kActsOn, s.gamma_acts_on)); },
+          [](S& s, const std::string& v) { s.gamma_acts_on = option_from(scenario::kActsOn, "acts_on", v); })
       .def_readwrite("u_min", &S::u_min)
       .def_readwrite("u_max", &S::u_max)
       .def_readwrite("Ts", &S::Ts)
-      .def_property("discretization",
-                    [](const S& s) {
-                      switch (s.discretization) {
-                        case design::EsoDiscretization::zoh: return "zoh";
-                        case design::EsoDiscretization::matched: return "matched";
-                        default: return "euler";
-                      }
-                    },
-                    [](S& s, const std::string& v) {
-                      if (v == "euler") s.discretization = design::EsoDiscretization::euler;
-                      else if (v == "zoh") s.discretization = design::EsoDiscretization::zoh;
-                      else if (v == "matched") s.discretization = design::EsoDiscretization::matched;
-                      else bad_choice("discretization", v, "'euler', 'zoh', 'matched'");
-                    })
-      .def_property("form", [](const S& s) { return s.form == core::EsoForm::current ? "current" : "predictor"; },
-                    [](S& s, const std::string& v) {
-                      if (v == "predictor") s.form = core::EsoForm::predictor;
-                      else if (v == "current") s.form = core::EsoForm::current;
-                      else bad_choice("form", v, "'predictor', 'current'");
-                    });
+      .def_property(
+          "discretization",
+          [](const S& s) { return std::string(scenario::option_name(scenario::kEsoDiscretizations, s.discretization)); },
+          [](S& s, const std::string& v) {
+            s.discretization = option_from(scenario::kEsoDiscretizations, "discretization", v);
+          })
+      .def_property(
+          "form", [](const S& s) { return std::string(scenario::option_name(scenario::kEsoForms, s.form)); },
+          [](S& s, const std::string& v) { s.form = option_from(scenario::kEsoForms, "form", v); });
 }
 
 void bind_study_options(py::module_& m) {

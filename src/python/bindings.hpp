@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "adrc/scenario/option_names.hpp"
 #include "adrc/sim/options.hpp"
 #include "adrc/studies/sweep.hpp"
 
@@ -47,5 +48,12 @@ py::list study_kinds();
 
 // Throws py::value_error listing the accepted names.
 [[noreturn]] void bad_choice(const std::string& what, const std::string& got, const std::string& accepted);
+
+// The value an option table (scenario/option_names.hpp) spells s, or bad_choice.
+template <class E, std::size_t N>
+E option_from(const scenario::OptionName<E> (&table)[N], const std::string& what, const std::string& s) {
+  if (const auto v = scenario::parse_option(table, s)) return *v;
+  bad_choice(what, s, scenario::option_list(table, '\''));
+}
 
 }  // namespace adrc::python

@@ -136,8 +136,7 @@ void parse_compensator(Context& c, const toml::node& node) {
   const toml::table& t = in.table(node, path);
   in.check_keys(t, path, {"acts_on", "Gamma"});
   if (const toml::node* a = t.get("acts_on"))
-    c.s.spec.gamma_acts_on = in.enumeration<design::ActsOn>(
-        *a, "[compensator] acts_on", {{"estimate", design::ActsOn::estimate}, {"measured", design::ActsOn::measured}});
+    c.s.spec.gamma_acts_on = in.enumeration(*a, "[compensator] acts_on", kActsOn);
   const toml::node& g = in.required(t, "Gamma", path, "one or more [[compensator.Gamma]] tables with name and value");
   const auto* cases = g.as_array();
   const std::string expected = "expected an array of tables [[compensator.Gamma]], each with name and value";

@@ -10,19 +10,20 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "adrc/codegen/emit_fixed_header.hpp"
+#include "adrc/codegen/emit_header.hpp"
 #include "adrc/design/error.hpp"
 #include "adrc/design/loop_outputs.hpp"
 #include "adrc/report/design_report.hpp"
-#include "adrc/codegen/emit_fixed_header.hpp"
-#include "adrc/codegen/emit_header.hpp"
+#include "adrc/report/loop_figures.hpp"
 #include "adrc/report/loop_report.hpp"
+#include "adrc/report/tables.hpp"
+#include "adrc/scenario/option_names.hpp"
 #include "adrc/scenario/scenario.hpp"
 #include "adrc/scenario/scenario_paths.hpp"
-#include "adrc/report/loop_figures.hpp"
-#include "adrc/studies/run.hpp"
-#include "adrc/report/tables.hpp"
 #include "adrc/sim/metrics.hpp"
 #include "adrc/studies/result_table.hpp"
+#include "adrc/studies/run.hpp"
 
 namespace adrc::web {
 namespace {
@@ -197,13 +198,19 @@ struct Choice {
   const char* path;
   std::vector<std::string> options;
 };
-const std::vector<Choice>& choices() {
+template <class E, std::size_t N>
+std::vector<std::string> names(const scenario::OptionName<E> (&table)[N]) {
+  std::vector<std::string> out;
+  for (const auto& o : table) out.emplace_back(o.name);
+  return out;
+}
+const std::vector<Choice>& choices() {  // the option tables (scenario/option_names.hpp)
   static const std::vector<Choice> all = {
-      {"sampling.discretization", {"euler", "zoh", "matched"}},
-      {"sampling.form", {"predictor", "current"}},
-      {"simulation.integrator", {"rk4", "dopri5"}},
-      {"simulation.controller", {"auto", "continuous", "sampled"}},
-      {"compensator.acts_on", {"estimate", "measured"}},
+      {"sampling.discretization", names(scenario::kEsoDiscretizations)},
+      {"sampling.form", names(scenario::kEsoForms)},
+      {"simulation.integrator", names(scenario::kIntegrators)},
+      {"simulation.controller", names(scenario::kControllerModes)},
+      {"compensator.acts_on", names(scenario::kActsOn)},
   };
   return all;
 }

@@ -11,6 +11,7 @@
 
 #include "adrc/core/gains.hpp"
 #include "adrc/design/c2d.hpp"
+#include "adrc/design/design.hpp"
 #include "adrc/design/eso_c2d.hpp"
 #include "adrc/scenario/uncertainty_spec.hpp"
 #include "adrc/sim/options.hpp"
@@ -50,6 +51,11 @@ inline constexpr OptionName<sim::ControllerMode> kControllerModes[] = {
     {"auto", sim::ControllerMode::automatic, "sampled if the design has Ts, else continuous"},
     {"continuous", sim::ControllerMode::continuous, "continuous"},
     {"sampled", sim::ControllerMode::sampled, "sampled"},
+};
+// [compensator] acts_on: what Gamma multiplies (eq. 7, or eq. 23's measured state).
+inline constexpr OptionName<design::ActsOn> kActsOn[] = {
+    {"estimate", design::ActsOn::estimate, "the ESO's estimate"},
+    {"measured", design::ActsOn::measured, "the measured state"},
 };
 // [uncertainty] method.
 inline constexpr OptionName<UncertaintySpec::Method> kSamplingMethods[] = {
