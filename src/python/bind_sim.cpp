@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "adrc/design/text.hpp"
 #include "adrc/core/controller.hpp"
 #include "adrc/design/to_gains.hpp"
 #include "adrc/scenario/scenario.hpp"
@@ -148,7 +149,7 @@ void bind_sim(py::module_& m) {
       .def_readonly("every", &sim::Fault::every)
       .def("__repr__", [](const sim::Fault& f) {
         return "Fault('" + std::string(sim::fault_kind_name(f.kind)) + "' on " + sim::fault_on_name(f.on) + "[" +
-               std::to_string(f.channel) + "], " + sim::detail::num(f.start) + " <= t < " + sim::detail::num(f.end) +
+               std::to_string(f.channel) + "], " + text::precise(f.start) + " <= t < " + text::precise(f.end) +
                ")";
       });
 

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "adrc/design/loop_outputs.hpp"
-#include "adrc/sim/metrics.hpp"
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/pareto.hpp"
 
@@ -17,13 +15,6 @@ namespace {
 using json = nlohmann::ordered_json;
 
 std::string base_name(const std::string& c) { return c.substr(0, c.find('[')); }
-
-// Shown by default: the descriptor tables' summary entries.
-bool summary_column(const std::string& base) {
-  if (const design::LoopOutputInfo* o = design::loop_output(base)) return o->summary;
-  const std::size_t k = sim::metric_index(base);
-  return k < sim::kMetricCount && sim::kMetrics[k].summary;
-}
 
 const studies::ColumnStats* find_stats(const studies::RobustGroup& g, const std::string& column) {
   for (const studies::ColumnStats& c : g.columns)
@@ -39,7 +30,7 @@ std::vector<std::string> default_robust_columns(const studies::ResultTable& t) {
   std::vector<std::string> out;
   for (const studies::Column& c : t.all())
     if (c.kind == studies::Column::Kind::number)
-      if (summary_column(base_name(c.name))) out.push_back(c.name);
+      if (studies::column_traits(c.name).summary) out.push_back(c.name);
   return out;
 }
 

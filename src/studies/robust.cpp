@@ -225,15 +225,17 @@ ResultTable run_robust(std::string_view text, const std::string& source, const s
   return run_points(text, source, robust_points(text, source, spec), o);
 }
 
-Sense sense_of(const std::string& column) {
+ColumnTraits column_traits(const std::string& column) {
   const std::string base = column.substr(0, column.find('['));
-  if (const design::LoopOutputInfo* o = design::loop_output(base)) return o->better;
+  if (const design::LoopOutputInfo* o = design::loop_output(base)) return {o->better, o->summary};
   const std::size_t k = sim::metric_index(base);
-  if (k < sim::kMetricCount) return sim::kMetrics[k].better;
-  if (base == "stable_continuous") return Sense::higher;  // the sweep's verdict on a fixed design's continuous loop
-  if (base == "steps") return Sense::none;
-  return Sense::lower;  // a sampled parameter
+  if (k < sim::kMetricCount) return {sim::kMetrics[k].better, sim::kMetrics[k].summary};
+  if (base == "stable_continuous") return {Sense::higher, false};  // the sweep's verdict on a fixed design's continuous loop
+  if (base == "steps") return {Sense::none, false};
+  return {};  // a sampled parameter
 }
+
+Sense sense_of(const std::string& column) { return column_traits(column).better; }
 
 RobustSummary summarize(const ResultTable& t) {
   const Column* index = t.find("sample");

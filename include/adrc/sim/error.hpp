@@ -17,8 +17,5 @@ class SimError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-namespace detail {
-inline std::string num(double v) { return text::precise(v); }  // the bindings' spelling (src/python)
-}  // namespace detail
 
 }  // namespace adrc::sim

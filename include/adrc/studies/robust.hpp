@@ -66,7 +66,12 @@ ResultTable run_robust(std::string_view scenario_text, const std::string& source
 // sim::kMetrics), higher for stable_continuous, none for steps, and lower
 // for anything else (a sampled parameter).
 using Sense = design::Sense;
-Sense sense_of(const std::string& column);
+struct ColumnTraits {
+  Sense better = Sense::lower;
+  bool summary = false;  // shown by default in the report and the figures
+};
+ColumnTraits column_traits(const std::string& column);
+Sense sense_of(const std::string& column);  // column_traits(column).better
 
 // The statistics of one numeric column over one group's rows where it is
 // known (NaN rows left out; +-inf kept): the mean, the 5/50/95 percentiles
