@@ -1,4 +1,4 @@
-// What the study commands of apps/adrc share (sweep, robust): writing a
+// What the study commands of apps/adrc share (study_command.hpp, robust): writing a
 // result table, progress on stderr, and stopping on a signal.
 #pragma once
 
@@ -8,8 +8,7 @@
 #include <string>
 
 #include "adrc/studies/result_table.hpp"
-#include "adrc/studies/kinds.hpp"
-#include "adrc/studies/sweep.hpp"
+#include "adrc/studies/kernel.hpp"
 
 namespace cli {
 
@@ -32,7 +31,7 @@ void watch_signals();
 // `shard` is not empty, progress on stderr unless quiet, stopped by a signal
 // (a Failure with kInterrupted: no result written).
 struct StudyRun {
-  const adrc::studies::StudyKind& kind;  // its name and unit name the progress
+  const adrc::studies::StudyKernel& kind;  // its name and unit name the progress
   std::string shard;
   bool analysis = true, simulation = true, quiet = false;
 };

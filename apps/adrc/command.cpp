@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iostream>
 
+#include "study_command.hpp"
+
 namespace cli {
 namespace {
 
@@ -19,7 +21,14 @@ bool register_command(const CommandInfo& info) {
 }
 
 std::vector<CommandInfo> commands() {
+  constexpr int kStudyRank = 60;  // after plants, before merge
   std::vector<CommandInfo> out = registry();
+  for (const adrc::report::StudyKind& k : adrc::report::study_kinds()) {
+    const std::string name(k.name());
+    if (std::none_of(out.begin(), out.end(), [&](const CommandInfo& c) { return c.name == name; }))
+      out.push_back({name, std::string(k.kernel.description), kStudyRank,
+                     [&k]() -> std::unique_ptr<Command> { return std::make_unique<StudyCommand>(k); }});
+  }
   std::stable_sort(out.begin(), out.end(), [](const CommandInfo& a, const CommandInfo& b) { return a.rank < b.rank; });
   return out;
 }

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -48,20 +49,22 @@ class Failure : public std::runtime_error {
 };
 
 struct CommandInfo {
-  const char* name;
-  const char* description;
+  std::string name;
+  std::string description;
   int rank;  // the order in --help
-  std::unique_ptr<Command> (*make)();
+  std::function<std::unique_ptr<Command>()> make;
 };
 
 bool register_command(const CommandInfo& info);
-// Every registered command, by rank.
+// Every registered command, and a StudyCommand (study_command.hpp) for each
+// study kind of the registry (report/study_kinds.hpp) that has no command of
+// its own, by rank.
 std::vector<CommandInfo> commands();
 
 // In a command's file: [[maybe_unused]] const bool registered =
 // cli::register_as<MyCommand>("name", rank, "description");
 template <class C>
-bool register_as(const char* name, int rank, const char* description) {
+bool register_as(const std::string& name, int rank, const std::string& description) {
   return register_command({name, description, rank, []() -> std::unique_ptr<Command> { return std::make_unique<C>(); }});
 }
 

@@ -42,6 +42,7 @@ from ._analysis import (StateSpace, StabilityMargins, LoopAnalysis, LoopSystems,
                         freqresp, hinfnorm, h2norm, poles, frequency_grid, margins, analyze)
 from ._table import SweepResult, read_table
 from ._executor import IncompleteRun
+from ._study import StudyResult, study
 from ._sweep import sweep
 from ._pareto import ParetoResult, pareto
 from ._tune import TuneResult, tune
@@ -57,7 +58,7 @@ __all__ = [
     "reproduce",
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
     "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
-    "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
+    "study", "StudyResult", "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
     "pareto", "ParetoResult", "tune", "TuneResult",
     "robust", "RobustResult", "worst_case",
 ]

@@ -3,7 +3,7 @@
 A study whose points are pure functions of (scenario text, options, point
 index), as ``adrc sweep``'s are (include/adrc/studies/sweep.hpp), is split into
 chunks of points [first, last). A task carries only text and numbers: the
-study's kind (a key of :data:`KINDS`), the scenario's TOML text, its source
+study's kind (a key of :data:`KINDS`, the C++ registry's), the scenario's TOML text, its source
 name, the options (plain str, float, bool, int, lists and tuples of them:
 adrc._keywords.plain) and the chunk's range. The worker imports adrc, runs the chunk with the same C++
 code as the in-process run and returns its table as JSON text
@@ -18,7 +18,6 @@ A chunk that fails (its worker died: ``BrokenProcessPool``, Dask's
 ``resume=`` runs only those.
 """
 import concurrent.futures as _cf
-import importlib as _importlib
 import json as _json
 import math as _math
 import operator as _operator
@@ -26,30 +25,46 @@ import sys as _sys
 import uuid as _uuid
 
 from . import _adrc
+from . import _keywords
 from ._table import SweepResult
 
-#: kind -> the module (of this package) that runs it: the kinds are the C++
-#: engine's registry (include/adrc/studies/kinds.hpp), kind K run by module
-#: ``_K``. Each has ``table(text, source, options, jobs, first, last)``: the
-#: native ResultTable of the points [first, last) (last None: to the end;
-#: ``jobs``: threads, which the table does not depend on), ``options`` being
-#: the study's plain values. The modules are imported when a study of theirs
-#: runs (they import this one), and a worker process finds them by name.
-KINDS = {kind: "._" + kind for kind in _adrc.study_kinds()}
+#: kind -> its description in the C++ registry (include/adrc/report/study_kinds.hpp):
+#: name, index, unit, table, what, description, failing and parameters (each
+#: a dict: name, type, help, default, report_only). Every kind runs through
+#: :func:`table`, in this process as in a worker, which finds it by name.
+KINDS = {k["name"]: k for k in _adrc.study_kinds()}
+
+#: The names of the options every study shares (adrc._keywords.STUDY); the others are the kind's parameters.
+_SHARED = frozenset(k.name for k in _keywords.STUDY)
 
 
 def study(kind):
-    """The module of a study kind (a key of :data:`KINDS`)."""
+    """The registry's description of a study kind (a key of :data:`KINDS`)."""
     try:
-        name = KINDS[kind]
+        return KINDS[kind]
     except KeyError:
         raise ValueError(f"unknown study kind {kind!r}; known: {', '.join(sorted(KINDS))}") from None
-    return _importlib.import_module(name, __package__)
+
+
+def parameters(options):
+    """The kind's parameters among a study's plain options, as the C++ kernel takes them (JSON text)."""
+    return _json.dumps({k: v for k, v in options.items() if k not in _SHARED}, sort_keys=True)
+
+
+def table(kind, text, source, options, jobs, first, last):
+    """The native ResultTable of the points [first, last) of a study (last None: to the end).
+
+    ``options``: the study's plain values (the shared options and the kind's
+    parameters); ``jobs``: threads, which the table does not depend on.
+    """
+    study(kind)
+    return _adrc.run_study(kind, text, source, parameters(options),
+                           _keywords.study_options(options, jobs, first, last))
 
 
 def run_chunk(kind, text, source, options, jobs, first, last):
     """The task a worker runs: the points [first, last) of a study, as JSON text."""
-    return study(kind).table(text, source, dict(options), int(jobs), int(first), int(last)).to_json()
+    return table(kind, text, source, dict(options), int(jobs), int(first), int(last)).to_json()
 
 
 class IncompleteRun(RuntimeError):
@@ -162,14 +177,12 @@ def _chunks(ranges, size):
             yield k, min(k + size, b)
 
 
-def run_study(kind, text, source, options, *, jobs, first, last, executor, chunk_size, resume, whole):
+def run_study(kind, text, source, options, *, jobs, first, last, executor, chunk_size, resume):
     """A study's table: in this process (the points [first, last)), or in chunks on ``executor``.
 
-    The native run of a range is the ``table`` of the study's module
-    (:data:`KINDS`), in this process as in a worker; ``whole`` names the study
-    in the error for a shard with an executor.
+    The native run of a range is :func:`table`, in this process as in a worker.
     """
-    table = study(kind).table
+    whole = study(kind)["what"]
     if int(jobs) < 0:
         raise ValueError(f"jobs = {jobs}: expected >= 0 (0: all cores)")
     check_executor(executor)
@@ -177,12 +190,12 @@ def run_study(kind, text, source, options, *, jobs, first, last, executor, chunk
     if executor is None and resume is None:
         if chunk_size is not None:
             raise TypeError(f"{kind}: chunk_size= needs executor= (or resume=)")
-        return table(text, source, options, jobs, first, last)
+        return table(kind, text, source, options, jobs, first, last)
     if first != 0 or last is not None:
         raise ValueError(f"{kind}: first= and last= choose a shard of one process; executor= and resume= run the "
                          f"whole {whole} in chunks")
     # the points (and every ScenarioError) from an empty range, before anything is submitted
-    points = _json.loads(table(text, source, options, 1, 0, 0).meta)["points"]
+    points = _json.loads(table(kind, text, source, options, 1, 0, 0).meta)["points"]
     jobs = int(jobs) if executor is None or int(jobs) > 0 else 1
     return run_chunked(kind, text, source, options, points, executor, jobs, chunk_size, resume)
 

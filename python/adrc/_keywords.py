@@ -168,17 +168,14 @@ SIMULATE = (
     Keyword("settle_absolute", real), Keyword("divergence_bound", real), Keyword("faults", faults),
 )
 
-#: adrc.sweep and adrc.robust -> StudyOptions (include/adrc/studies/sweep.hpp); jobs, first and last
-#: are the chunk's (study_options).
+#: every study (adrc.study, adrc.sweep, adrc.robust) -> StudyOptions (include/adrc/studies/options.hpp);
+#: jobs, first and last are the chunk's (study_options). A kind's own parameters are the registry's.
 STUDY = (
     Keyword("case", text, "case_name"), Keyword("disturbance", text), Keyword("analysis", flag),
     Keyword("simulation", flag), Keyword("cache", text),
 )
 
-#: adrc.sweep's axes -> SweepSpec (include/adrc/scenario/sweep_spec.hpp); the axes are (key, values, spec).
-SWEEP_SPEC = (Keyword("combine", text),)
-
-#: adrc.robust and adrc.worst_case -> RobustOverrides (include/adrc/studies/robust.hpp).
+#: adrc.worst_case -> RobustOverrides (include/adrc/studies/robust.hpp).
 ROBUST = (Keyword("samples", integer), Keyword("method", text), Keyword("seed", integer))
 
 #: adrc.worst_case -> WorstCaseOptions (include/adrc/studies/worst_case.hpp).

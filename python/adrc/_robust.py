@@ -1,41 +1,21 @@
 """Monte Carlo over plant uncertainty (``adrc robust``) and its worst case.
 
-C++ ``adrc::studies::run_robust`` (include/adrc/studies/robust.hpp),
-``worst_case`` (worst_case.hpp) and the report of robust_report.hpp;
-docs/robustness.md. The keywords are the tables ``ROBUST``, ``STUDY`` and
-``WORST_CASE`` of _keywords.py, filled into a ``RobustOverrides``, a
-``StudyOptions`` and a ``WorstCaseOptions``.
+The study kind "robust" (C++ ``adrc::studies::run_robust``,
+include/adrc/studies/robust.hpp, and the report of robust_report.hpp) run
+as :func:`adrc.study` runs any kind; ``worst_case`` (worst_case.hpp), whose
+keywords are the tables ``ROBUST`` and ``WORST_CASE`` of _keywords.py,
+filled into a ``RobustOverrides`` and a ``WorstCaseOptions``;
+docs/robustness.md.
 """
 import json as _json
 
 from . import _adrc
-from . import _executor
 from . import _keywords
-from ._table import SweepResult, scenario_text
+from . import _study
+from ._table import scenario_text
 
 
-def _number(v):
-    """The report's JSON numbers: "inf"/"-inf" are infinities, null is NaN."""
-    if v is None:
-        return float("nan")
-    if v == "inf":
-        return float("inf")
-    if v == "-inf":
-        return float("-inf")
-    return v
-
-
-def _numbers(x):
-    if isinstance(x, dict):
-        return {k: _numbers(v) for k, v in x.items()}
-    if isinstance(x, list):
-        return [_numbers(v) for v in x]
-    if x is None or x in ("inf", "-inf"):
-        return _number(x)
-    return x
-
-
-class RobustResult(SweepResult):
+class RobustResult(_study.StudyResult):
     """The table of a Monte Carlo: one row per sample, Gamma case and disturbance case.
 
     The columns are a sweep's (:class:`SweepResult`): ``sample``, each sampled
@@ -46,12 +26,14 @@ class RobustResult(SweepResult):
     p5/p50/p95, worst sample and rank correlations.
     """
 
+    _kind = "robust"
+
     def __repr__(self):
         return f"<RobustResult {self.meta.get('scenario', '')!r}: {len(self)} rows, {len(self.names)} columns>"
 
     def to_dict(self):
         """The report, as ``adrc robust --json`` prints it (null and "inf" as NaN and inf)."""
-        return _numbers(_json.loads(_adrc.robust_report(self._table)))
+        return super().to_dict()
 
     def group(self, case, disturbance=""):
         """The report of one Gamma case (and disturbance case): a dict as in :meth:`to_dict`'s "cases"."""
@@ -59,12 +41,6 @@ class RobustResult(SweepResult):
             if g["case"] == case and g["disturbance"] == (disturbance or ""):
                 return g
         raise KeyError(f"no group case={case!r}, disturbance={disturbance!r}")
-
-
-def table(text, source, options, jobs, first, last):
-    """The native ResultTable of the samples [first, last) (last None: to the end); options: plain values."""
-    overrides = _keywords.fill(_adrc.RobustOverrides(), _keywords.ROBUST, options)
-    return _adrc.robust(text, source, overrides, _keywords.study_options(options, jobs, first, last))
 
 
 def robust(scenario, *, samples=None, method=None, seed=None, case=None, disturbance=None, analysis=True,
@@ -100,14 +76,10 @@ def robust(scenario, *, samples=None, method=None, seed=None, case=None, disturb
     -------
     RobustResult
     """
-    text, src = scenario_text(scenario, source)
-    options = _keywords.plain(_keywords.ROBUST + _keywords.STUDY,
-                              {"samples": samples, "method": method, "seed": seed, "case": case,
-                               "disturbance": disturbance, "analysis": analysis, "simulation": simulation,
-                               "cache": cache})
-    return RobustResult(_executor.run_study("robust", text, src, options, jobs=jobs, first=first, last=last,
-                                            executor=executor, chunk_size=chunk_size, resume=resume,
-                                            whole="Monte Carlo"))
+    params = _study.kind_parameters("robust", {"samples": samples, "method": method, "seed": seed})
+    return _study.run("robust", scenario, params, case=case, disturbance=disturbance, analysis=analysis,
+                      simulation=simulation, jobs=jobs, first=first, last=last, cache=cache, source=source,
+                      executor=executor, chunk_size=chunk_size, resume=resume, result=RobustResult)
 
 
 def worst_case(scenario, column, *, case=None, disturbance=None, samples=None, method=None, seed=None,
@@ -128,4 +100,4 @@ def worst_case(scenario, column, *, case=None, disturbance=None, samples=None, m
              "global_evaluations": global_evaluations, "local_evaluations": local_evaluations}
     overrides = _keywords.fill(_adrc.RobustOverrides(), _keywords.ROBUST, given)
     options = _keywords.fill(_adrc.WorstCaseOptions(), _keywords.WORST_CASE, given)
-    return _numbers(_json.loads(_adrc.worst_case(text, src, overrides, options, table)))
+    return _study.numbers(_json.loads(_adrc.worst_case(text, src, overrides, options, table)))

@@ -1,19 +1,19 @@
 """Parameter sweeps (``adrc sweep``): :func:`sweep`.
 
-C++ ``adrc::studies::run_sweep`` (include/adrc/studies/sweep.hpp); the table
-is a :class:`adrc.SweepResult` (_table.py); docs/sweeps.md. The keywords
-are the tables ``STUDY`` and ``SWEEP_SPEC`` of _keywords.py, filled into a
-``StudyOptions`` and a ``SweepSpec``.
+The study kind "sweep" (C++ ``adrc::studies::run_sweep``,
+include/adrc/studies/sweep.hpp) run as :func:`adrc.study` runs any kind,
+with its axes given as a dict of specs or numpy sequences; the table is a
+:class:`adrc.SweepResult` (_table.py); docs/sweeps.md.
 """
 import numpy as _np
 
 from . import _adrc
-from . import _executor
-from . import _keywords
-from ._table import SweepResult, scenario_text
+from . import _study
+from ._table import SweepResult
 
 
 def _axes(vary):
+    """The kernel's vary parameter: "KEY=SPEC" per axis (numbers written so that they read back exactly)."""
     axes = []
     for key, spec in vary.items():
         if isinstance(spec, str):
@@ -26,18 +26,8 @@ def _axes(vary):
                 raise ValueError(f"vary[{key!r}]: NaN is not a value")
             k, s = key, ",".join(repr(v) for v in values)
             _adrc.parse_vary(f"{key}=0")  # the path's syntax
-        axes.append((k, values, s))
+        axes.append(f"{k}={s}")
     return axes
-
-
-def table(text, source, options, jobs, first, last):
-    """The native ResultTable of the sweep's points [first, last) (last None: to the end); options: plain values."""
-    spec = _adrc.SweepSpec()
-    axes = options.get("axes")
-    if axes:  # else the file's [sweep] table, and combine is not looked at
-        _keywords.fill(spec, _keywords.SWEEP_SPEC, options)
-        spec.axes = [_adrc.SweepAxis(k, list(v), s) for k, v, s in axes]
-    return _adrc.sweep(text, source, spec, _keywords.study_options(options, jobs, first, last))
 
 
 def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None, analysis=True,
@@ -112,11 +102,8 @@ def sweep(scenario, vary=None, *, combine="product", case=None, disturbance=None
     >>> from dask.distributed import Client                     # doctest: +SKIP
     >>> t = adrc.sweep("case.toml", executor=Client("tcp://scheduler:8786"), chunk_size=20)
     """
-    text, src = scenario_text(scenario, source)
-    options = _keywords.plain(_keywords.STUDY + _keywords.SWEEP_SPEC,
-                              {"combine": combine, "case": case, "disturbance": disturbance, "analysis": analysis,
-                               "simulation": simulation, "cache": cache})
-    if vary:
-        options["axes"] = [(k, list(v), s) for k, v, s in _axes(vary)]
-    return SweepResult(_executor.run_study("sweep", text, src, options, jobs=jobs, first=first, last=last,
-                                           executor=executor, chunk_size=chunk_size, resume=resume, whole="sweep"))
+    params = _study.kind_parameters("sweep", {"combine": combine, "vary": _axes(vary) if vary else None})
+    return _study.run("sweep", scenario, params, case=case, disturbance=disturbance, analysis=analysis,
+                      simulation=simulation, jobs=jobs, first=first, last=last, cache=cache, source=source,
+                      executor=executor, chunk_size=chunk_size, resume=resume,
+                      result=lambda t, **_: SweepResult(t))

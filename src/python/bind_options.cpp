@@ -5,8 +5,7 @@
 //
 //   SimOptions       sim::SimOptions (include/adrc/sim/options.hpp)
 //   DesignSpec       design::DesignSpec (include/adrc/design/design.hpp)
-//   SweepAxis        scenario::SweepAxis, SweepSpec scenario::SweepSpec (include/adrc/scenario/sweep_spec.hpp)
-//   StudyOptions     studies::StudyOptions (include/adrc/studies/sweep.hpp), shared by sweep and robust
+//   StudyOptions     studies::StudyOptions (include/adrc/studies/options.hpp), shared by every study
 //   RobustOverrides  studies::RobustOverrides (include/adrc/studies/robust.hpp)
 //   WorstCaseOptions studies::WorstCaseOptions (include/adrc/studies/worst_case.hpp)
 //   TuneVariable, TuneOptions  studies::TuneVariable, TuneOptions (include/adrc/studies/tune.hpp)
@@ -31,7 +30,7 @@
 #include "adrc/studies/constraints.hpp"
 #include "adrc/studies/pareto.hpp"
 #include "adrc/studies/robust.hpp"
-#include "adrc/studies/sweep.hpp"
+#include "adrc/studies/options.hpp"
 #include "adrc/studies/tune.hpp"
 #include "adrc/studies/worst_case.hpp"
 #include "bindings.hpp"
@@ -109,24 +108,6 @@ void bind_design_spec(py::module_& m) {
 }
 
 void bind_study_options(py::module_& m) {
-  py::class_<scenario::SweepAxis>(m, "SweepAxis", "One axis of a sweep: a numeric path, its values and their spec.")
-      .def(py::init([](std::string key, std::vector<double> values, std::string spec) {
-             return scenario::SweepAxis{std::move(key), std::move(values), std::move(spec)};
-           }),
-           py::arg("key"), py::arg("values"), py::arg("spec"))
-      .def_readwrite("key", &scenario::SweepAxis::key)
-      .def_readwrite("values", &scenario::SweepAxis::values)
-      .def_readwrite("spec", &scenario::SweepAxis::spec);
-  using Spec = scenario::SweepSpec;
-  py::class_<Spec>(m, "SweepSpec", "The axes of a sweep and how they combine; no axes: the file's [sweep] table.")
-      .def(py::init<>())
-      .def_readwrite("axes", &Spec::axes)
-      .def_property("combine", [](const Spec& s) { return s.combine == Spec::Combine::zip ? "zip" : "product"; },
-                    [](Spec& s, const std::string& v) {
-                      if (v != "product" && v != "zip") bad_choice("combine", v, "'product', 'zip'");
-                      s.combine = v == "zip" ? Spec::Combine::zip : Spec::Combine::product;
-                    });
-
   using SO = studies::StudyOptions;
   py::class_<SO>(m, "StudyOptions",
                  "The options of a sweep's or a Monte Carlo's run (the points [first, last), cache \"\": none).")

@@ -1,6 +1,7 @@
-// Bindings of `adrc robust` (studies/robust.hpp, worst_case.hpp): the Monte
-// Carlo's table, its report (robust_report.hpp's JSON, the CLI's --json) and
-// the worst-case search. The Python layer is python/adrc/_robust.py.
+// Bindings of `adrc robust --worst-case` (studies/worst_case.hpp; the Monte
+// Carlo itself is a study kind, bind_studies.cpp), and run_interruptible,
+// which every study's run goes through. The Python layer is
+// python/adrc/_robust.py.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -40,24 +41,6 @@ studies::ResultTable run_interruptible(studies::StudyOptions& o,
 }
 
 void bind_robust(py::module_& m) {
-  m.def(
-      "robust",
-      [](const std::string& text, const std::string& source, const studies::RobustOverrides& overrides,
-         studies::StudyOptions o) {
-        const scenario::UncertaintySpec spec = studies::robust_spec(text, source, overrides);
-        return run_interruptible(o, [&](const studies::StudyOptions& so) {
-          return studies::run_robust(text, source, spec, so);
-        });
-      },
-      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("options"));
-  // robust_report.hpp's JSON object, as text (the CLI's `adrc robust --json`).
-  m.def(
-      "robust_report",
-      [](const studies::ResultTable& t) {
-        py::gil_scoped_release release;
-        return report::robust_json(t, studies::summarize(t)).dump();
-      },
-      py::arg("table"));
   m.def(
       "worst_case",
       [](const std::string& text, const std::string& source, const studies::RobustOverrides& overrides,

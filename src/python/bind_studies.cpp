@@ -1,8 +1,9 @@
 // Bindings of the studies layer: the result table (studies/result_table.hpp),
-// `adrc sweep` (studies/sweep.hpp), `adrc pareto` (studies/pareto.hpp) and
-// `adrc tune` (studies/tune.hpp). The Python layer (python/adrc/_table.py,
-// _pareto.py, _tune.py) builds the SweepResult, ParetoResult and TuneResult,
-// numpy columns and pandas.
+// the study kinds of the registry (report/study_kinds.hpp: each kind's run
+// and report, by name), `adrc pareto` (studies/pareto.hpp) and `adrc tune`
+// (studies/tune.hpp). The Python layer (python/adrc/_table.py, _study.py,
+// _executor.py, _pareto.py, _tune.py) builds the results, numpy columns and
+// pandas.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -14,7 +15,8 @@
 #include "adrc/studies/pareto.hpp"
 #include "adrc/report/pareto_report.hpp"
 #include "adrc/studies/shard.hpp"
-#include "adrc/studies/sweep.hpp"
+#include "adrc/report/study_kinds.hpp"
+#include "adrc/studies/points.hpp"
 #include "adrc/studies/tune.hpp"
 #include "adrc/report/tune_report.hpp"
 #include "bindings.hpp"
@@ -34,13 +36,53 @@ py::object column_values(const Column& c) {
   return std::move(a);
 }
 
-// spec without axes: the file's [sweep] table. Ctrl-C stops the sweep (run_interruptible).
-ResultTable sweep(const std::string& text, const std::string& source, const scenario::SweepSpec& spec,
-                  studies::StudyOptions o) {
-  const scenario::SweepSpec s = spec.axes.empty() ? scenario::parse_sweep_table(text, source) : spec;
-  return run_interruptible(o, [&](const studies::StudyOptions& so) {
-    return studies::run_sweep(text, source, s, so);
-  });
+// The kind's parameters as given (JSON text), checked against its kernel.
+studies::StudyArgs study_args(const report::StudyKind& k, const std::string& json) {
+  studies::StudyArgs a(nlohmann::json::parse(json));
+  studies::check_args(k.kernel, a);
+  return a;
+}
+
+// The rows of the points [o.first, o.last) of a study. Ctrl-C stops it (run_interruptible).
+ResultTable run_study(const std::string& kind, const std::string& text, const std::string& source,
+                      const std::string& args, studies::StudyOptions o) {
+  const report::StudyKind& k = report::study_kind(kind);
+  const studies::StudyArgs a = study_args(k, args);
+  return run_interruptible(o, [&](const studies::StudyOptions& so) { return k.kernel.run(text, source, a, so); });
+}
+
+// The kind's report of t: (text, JSON text).
+py::tuple study_report(const std::string& kind, const ResultTable& t, const std::string& args) {
+  const report::StudyKind& k = report::study_kind(kind);
+  const studies::StudyArgs a = study_args(k, args);
+  report::StudyReport r;
+  {
+    py::gil_scoped_release release;
+    r = k.report(t, a);
+  }
+  return py::make_tuple(r.text, r.json.dump());
+}
+
+// The registry: per kind its name, index, unit, table, what, description,
+// failing statuses and parameters (name, type, help, default, report_only).
+py::list study_kinds() {
+  static const char* const types[] = {"count", "integer", "text", "texts"};
+  py::list out;
+  for (const report::StudyKind& k : report::study_kinds()) {
+    py::list params;
+    for (const studies::StudyParameter& p : k.kernel.parameters)
+      params.append(py::dict(py::arg("name") = std::string(p.name), py::arg("type") = types[static_cast<int>(p.type)],
+                             py::arg("help") = std::string(p.help), py::arg("default") = std::string(p.default_text),
+                             py::arg("report_only") = p.report_only));
+    py::list failing;
+    for (std::string_view f : k.kernel.failing) failing.append(std::string(f));
+    out.append(py::dict(py::arg("name") = std::string(k.name()), py::arg("index") = std::string(k.kernel.index),
+                        py::arg("unit") = std::string(k.kernel.unit), py::arg("table") = std::string(k.kernel.table),
+                        py::arg("what") = std::string(k.kernel.what),
+                        py::arg("description") = std::string(k.kernel.description), py::arg("failing") = failing,
+                        py::arg("parameters") = params));
+  }
+  return out;
 }
 
 // The front of t as `adrc pareto` computes it: "json" (pareto_report.hpp's
@@ -113,7 +155,10 @@ void bind_studies(py::module_& m) {
     const scenario::SweepAxis a = scenario::parse_vary(s);
     return py::make_tuple(a.key, a.values, a.spec);
   });
-  m.def("sweep", &sweep, py::arg("text"), py::arg("source"), py::arg("spec"), py::arg("options"));
+  m.def("study_kinds", &study_kinds, "The study kinds of the registry (include/adrc/report/study_kinds.hpp)");
+  m.def("run_study", &run_study, py::arg("kind"), py::arg("text"), py::arg("source"), py::arg("args"),
+        py::arg("options"));
+  m.def("study_report", &study_report, py::arg("kind"), py::arg("table"), py::arg("args"));
   m.def("pareto", &pareto, py::arg("table"), py::arg("options"), py::arg("source"));
   m.def("tune", &tune, py::arg("text"), py::arg("source"), py::arg("options"));
   // The tables of a sweep's shards (any order) as the whole run's table

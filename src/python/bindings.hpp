@@ -13,7 +13,8 @@
 
 #include "adrc/scenario/option_names.hpp"
 #include "adrc/sim/options.hpp"
-#include "adrc/studies/sweep.hpp"
+#include "adrc/studies/options.hpp"
+#include "adrc/studies/result_table.hpp"
 
 namespace adrc::python {
 
@@ -44,7 +45,6 @@ py::dict result_to_dict(sim::Result&& r);
 // The metric table as a list of dicts (python/adrc/_result.py reads it).
 py::list metric_table();
 py::list loop_output_table();
-py::list study_kinds();
 
 // Throws py::value_error listing the accepted names.
 [[noreturn]] void bad_choice(const std::string& what, const std::string& got, const std::string& accepted);

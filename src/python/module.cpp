@@ -8,7 +8,6 @@
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/sim/equations.hpp"
 #include "adrc/sim/error.hpp"
-#include "adrc/studies/kinds.hpp"
 #include "bindings.hpp"
 
 namespace adrc::python {
@@ -95,12 +94,6 @@ py::list loop_output_table() {
   return out;
 }
 
-py::list study_kinds() {
-  py::list out;
-  for (const studies::StudyKind& k : studies::study_kinds()) out.append(std::string(k.name));
-  return out;
-}
-
 void bad_choice(const std::string& what, const std::string& got, const std::string& accepted) {
   throw py::value_error(what + " must be one of " + accepted + ", got '" + got + "'");
 }
@@ -130,8 +123,6 @@ PYBIND11_MODULE(_adrc, m) {
   m.def("loop_output_table", &adrc::python::loop_output_table,
         "The loop analysis's outputs (include/adrc/design/loop_outputs.hpp): name, label, unit, description, of, "
         "better, sampled_only");
-  m.def("study_kinds", &adrc::python::study_kinds,
-        "The study kinds of the engine's registry (include/adrc/studies/kinds.hpp), by name");
 
   adrc::python::bind_options(m);
   adrc::python::bind_design(m);

@@ -2,9 +2,10 @@
 # the loop analysis, runs and comparison tables, traces, the studies' reports,
 # and the atomic report folder behind `adrc run` and `adrc reproduce`.
 file(GLOB ADRC_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(EMSCRIPTEN)  # the web tuner runs no robust, tune or Pareto study
+if(EMSCRIPTEN)  # the web tuner runs no study over points
   list(REMOVE_ITEM ADRC_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/robust_report.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/tune_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pareto_report.cpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/tune_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pareto_report.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study_kinds.cpp)
 endif()
 add_library(adrc_report STATIC ${ADRC_REPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/paper_scenarios.cpp)
 add_library(adrc::report ALIAS adrc_report)

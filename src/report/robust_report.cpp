@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "adrc/studies/constraints.hpp"
+#include "adrc/report/study_kinds.hpp"
 #include "adrc/studies/pareto.hpp"
 
 namespace adrc::report {
@@ -207,6 +208,17 @@ std::string worst_case_text(const studies::WorstCaseResult& w, const scenario::U
   out += fmt::format("  evaluations: {} (global DIRECT-L {}: {}; local BOBYQA {}: {}); {} failed\n", w.evaluations,
                      w.global_evaluations, w.global_stop, w.local_evaluations, w.local_stop, w.failed_evaluations);
   return out;
+}
+
+}  // namespace adrc::report
+
+namespace adrc::report {
+
+StudyReport robust_report(const studies::ResultTable& t, const studies::StudyArgs& args) {
+  const studies::RobustSummary s = studies::summarize(t);
+  const std::string metrics = args.text("metrics");
+  const std::vector<std::string> columns = metrics.empty() ? default_robust_columns(t) : robust_columns(t, metrics);
+  return {robust_text(t, s, columns), robust_json(t, s)};
 }
 
 }  // namespace adrc::report

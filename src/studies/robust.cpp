@@ -15,6 +15,8 @@
 #include "adrc/scenario/scenario_paths.hpp"
 #include "adrc/scenario/true_model.hpp"
 #include "adrc/sim/metrics.hpp"
+#include "adrc/studies/kernel.hpp"
+#include "adrc/studies/points.hpp"
 #include "adrc/studies/sampler.hpp"
 
 namespace adrc::studies {
@@ -164,6 +166,9 @@ scenario::UncertaintySpec robust_spec(std::string_view text, const std::string& 
   if (spec.parameters.empty())
     throw scenario::ScenarioError(source + ": no [uncertainty] table: adrc robust needs [[uncertainty.parameter]] "
                                      "entries (docs/robustness.md)");
+  if (o.samples > scenario::kMaxSweepPoints)
+    throw scenario::ScenarioError("samples = " + std::to_string(o.samples) + ": expected 1 <= N <= " +
+                                  std::to_string(scenario::kMaxSweepPoints));
   if (o.samples) spec.samples = o.samples;
   if (!o.method.empty()) {
     const auto m = scenario::parse_option(scenario::kSamplingMethods, o.method);
@@ -181,6 +186,7 @@ PointSet robust_points(std::string_view text, const std::string& source, const s
   check_plant_keys(spec, text, source);
   PointSet ps;
   ps.index = "sample";
+  ps.unit = "samples";
   for (const scenario::UncertainParameter& p : spec.parameters) ps.keys.push_back(p.key);
   ps.count = sampler->size();
   ps.at = [sampler](std::size_t i) { return sampler->point(i); };
@@ -223,6 +229,48 @@ void check_robust_table(const ResultTable& t, const scenario::UncertaintySpec& s
 ResultTable run_robust(std::string_view text, const std::string& source, const scenario::UncertaintySpec& spec,
                        const StudyOptions& o) {
   return run_points(text, source, robust_points(text, source, spec), o);
+}
+
+RobustOverrides robust_overrides(const StudyArgs& args) {
+  RobustOverrides o;
+  o.samples = args.number("samples").value_or(0);
+  o.method = args.text("method");
+  o.seed_given = args.given("seed");
+  o.seed = args.number("seed").value_or(0);
+  return o;
+}
+
+namespace {
+
+std::size_t kernel_points(std::string_view text, const std::string& source, const StudyArgs& args) {
+  return robust_spec(text, source, robust_overrides(args)).samples;
+}
+
+ResultTable kernel_run(std::string_view text, const std::string& source, const StudyArgs& args, const StudyOptions& o) {
+  return run_robust(text, source, robust_spec(text, source, robust_overrides(args)), o);
+}
+
+}  // namespace
+
+const StudyKernel& robust_kernel() {
+  using T = StudyParameter::Type;
+  static const StudyKernel k{
+      "robust", "sample", "samples", "[uncertainty]", "Monte Carlo",
+      "Monte Carlo over plant uncertainty ([uncertainty]): each Gamma case's controller, designed for the nominal "
+      "plant, analysed and simulated on every sampled plant; statistics, probabilities of instability, divergence "
+      "and saturation (docs/robustness.md)",
+      {{"samples", T::count, "the number of samples (default: the file's)"},
+       {"method", T::text, "random, lhs or sobol (default: the file's)"},
+       {"seed", T::integer, "the seed (default: the file's)"},
+       {"metrics", T::text,
+        "the columns of the text report, e.g. \"iae, max_abs_u, disk_margin\" (default: IAE, peak error, effort, "
+        "saturation, margins, Ms)",
+        {}, true}},
+      // An unstable or diverged sample is a result; a sample nothing was computed for is not.
+      {"invalid", "design", "analysis"},
+      &kernel_points,
+      &kernel_run};
+  return k;
 }
 
 ColumnTraits column_traits(const std::string& column) {

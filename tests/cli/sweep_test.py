@@ -69,7 +69,7 @@ def check_sweep_errors():
     expect_bad_input(run("sweep", f, "--vary", "lq.R[0][0]=-1..1:3:log"), "log range through zero")
     expect_bad_input(run("sweep", f, "--vary", "lq.R[0][0]=1,2", "--vary", "lq.Q[0][0]=1", "--combine", "zip"),
                      "equal length")
-    expect_bad_input(run("sweep", f, "--vary", "lq.R[0][0]=1,2", "--combine", "diagonal"), "--combine")
+    expect_bad_input(run("sweep", f, "--vary", "lq.R[0][0]=1,2", "--combine", "diagonal"), 'combine "diagonal": expected "product" or "zip"')
     expect_bad_input(run("sweep", f, "--vary", "lq.R[0][0]"), "expected KEY=SPEC")
     expect_bad_input(run("sweep", f, "--case", "nope"), "nope")
     expect_bad_input(run("sweep", f, "--disturbance", "step"), 'no disturbance case "step"')

@@ -3,10 +3,9 @@ descriptor table (C++ design::kLoopOutputs, through _adrc.loop_output_table)
 names the attributes of adrc.analyze's results, the keys of its to_dict(),
 and the loop columns of adrc.sweep's table; the study kinds of the C++
 registry are the Python executor's."""
-import importlib
 
 import adrc
-from adrc import _adrc, _executor
+from adrc import _adrc
 
 
 def test_the_loop_outputs_name_the_analysis_attributes_keys_and_sweep_columns(scenarios):
@@ -34,12 +33,3 @@ def test_the_loop_outputs_name_the_analysis_attributes_keys_and_sweep_columns(sc
                         simulation=False)
     loop_columns = [c for c in result.columns if c in names or c == "stable_continuous"]
     assert loop_columns == names  # one input: plain names, in the table's order
-
-
-def test_the_executor_runs_the_registry_kinds():
-    kinds = _adrc.study_kinds()
-    assert kinds == ["sweep", "robust"]
-    assert sorted(_executor.KINDS) == sorted(kinds)
-    for kind in kinds:
-        module = importlib.import_module(_executor.KINDS[kind], "adrc")
-        assert callable(module.table), kind

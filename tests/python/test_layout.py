@@ -30,7 +30,7 @@ PUBLIC = [
     "hinfnorm", "iwp_model", "load_scenario", "lqr", "margins", "obsv", "pareto", "parse_scenario", "place",
     "place_result", "plant_model", "plants", "poles", "read_table", "reproduce", "robust", "run_scenario",
     "simulate", "sweep", "tune", "worst_case",
-]
+] + ["StudyResult", "study"]  # added since: any study kind of the registry (_study.py)
 
 ALL = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
@@ -42,7 +42,7 @@ ALL = [
     "reproduce",
     "StateSpace", "freqresp", "hinfnorm", "h2norm", "poles", "frequency_grid", "margins",
     "StabilityMargins", "analyze", "CaseAnalysis", "LoopAnalysis", "LoopSystems",
-    "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
+    "study", "StudyResult", "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
     "pareto", "ParetoResult", "tune", "TuneResult",
     "robust", "RobustResult", "worst_case",
 ]
@@ -87,6 +87,8 @@ SIGNATURES = {
     "sweep": "(scenario, vary=None, *, combine='product', case=None, disturbance=None, analysis=True, "
              "simulation=True, jobs=0, first=0, last=None, cache=None, source=None, executor=None, "
              "chunk_size=None, resume=None)",
+    "study": "(kind, scenario, *, case=None, disturbance=None, analysis=True, simulation=True, jobs=0, first=0, "
+             "last=None, cache=None, source=None, executor=None, chunk_size=None, resume=None, **parameters)",
     "robust": "(scenario, *, samples=None, method=None, seed=None, case=None, disturbance=None, analysis=True, "
               "simulation=True, jobs=0, first=0, last=None, cache=None, source=None, executor=None, "
               "chunk_size=None, resume=None)",

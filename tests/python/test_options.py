@@ -15,7 +15,6 @@ from adrc import _adrc, _keywords
 TABLES = [
     (_keywords.SIMULATE, _adrc.SimOptions),
     (_keywords.STUDY, _adrc.StudyOptions),
-    (_keywords.SWEEP_SPEC, _adrc.SweepSpec),
     (_keywords.ROBUST, _adrc.RobustOverrides),
     (_keywords.WORST_CASE, _adrc.WorstCaseOptions),
     (_keywords.TUNE, _adrc.TuneOptions),
@@ -69,7 +68,6 @@ def test_fill_sets_fields_and_skips_none():
     (_adrc.DesignSpec, "acts_on", "measured", "state"),
     (_adrc.DesignSpec, "discretization", "matched", "tustin"),
     (_adrc.DesignSpec, "form", "current", "delayed"),
-    (_adrc.SweepSpec, "combine", "zip", "diagonal"),
 ])
 def test_enum_fields_are_names(cls, field, good, bad):
     o = cls()
@@ -117,7 +115,3 @@ def test_study_option_objects():
     t = _adrc.TuneOptions()
     t.variables = [v]
     assert t.variables[0].key == "lq.R[0][0]"
-    a = _adrc.SweepAxis("lq.R[0][0]", [1.0, 2.0], "1,2")
-    s = _adrc.SweepSpec()
-    s.axes = [a]
-    assert (s.axes[0].key, s.axes[0].values, s.combine) == ("lq.R[0][0]", [1.0, 2.0], "product")

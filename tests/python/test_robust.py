@@ -70,7 +70,7 @@ def test_equals_the_cli(text, whole, tmp_path):
     mine = adrc.robust(str(f), jobs=2, **OPTIONS)
     assert mine._table.to_json() == table.read_text()
     cli = json.loads(p.stdout)
-    assert json.dumps(cli, sort_keys=True) == json.dumps(json.loads(adrc._adrc.robust_report(mine._table)),
+    assert json.dumps(cli, sort_keys=True) == json.dumps(json.loads(adrc._adrc.study_report("robust", mine._table, "{}")[1]),
                                                           sort_keys=True)
 
 

@@ -1,7 +1,5 @@
-// The study engine: the one pool (pool.hpp) and the registry of study kinds
-// (kinds.hpp). The pool's independent values are counts and indices written
-// by the tasks themselves; a kind's run is compared with its kernel called
-// directly (run_sweep, run_robust), which must give the same table.
+// The study engine's one pool (pool.hpp). Its independent values are counts
+// and indices written by the tasks themselves.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,18 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "adrc/scenario/sweep_spec.hpp"
-#include "adrc/scenario/text_file.hpp"
-#include "adrc/studies/kinds.hpp"
 #include "adrc/studies/pool.hpp"
-#include "adrc/studies/robust.hpp"
-#include "adrc/studies/sweep.hpp"
-#include "studies_test_util.hpp"
 
 namespace adrc::studies {
 namespace {
-
-using ::testing::HasSubstr;
 
 TEST(Pool, RunsEveryTaskOnceOnAnyNumberOfThreads) {
   for (std::size_t jobs : {1u, 2u, 7u, 64u}) {
@@ -68,35 +58,6 @@ TEST(Pool, CancelledStartsNoNewTask) {
   how.cancel = &cancel;
   const std::size_t done = parallel_for(100, [&](std::size_t i) { if (i == 9) cancel = true; }, how);
   EXPECT_EQ(done, 10u);
-}
-
-TEST(StudyKinds, EachKindRunsItsScenarioTableAsItsKernelDoes) {
-  const std::string robust = scenario::read_text_file(std::string(ADRC_SOURCE_DIR) +
-                                                      "/scenarios/examples/robust_case_study.toml");
-  StudyOptions o;
-  o.first = 0;
-  o.last = 3;
-  o.jobs = 2;
-  const StudyKind& k = study_kind("robust");
-  EXPECT_EQ(k.index, "sample");
-  EXPECT_EQ(k.unit, "samples");
-  EXPECT_EQ(k.points(robust, "r.toml"), robust_spec(robust, "r.toml", {}).samples);
-  EXPECT_EQ(to_csv(k.run(robust, "r.toml", o)), to_csv(run_robust(robust, "r.toml", robust_spec(robust, "r.toml", {}), o)));
-
-  const std::string sweep = robust + "\n[sweep]\n[[sweep.vary]]\nkey = \"observer.poles[0]\"\nvalues = [-300.0, -400.0]\n";
-  const StudyKind& s = study_kind("sweep");
-  EXPECT_EQ(s.index, "point");
-  EXPECT_EQ(s.points(sweep, "s.toml"), 2u);
-  o.last = 2;
-  o.simulation = false;
-  EXPECT_EQ(to_csv(s.run(sweep, "s.toml", o)),
-            to_csv(run_sweep(sweep, "s.toml", scenario::parse_sweep_table(sweep, "s.toml"), o)));
-  for (const StudyKind& kind : study_kinds()) EXPECT_EQ(study_unit(kind.index), kind.unit);
-}
-
-TEST(StudyKinds, AnUnknownKindListsTheKinds) {
-  EXPECT_THAT(test::error_of([] { study_kind("identify"); }),
-              HasSubstr("unknown study kind \"identify\"; the kinds are sweep, robust"));
 }
 
 }  // namespace

@@ -26,7 +26,8 @@
 #include "adrc/design/sense.hpp"
 #include "adrc/scenario/uncertainty_spec.hpp"
 #include "adrc/studies/result_table.hpp"
-#include "adrc/studies/sweep.hpp"
+#include "adrc/studies/kernel.hpp"
+#include "adrc/studies/points.hpp"
 
 namespace adrc::studies {
 
@@ -39,6 +40,8 @@ struct RobustOverrides {
   bool seed_given = false;
   std::uint64_t seed = 0;
 };
+// The overrides among the robust kernel's parameters (samples, method, seed).
+RobustOverrides robust_overrides(const StudyArgs& args);
 scenario::UncertaintySpec robust_spec(std::string_view scenario_text, const std::string& source,
                                 const RobustOverrides& overrides = {});
 
