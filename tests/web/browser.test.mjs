@@ -1,172 +1,44 @@
 // The web tuner in a real browser (issue 15): the page of build/wasm/web, served
 // by a static server of its own, driven by playwright-core in Debian's
-// chromium. It checks that the page is interactive, that a slider's result
-// equals the native CLI's on the exported TOML, the warnings and the error
-// messages (the CLI's words), the exports, the sweep overlay's tables (read
-// by the module's reader), and takes the screenshot of docs/web_tuner.md.
+// chromium (harness.mjs). It checks that the page is interactive, that a
+// slider's result equals the native CLI's on the exported TOML, the warnings
+// and the error messages (the CLI's words), the exports, the sweep overlay's
+// tables (read by the module's reader), and takes the screenshot of
+// docs/web_tuner.md. reading.test.mjs checks the page as a control engineer
+// reads it (labels, units, bounds, curves: issue 28).
 //
-//   cd /work/main && node --test tests/web/browser.test.mjs
+//   node --test tests/web/browser.test.mjs      (from the repository root)
 //
-// Environment: ADRC_WEB_DIR (default build/wasm/web), ADRC_CLI (default
-// build/release/adrc), ADRC_ARTIFACTS (default build/wasm/artifacts; the
-// screenshot web_tuner.png goes there), relative to the repository root;
-// ADRC_WEB_LOAD_BUDGET_MS (default 10000), the bound on load to first metrics.
-// It prints its timings: "# web tuner timings: {...}".
-// Skipped, with the reason, without playwright-core (tests/web: npm ci),
-// /usr/bin/chromium or the built site.
+// Environment: harness.mjs's, and ADRC_WEB_LOAD_BUDGET_MS (default 10000),
+// the bound on load to first metrics. It prints its timings: "# web tuner
+// timings: {...}". Skipped, with the reason, without playwright-core
+// (tests/web: npm ci), /usr/bin/chromium or the built site.
 import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
-import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { WEB, ART, DEFAULTS, skip, tmp, cli, rel, compareDesign, openBrowser, helpers } from './harness.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const WEB = path.resolve(root, process.env.ADRC_WEB_DIR || 'build/wasm/web');
-const CLI = path.resolve(root, process.env.ADRC_CLI || 'build/release/adrc');
-const ART = path.resolve(root, process.env.ADRC_ARTIFACTS || 'build/wasm/artifacts');
-const CHROMIUM = '/usr/bin/chromium';
-// The page's default scenario: the web's case study (h = Ts), or the sampled case study.
-const DEFAULTS = ['examples/web_case_study.toml', 'paper_case_study_sampled.toml'];
 let SCENARIO = null;
 const GAMMA = 'compensator.Gamma[diag(1,10)].value[1][1]';
-
-let chromium = null;
-let skip = false;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  skip = `playwright-core is not installed (cd tests/web && npm ci): ${e.message}`;
-}
-if (!skip && !fs.existsSync(CHROMIUM)) skip = `${CHROMIUM} is missing (apt-get install chromium)`;
-if (!skip && !fs.existsSync(path.join(WEB, 'adrc_web.wasm')))
-  skip = `${WEB} has no adrc_web.wasm: build the site first (cmake --preset wasm && cmake --build --preset wasm)`;
-if (skip) console.log(`# web tuner browser test skipped: ${skip}`);
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.json': 'application/json; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.toml': 'text/plain; charset=utf-8',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-};
-
-// A static server of WEB on 127.0.0.1, a free port.
-function serve(dir) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://localhost');
-    let rel = decodeURIComponent(url.pathname);
-    if (rel.endsWith('/')) rel += 'index.html';
-    const file = path.join(dir, path.normalize(rel).replace(/^([/\\])+/, ''));
-    if (!file.startsWith(dir + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
-      res.writeHead(404, { 'Content-Type': 'text/plain' });
-      return res.end('not found');
-    }
-    res.writeHead(200, {
-      'Content-Type': MIME[path.extname(file)] || 'application/octet-stream',
-      'Cache-Control': 'no-store',
-    });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
-// The CLI on a scenario text, written as NAME in a temporary folder and run
-// from there, so that its messages start with the same source as the page's.
-const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'adrc-web-'));
-function cli(args, name, text) {
-  fs.mkdirSync(path.dirname(path.join(tmp, name)), { recursive: true });
-  fs.writeFileSync(path.join(tmp, name), text);
-  const r = spawnSync(CLI, [args[0], name, ...args.slice(1)], { cwd: tmp, encoding: 'utf8' });
-  const error = (r.stderr.match(/^adrc: error: ([\s\S]*?)\n?$/m) || [])[1] || null;
-  return { status: r.status, stdout: r.stdout, stderr: r.stderr, error };
-}
-const rel = (a, b) => Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), 1e-300);
-
-// Two design JSONs agree: the same keys, texts (numbers in them aside) and
-// flags; every gain matrix (K_lq, L, F, G, Gamma) to 1e-12 relative to its
-// largest entry; poles and rates to 1e-7 relative to their set's largest
-// (a repeated pole is ill-conditioned: wasm's portable numerics and the
-// native SLICOT build round differently).
-function compareDesign(page, native, where = 'design') {
-  const gains = new Set(['K_lq', 'L', 'F', 'G', 'Gamma', 'Gamma_effective', 'A', 'B_u', 'B_f', 'C']);
-  const walk = (a, b, p, key, scale) => {
-    if (typeof a === 'number' || typeof b === 'number') {
-      assert.equal(typeof a, typeof b, `${p}: ${a} vs ${b}`);
-      const tol = gains.has(key) ? 1e-12 : 1e-7;
-      assert.ok(Math.abs(a - b) <= tol * Math.max(scale, Math.abs(a), Math.abs(b), 1e-300), `${p}: page ${a}, CLI ${b}`);
-    } else if (Array.isArray(a)) {
-      assert.ok(Array.isArray(b) && a.length === b.length, `${p}: array lengths`);
-      const s = Math.max(0, ...a.flat(3).filter((x) => typeof x === 'number').map(Math.abs));
-      a.forEach((x, i) => walk(x, b[i], `${p}[${i}]`, key, Math.max(s, scale)));
-    } else if (a && typeof a === 'object') {
-      assert.deepEqual(Object.keys(a), Object.keys(b), `${p}: keys`);
-      for (const k of Object.keys(a)) walk(a[k], b[k], `${p}.${k}`, k, 0);
-    } else if (typeof a === 'string') {
-      const mask = (s) => s.replace(/[-+]?\d+(\.\d+)?(e[-+]?\d+)?/gi, '#');
-      assert.equal(mask(a), mask(b), `${p}`);
-    } else assert.equal(a, b, p);
-  };
-  walk(page, native, where, '', 0);
-}
 
 // A skip is one skipped test (counted as such), not a silently empty suite.
 if (skip) it('web tuner in chromium', { skip }, () => {});
 else describe('web tuner in chromium', { timeout: 120000 }, () => {
-  let server, browser, page, base;
-  const pageErrors = [];
+  let page, base, pageErrors, close;
   let original = null;
   const timings = {};
+  let counters, metricsHtml, iae, visibleText, settled, type, typeAndSettle;
 
   before(async () => {
-    assert.ok(fs.existsSync(CLI), `${CLI} is missing: build it (cmake --build --preset release) or set ADRC_CLI`);
-    fs.mkdirSync(ART, { recursive: true });
-    server = await serve(WEB);
-    base = `http://127.0.0.1:${server.address().port}/`;
-    browser = await chromium.launch({
-      executablePath: CHROMIUM,
-      headless: true,
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-        '--disable-component-update', '--disable-sync'],
-    });
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
-    page = await context.newPage();
-    page.on('pageerror', (e) => pageErrors.push(String(e)));
-    page.on('console', (m) => m.type() === 'error' && pageErrors.push(m.text()));
+    ({ page, base, pageErrors, close } = await openBrowser());
+    ({ counters, metricsHtml, iae, visibleText, settled, type, typeAndSettle } = helpers(page));
   });
 
   after(async () => {
-    if (browser) await browser.close();
-    if (server) await new Promise((r) => server.close(r));
-    fs.rmSync(tmp, { recursive: true, force: true });
+    if (close) await close();
     console.log(`# web tuner timings: ${JSON.stringify(timings)}`);
   });
-
-  // Page helpers.
-  const counters = () => page.evaluate(() => ({ results: +(document.body.dataset.results || 0), good: +(document.body.dataset.good || 0) }));
-  const metricsHtml = () => page.$eval('#metrics', (t) => t.innerHTML);
-  const iae = (gamma, d) => page.$eval(`#metrics [data-iae][data-case="${gamma}"][data-disturbance="${d}"]`, (e) => Number(e.dataset.iae));
-  const visibleText = (sel) => page.$eval(sel, (e) => (e.hidden || e.offsetParent === null ? null : e.textContent));
-  // Waits until at least one more evaluate reply than `before` is applied and the worker is idle.
-  const settled = (before, key = 'results') =>
-    page.waitForFunction(([n, k]) => +(document.body.dataset[k] || 0) > n && document.body.dataset.state === 'idle', [before[key], key], { polling: 20 });
-  // Types a value into a control's number field (Enter applies it).
-  async function type(p, value) {
-    const field = page.locator(`input.num[data-path="${p}"]`);
-    await field.fill(String(value));
-    await field.press('Enter');
-  }
-  async function typeAndSettle(p, value) {
-    const c = await counters();
-    await type(p, value);
-    await settled(c);
-  }
 
   it('loads the default scenario and is interactive', async () => {
     const t0 = Date.now();
