@@ -7,7 +7,7 @@
 if(NOT EMSCRIPTEN AND (NOT ADRC_BUILD_TESTS OR ADRC_SANITIZE))
   return()
 endif()
-add_library(adrc_web_facade STATIC facade.cpp)
+add_library(adrc_web_facade STATIC facade.cpp labels.cpp)
 target_link_libraries(adrc_web_facade PUBLIC adrc::report adrc::codegen PRIVATE nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_options(adrc_web_facade PRIVATE ${ADRC_WARNINGS})

@@ -24,11 +24,10 @@
 #include "adrc/sim/metrics.hpp"
 #include "adrc/studies/result_table.hpp"
 #include "adrc/studies/run.hpp"
+#include "labels.hpp"
 
 namespace adrc::web {
 namespace {
-
-using json = nlohmann::ordered_json;
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -217,12 +216,14 @@ const std::vector<Choice>& choices() {  // the option tables (scenario/option_na
 
 json trace_json(const studies::Cell& c, const scenario::Scenario& s, std::size_t n) {
   const sim::Trace& tr = c.result.trace;
-  json y = json::array(), e = json::array(), u = json::array(), dhat = json::array(), sat = json::array();
+  json y = json::array(), e = json::array(), u = json::array(), dhat = json::array(), d = json::array(),
+       sat = json::array();
   for (std::size_t k = 0; k < tr.size(); ++k) {
     y.push_back(number(tr.y_at(k, 0)));
     e.push_back(number(tr.y_at(k, 0) - tr.v_at(k, 0)));
     u.push_back(number(tr.u_at(k, 0)));
     if (tr.ne > n) dhat.push_back(number(tr.ehat_at(k, n)));
+    if (tr.nd > 0) d.push_back(number(tr.d_at(k, 0)));
     sat.push_back(tr.saturated[k] != 0);
   }
   return json{{"Gamma", s.cases[c.gamma].name},
@@ -232,6 +233,7 @@ json trace_json(const studies::Cell& c, const scenario::Scenario& s, std::size_t
               {"e", e},
               {"u", u},
               {"dhat", dhat},
+              {"d", d},
               {"saturated", sat}};
 }
 
@@ -329,6 +331,7 @@ std::string controls(const std::string& request_json) {
       acts = acting_rows(scenario::design_case(s, s.cases.at(0)).Pi);
     } catch (const std::exception&) {
     }
+    const toml::table doc = toml::parse(r.text);
     json controls = json::array();
     for (const std::string& p : paths) {
       const std::string g = group_of(p);
@@ -340,11 +343,12 @@ std::string controls(const std::string& request_json) {
           continue;
       }
       const double v = scenario::numeric_value(r.text, p, r.source);  // +-inf as "inf", "-inf", as "set" takes them
-      controls.push_back(json{{"path", p}, {"value", std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : number(v)},
-                              {"group", g}});
+      json c{{"path", p}, {"value", std::isinf(v) ? json(v > 0 ? "inf" : "-inf") : number(v)}, {"group", g}};
+      c.update(describe_control(s, doc, p, g));
+      controls.push_back(std::move(c));
     }
+    controls = pair_symmetric(std::move(controls));
     json text_controls = json::array();
-    const toml::table doc = toml::parse(r.text);
     for (const Choice& c : choices())
       if (const auto v = doc.at_path(c.path).value<std::string>())
         text_controls.push_back(json{{"path", c.path}, {"value", *v}, {"options", c.options}});
@@ -357,7 +361,10 @@ std::string controls(const std::string& request_json) {
                 {"cases", cases},
                 {"disturbances", dist},
                 {"sampled", s.spec.Ts.has_value()},
+                {"persistent", persistent_disturbances(s)},
                 {"controls", controls},
+                {"matrices", constrained_matrices(controls, paths, r.text, r.source)},
+                {"units", trace_units(s)},
                 {"choices", text_controls}};
   });
 }

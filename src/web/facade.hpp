@@ -21,11 +21,19 @@ namespace adrc::web {
 // The scenario's numbers that the page offers as controls:
 //   {"ok", "name", "description", "cases": [Gamma case names],
 //    "disturbances": [names], "sampled": bool,
-//    "controls": [{"path", "value" (a number, or "inf" / "-inf"), "group"}],
+//    "controls": [{"path", "value" (a number, or "inf" / "-inf"), "group",
+//                  "label", "unit", "description", ["case"], ["matrix"], ["paths"]}],
+//    "matrices": [...], "units": {"y", "u", "d", "ehat"}, "persistent": [names],
 //    "choices": [{"path", "value", "options": [...]}]}  (the string settings the file has)
 // group: gamma (only the entries that act: row i of Gamma acts when column i
 // of (B_u'B_u)^-1 B_u' is not zero, eq. 7), observer, lq, sampling, limits,
-// plant, disturbance, reference, simulation.
+// plant, disturbance, reference, simulation. label (the paper's notation,
+// 1-based: "Γ₂₂", "Q₁₂ = Q₂₁"), unit, description, case, matrix: labels.hpp;
+// "paths": a symmetric pair of Q or R, one control setting both entries (its
+// "path" is the first). "matrices": Q, R and each case's Γ, the file's values
+// and what the library requires of them (labels.hpp, constrained_matrices).
+// "units": of the traces (trace_units); "persistent": the disturbance cases
+// under which the error never settles (a sine or noise term).
 std::string controls(const std::string& request_json);
 
 // The scenario designed, simulated and analysed:
@@ -35,9 +43,10 @@ std::string controls(const std::string& request_json);
 //    or "analysis_error"), "loops": [{"case", "kind", "columns": {name: [...]}}]
 //    (the Bode data of `adrc analyze --out`: w, |L| and phase, of the loop that
 //    runs, or of both kinds with "loops": "all"), "traces": [{"Gamma",
-//    "disturbance", "t", "y", "e", "u", "dhat", "saturated"}] (output 0,
-//    input 0 and the first disturbance estimate, at most "points" rows,
-//    default 1500), "warnings": [...]}
+//    "disturbance", "t", "y", "e", "u", "dhat", "d", "saturated"}] (output 0,
+//    input 0, the first disturbance estimate and disturbance input 0 of the
+//    simulated plant as applied (sim::Trace::d; empty without one), at most
+//    "points" rows, default 1500), "warnings": [...]}
 // Optional request keys: "cases" (these Gamma cases only, by name),
 // "disturbance" (simulate that disturbance case only), "points",
 // "simulate" (default true), "analyze" (default true).
