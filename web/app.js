@@ -9,6 +9,8 @@
 //   dom.js          $, esc, fillSelect, download
 //   messages.js     #error, #warning, #notes
 //   scale.js        a control's slider scale and number text
+//   feasible.js     where a Q, R or Γ entry's accepted values end (the 2×2 PSD bound)
+//   units.js        units as the page writes them ("[e] s" -> "rad·s")
 //   controls.js     the controls of a controls() reply; reset
 //   loading.js      a scenario loaded (shipped or a file)
 //   evaluate.js     evaluate() requests and their replies applied
@@ -27,8 +29,11 @@
 //   #scenario-select   the shipped scenarios (scenarios/index.json) and loaded files
 //   #file-input        a scenario TOML file (in #drop-zone; a file dropped on the page too)
 //   #disturbance-select, #loop-kind (continuous / sampled), #header-case
-//   #error, #error-text  the last error, as the CLI words it (hidden when none)
-//   #warning           unstable loop, spectral radius >= 1, refused design
+//   #pole-view         the pole map: "whole" plane, or "slow" (zoom near z = 1 / s = 0)
+//   #error, #error-text  every refusal (the page's, the library's: as the CLI
+//                      words it; hidden when none), #error-field the fields changed
+//   #warning           unstable loop, spectral radius >= 1
+//   #legend            a toggle per Γ case (button.key[data-case][aria-pressed])
 //   #notes             the design's warnings
 //   #metrics           the metric table; each IAE cell has title = the full
 //                      precision value and holds <span data-iae="..."
@@ -44,6 +49,8 @@
 //                      evaluate replies applied (ok or not), body[data-good]
 //                      the good ones (the test waits on them)
 //   #plot-y, #plot-e, #plot-u, #plot-dhat, #plot-mag, #plot-phase, #plot-poles
+//                      each with data-plot: what it drew (plot.js)
+//   #table-note        why a column is left out of the metric table
 //   window.adrcTuner.result  the last good evaluate reply (read-only);
 //   window.adrcTuner.sweep   the sweep overlay's table, as read_table() replied
 import { $, fillSelect } from './app/dom.js';
@@ -90,6 +97,7 @@ function wire() {
     evaluate();
   });
   $('loop-kind').addEventListener('change', () => S.result && drawAll());
+  $('pole-view').addEventListener('change', () => S.result && drawAll());
   $('pin').addEventListener('click', pin);
   $('unpin').addEventListener('click', unpin);
   $('reset').addEventListener('click', resetValues);

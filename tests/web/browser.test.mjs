@@ -205,17 +205,17 @@ else describe('web tuner in chromium', { timeout: 120000 }, () => {
     assert.equal(await visibleText('#warning'), null);
   });
 
-  it('warns of a refused design with the CLI message', async () => {
+  it('shows a refused design with the CLI message', async () => {
     const before = await metricsHtml();
     await typeAndSettle('observer.poles[0]', 400);
     const native = cli(['design'], SCENARIO, original.replace('poles = [-400.0,', 'poles = [400.0,'));
     assert.notEqual(native.status, 0);
     assert.match(native.error, /observer: poles must be stable/);
-    const w = await visibleText('#warning');
-    assert.ok(w && w.includes(native.error), `warning ${w}; CLI ${native.error}`);
+    assert.equal(await visibleText('#error-text'), native.error);
+    assert.equal(await visibleText('#warning'), null);
     assert.equal(await metricsHtml(), before);
     await typeAndSettle('observer.poles[0]', -400);
-    assert.equal(await visibleText('#warning'), null);
+    assert.equal(await visibleText('#error'), null);
   });
 
   it('names the field of a non-numeric value and sends nothing', async () => {
@@ -238,7 +238,7 @@ else describe('web tuner in chromium', { timeout: 120000 }, () => {
     await typeAndSettle('lq.R[0][0]', -1);
     let native = cli(['design'], SCENARIO, original.replace('R = [[100.0]]', 'R = [[-1.0]]'));
     assert.match(native.error, /R must be symmetric positive definite/);
-    assert.ok((await visibleText('#warning')).includes(native.error));
+    assert.equal(await visibleText('#error-text'), native.error);
     assert.equal(await metricsHtml(), before);
     await typeAndSettle('lq.R[0][0]', 100);
     // Γ not PSD: the scenario check refuses it.

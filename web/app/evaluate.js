@@ -1,6 +1,6 @@
 // The evaluation: the current values sent to the facade's evaluate() in the
 // "evaluate" lane (only the newest waiting request is computed), the reply
-// applied: drawn when good, a refused design or the error shown otherwise
+// applied: drawn when good, the refusal shown in #error otherwise
 // (the last good plots stay).
 import { $ } from './dom.js';
 import { showError, clearError, updateWarning } from './messages.js';
@@ -8,6 +8,7 @@ import { onlyCase, mergeCase, isPartOf } from './one_case.js';
 import { call } from './rpc.js';
 import { S, T } from './state.js';
 import { drawAll } from './draw.js';
+import { changedControls, fieldsText } from './controls.js';
 
 // Trace rows to ask for: two per pixel of a time plot is all a line can show
 // (the metrics are the run's own, on every step, whatever the rows).
@@ -42,7 +43,6 @@ export function evaluate(opts = {}) {
     S.results++;
     if (reply.ok) {
       clearError();
-      S.refused = null;
       const key = JSON.stringify([set, setText, disturbance]);
       // A pin of the quick reply of these values becomes their complete one.
       if (complete && S.pinned && S.result && !S.result.complete && S.pinned.reply === S.result.reply && S.result.key === key)
@@ -57,16 +57,14 @@ export function evaluate(opts = {}) {
       T.firstLibrary = T.firstLibrary || m.ms;
       if (complete) T.firstComplete = T.firstComplete || performance.now();
       showTiming(m.ms, drawMs, only);
-    } else if (reply.stage === 'design') {
-      clearError();
-      S.refused = reply.error; // the last good plots stay
-      S.analysisReply = null;
     } else {
-      showError(reply.error, reply.stage);
+      // Every refusal in #error, naming the fields changed since the last
+      // good result; the last good plots stay.
+      const fields = S.result && S.result.doc === doc ? changedControls(set, S.result.set) : [];
+      showError(reply.error, reply.stage, fields.length ? `after ${fieldsText(fields)}` : '');
+      S.analysisReply = null; // no warnings of a design that is not the one asked for
       if (reply.stage === 'simulation' && seq === S.seq) {
         // The run diverged: the loop analysis alone says why (the warnings).
-        S.refused = null;
-        S.analysisReply = null;
         call('evaluate', { ...req, simulate: false }, 'evaluate').then((a) => {
           if (a.superseded || seq !== S.seq || !a.reply.ok) return;
           S.analysisReply = a.reply;

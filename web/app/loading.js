@@ -23,7 +23,6 @@ export async function loadScenario(source, text) {
   S.doc = { source, text, info };
   S.set.clear();
   S.setText.clear();
-  S.refused = null;
   S.analysisReply = null;
   $('scenario-name').textContent = info.name;
   $('scenario-description').textContent = info.description || '';

@@ -1,19 +1,25 @@
-// The message boxes: #error (the last error, as the CLI words it), #warning
-// (unstable loop, spectral radius >= 1, refused design) and #notes (the
-// design's warnings).
+// The message boxes: #error (every refusal, of the page or the library: a
+// value that is not a number, a refused scenario or design, a run that
+// diverged, a file that does not read; the message as the CLI words it, and
+// #error-field naming the fields changed), #warning (unstable loop, spectral
+// radius >= 1) and #notes (the design's warnings).
 import { fmt } from '../plot.js';
 import { $ } from './dom.js';
 import { S } from './state.js';
 
-export function showError(message, stage) {
+// fields: HTML naming the controls concerned (controls.js, fieldsText), or ''.
+export function showError(message, stage, fields = '') {
   $('error-text').textContent = message;
   $('error-stage').textContent = stage ? ` (${stage})` : '';
+  $('error-field').innerHTML = fields;
+  $('error-field').hidden = !fields;
   $('error').hidden = false;
 }
 
 export function clearError() {
   $('error').hidden = true;
   $('error-text').textContent = '';
+  $('error-field').replaceChildren();
 }
 
 const lines = (box, texts, prefix = '') =>
@@ -21,7 +27,6 @@ const lines = (box, texts, prefix = '') =>
 
 export function updateWarning() {
   const out = [];
-  if (S.refused) out.push(`Design refused: ${S.refused}`);
   const r = S.analysisReply;
   if (r && r.analysis)
     for (const c of r.analysis.cases) {

@@ -11,9 +11,9 @@ export const S = {
   setText: new Map(), // path -> string: every modified choice (set_text)
   disturbance: null,
   result: null, // the last good evaluate: {reply, ms, set, setText, disturbance, doc, complete (with the analysis), key}
-  refused: null, // the design stage's message of the latest evaluate, if it failed there
   analysisReply: null, // the latest reply with a design and loop analysis (the warnings)
   pinned: null, // {label, reply}
+  hidden: new Set(), // the Γ cases the legend hides from the plots
   results: 0,
   good: 0,
   seq: 0, // evaluate requests made
