@@ -2,14 +2,20 @@
 // ticks and a legend, and pole scatters (s-plane, or z-plane with the unit
 // circle). No library; every plot is redrawn whole from its data.
 //
-//   linePlot(canvas, {series, xlabel, ylabel, title, logx, marks, legend})
+//   linePlot(canvas, {series, xlabel, ylabel, title, logx, marks, legend, yrange, note})
 //     series: [{x: [...], y: [...], color, dash: [..], width, alpha, label}]
-//             (null / non-finite values break the line)
+//             (null / non-finite values break the line), drawn in order
 //     legend: [{label, color, dash, shape}], legendAt: 'tr' | 'tl' | 'br' | 'bl'
-//     marks:  [{x, y0, y1, color, label}] vertical segments (e.g. margins)
+//     marks:  [{x, y0, y1, color, label, name, width}] vertical bars (e.g.
+//             margins); label is drawn beside the bar, name only described
 //     hlines / vlines: [{y | x, color, label}] dashed reference lines
-//   polePlot(canvas, {sets, unitCircle, title, legend})
-//     sets: [{points: [[re, im], ...], color, shape: 'x'|'o', label}]
+//     note: a line of text in the box's bottom left corner (e.g. what is clipped)
+//   polePlot(canvas, {sets, unitCircle, title, legend, xrange, yrange})
+//     sets: [{points: [[re, im], ...], color, shape: 'x'|'o', label}];
+//     xrange / yrange: the view (a zoom), else every point (and the unit circle)
+// Each plot describes what it drew in canvas.dataset.plot (JSON: the title,
+// axis labels and ranges, the series' labels in drawing order, the marks and
+// their widths): for the tests, and any reader of the page.
 //   scatterPlot(canvas, {sets: [{x, y, color, shape}], xlabel, ylabel, title, legend})
 //   prepare(canvases): measure several canvases at once before drawing them
 
@@ -57,6 +63,15 @@ export function niceTicks(lo, hi, count = 5) {
   const ticks = [];
   for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
   return ticks;
+}
+
+// Tick labels of a linear axis: enough digits to tell neighbours apart
+// (ticks 0.999, 1, 1.001 are not all "1").
+function tickText(ticks) {
+  const step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : 0;
+  const big = Math.max(...ticks.map(Math.abs));
+  const digits = step > 0 && big > 0 ? Math.max(3, Math.ceil(Math.log10(big / step) + 1e-9) + 1) : 3;
+  return (t) => fmt(t, digits);
 }
 
 // A tick label: short, exponent form for very large or small magnitudes.
@@ -206,14 +221,15 @@ export function linePlot(canvas, opt) {
   g.fillStyle = AXIS;
   g.textAlign = 'right';
   g.textBaseline = 'middle';
-  for (const t of niceTicks(yr[0], yr[1], Math.max(3, Math.round((box.y1 - box.y0) / 28)))) {
+  const yt = niceTicks(yr[0], yr[1], Math.max(3, Math.round((box.y1 - box.y0) / 28))), ytext = tickText(yt);
+  for (const t of yt) {
     const y = Math.round(Y(t)) + 0.5;
     g.strokeStyle = GRID;
     g.beginPath();
     g.moveTo(box.x0, y);
     g.lineTo(box.x1, y);
     g.stroke();
-    g.fillText(fmt(t), box.x0 - 4, y);
+    g.fillText(ytext(t), box.x0 - 4, y);
   }
   g.textAlign = 'center';
   g.textBaseline = 'top';
@@ -229,7 +245,8 @@ export function linePlot(canvas, opt) {
     }
     for (const t of major) xTick(g, box, X, t, fmt(t, 1));
   } else {
-    for (const t of niceTicks(xr[0], xr[1], Math.max(2, Math.round((box.x1 - box.x0) / 70)))) xTick(g, box, X, t, fmt(t));
+    const xt = niceTicks(xr[0], xr[1], Math.max(2, Math.round((box.x1 - box.x0) / 70))), xtext = tickText(xt);
+    for (const t of xt) xTick(g, box, X, t, xtext(t));
   }
   frame(g, box, opt.title, opt.xlabel, opt.ylabel);
 
@@ -278,20 +295,27 @@ export function linePlot(canvas, opt) {
   }
   g.setLineDash([]);
   g.globalAlpha = 1;
+  const drawnMarks = [];
   for (const m of opt.marks || []) {
     if (!(m.x > 0) && logx) continue;
     if (m.y0 === null || m.y1 === null || !Number.isFinite(m.y0) || !Number.isFinite(m.y1)) continue;
-    const x = X(m.x);
-    g.strokeStyle = m.color;
+    const x = X(m.x), w = m.width || 3.5;
+    // A bar from y0 (a cap across it) to y1 (a dot), over a white halo.
+    for (const [color, width] of [['#fff', w + 2.5], [m.color, w]]) {
+      g.strokeStyle = color;
+      g.lineWidth = width;
+      g.beginPath();
+      g.moveTo(x, Y(m.y0));
+      g.lineTo(x, Y(m.y1));
+      g.moveTo(x - 5, Y(m.y0));
+      g.lineTo(x + 5, Y(m.y0));
+      g.stroke();
+    }
     g.fillStyle = m.color;
-    g.lineWidth = 2;
     g.beginPath();
-    g.moveTo(x, Y(m.y0));
-    g.lineTo(x, Y(m.y1));
-    g.stroke();
-    g.beginPath();
-    g.arc(x, Y(m.y1), 2.5, 0, 2 * Math.PI);
+    g.arc(x, Y(m.y1), w / 2 + 2.5, 0, 2 * Math.PI);
     g.fill();
+    drawnMarks.push({ x: m.x, y0: m.y0, y1: m.y1, width: w, name: m.name || m.label || '' });
     if (m.label) {
       g.textAlign = 'left';
       g.textBaseline = 'middle';
@@ -328,7 +352,23 @@ export function linePlot(canvas, opt) {
     g.setLineDash([]);
   }
   g.restore();
+  if (opt.note) {
+    g.fillStyle = '#8a5a00';
+    g.textAlign = 'left';
+    g.textBaseline = 'bottom';
+    g.fillText(opt.note, box.x0 + 4, box.y1 - 2);
+  }
   if (opt.legend) legendBox(g, box, opt.legend, opt.legendAt);
+  describe(canvas, {
+    title: opt.title || '', xlabel: opt.xlabel || '', ylabel: opt.ylabel || '', xrange: xr, yrange: yr,
+    series: series.map((s) => s.label || ''), marks: drawnMarks, note: opt.note || '',
+    legend: (opt.legend || []).map((l) => l.label),
+  });
+}
+
+// What a plot drew, for its readers (canvas.dataset.plot, JSON).
+function describe(canvas, what) {
+  canvas.dataset.plot = JSON.stringify(what);
 }
 
 // A vertical grid line at x = t, labelled below the box.
@@ -346,19 +386,21 @@ function xTick(g, box, X, t, label) {
 function linearGrid(g, box, xlo, xhi, ylo, yhi, X, Y) {
   g.textAlign = 'right';
   g.textBaseline = 'middle';
-  for (const t of niceTicks(ylo, yhi, 4)) {
+  const yt = niceTicks(ylo, yhi, 4), ytext = tickText(yt);
+  for (const t of yt) {
     const y = Math.round(Y(t)) + 0.5;
     g.strokeStyle = GRID;
     g.beginPath(); g.moveTo(box.x0, y); g.lineTo(box.x1, y); g.stroke();
-    g.fillText(fmt(t), box.x0 - 4, y);
+    g.fillText(ytext(t), box.x0 - 4, y);
   }
   g.textAlign = 'center';
   g.textBaseline = 'top';
-  for (const t of niceTicks(xlo, xhi, Math.max(2, Math.round((box.x1 - box.x0) / 70)))) {
+  const xt = niceTicks(xlo, xhi, Math.max(2, Math.round((box.x1 - box.x0) / 70))), xtext = tickText(xt);
+  for (const t of xt) {
     const x = Math.round(X(t)) + 0.5;
     g.strokeStyle = GRID;
     g.beginPath(); g.moveTo(x, box.y0); g.lineTo(x, box.y1); g.stroke();
-    g.fillText(fmt(t), x, box.y1 + 3);
+    g.fillText(xtext(t), x, box.y1 + 3);
   }
 }
 
@@ -370,9 +412,9 @@ export function polePlot(canvas, opt) {
     re.push(p[0]);
     im.push(p[1]);
   }
-  if (opt.unitCircle) re.push(-1.05, 1.05), im.push(-1.05, 1.05);
-  let [xlo, xhi] = extent([re], false), [ylo, yhi] = extent([im], false);
-  if (!opt.unitCircle) {
+  if (opt.unitCircle && !opt.xrange) re.push(-1.05, 1.05), im.push(-1.05, 1.05);
+  let [xlo, xhi] = opt.xrange || extent([re], false), [ylo, yhi] = opt.yrange || extent([im], false);
+  if (!opt.unitCircle && !opt.xrange) {
     xhi = Math.max(xhi, 0);  // keep the imaginary axis in view
     const span = Math.max(xhi - xlo, 1e-9);
     xhi += span * 0.05;
@@ -412,6 +454,11 @@ export function polePlot(canvas, opt) {
   }
   g.restore();
   if (opt.legend) legendBox(g, box, opt.legend, opt.legendAt);
+  const inView = (p) => p && p[0] >= xlo && p[0] <= xhi && p[1] >= ylo && p[1] <= yhi;
+  describe(canvas, {
+    title: opt.title || '', xrange: [xlo, xhi], yrange: [ylo, yhi], legend: (opt.legend || []).map((l) => l.label),
+    series: opt.sets.map((s) => s.label || ''), shown: opt.sets.map((s) => s.points.filter(inView).length),
+  });
 }
 
 // A scatter of points (sweep overlays): sets [{x: [...], y: [...], color, shape, label}].

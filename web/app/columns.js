@@ -4,11 +4,14 @@
 // (design::kLoopOutputs) as "loop_outputs". A column is made from one
 // descriptor; the table shows the ones named below, in that order.
 //
-// A column: {name, head, title, value(row), text(v, row) (HTML), cellTitle(v), diff}
+// A column: {name, head, unit, title, value(row), text(v, row) (HTML), cellTitle(v), diff}
+// (head: the label without a bracketed unit; unit: the descriptor's, its
+// placeholders resolved by units.js: "[e] s" -> "rad·s", "(units of e)·s")
 // where row = {c: the metrics case, a: the analysis case, kind: the loop shown}.
 import { fmt } from '../plot.js';
 import { esc } from './dom.js';
 import { partOf } from './view.js';
+import { resolveUnit } from './units.js';
 
 // The metrics shown (of output 0 and input 0), by name.
 const SHOWN_METRICS = ['iae', 'peak_abs_e', 'settling_time', 'max_abs_u', 'int_u2', 'saturated_fraction'];
@@ -30,9 +33,12 @@ const LOOP_OUTPUTS = [
 
 const OF = { output: 'output 0', input: 'input 0' };
 const headTitle = (d) => {
-  const what = [d.unit, OF[d.of]].filter(Boolean).join(', ');
+  const what = [resolveUnit(d.unit), OF[d.of]].filter(Boolean).join(', ');
   return `${d.name}: ${d.description}${what ? ` (${what})` : ''}`;
 };
+// A head's label and unit line: "settle [s]" -> "settle", "s".
+const headOf = (d) => d.label.replace(/\s*\[[^\]]*\]$/, '');
+const unitOf = (d) => (d.format === 'percent' ? '%' : resolveUnit(d.unit));
 
 // A value as the table writes it, by the descriptor's format.
 function formatted(d, v) {
@@ -46,11 +52,15 @@ function formatted(d, v) {
 function metricColumn(d) {
   return {
     name: d.name,
-    head: d.label,
-    title: headTitle(d),
+    head: headOf(d),
+    get unit() { return unitOf(d); }, // the scenario's units, when drawn
+    get title() { return headTitle(d); },
     value: ({ c }) => (d.of === 'run' || !Array.isArray(c[d.name]) ? c[d.name] : c[d.name][0]),
     text(v, { c }) {
-      if (d.name === 'settling_time' && c.settled && c.settled[0] === false) return '<span class="muted">not settled</span>';
+      if (d.name === 'settling_time' && c.settled && c.settled[0] === false) {
+        const band = c.settle_band ? ` ±${fmt(c.settle_band[0], 3)}` : '';
+        return `<span class="muted" title="|e| is outside its settling band${esc(band)} at the end of the run">not settled</span>`;
+      }
       const inner = esc(formatted(d, v));
       // The IAE cell: the browser test reads its full-precision value and case.
       if (d.name === 'iae')
@@ -73,8 +83,9 @@ function loopColumn(d) {
   };
   return {
     name: d.name,
-    head: d.label,
-    title: headTitle(d),
+    head: headOf(d),
+    get unit() { return unitOf(d); }, // the scenario's units, when drawn
+    get title() { return headTitle(d); },
     value: d.value || lookup,
     text: (v) => (v === null || v === undefined ? '—' : esc(formatted(d, v))),
     cellTitle: (v) => (v === null || v === undefined ? '' : String(v)),

@@ -20,13 +20,23 @@ export function drawAll() {
   drawSweep();
 }
 
+// The cases' keys, each a toggle: a click hides the case's curves and poles
+// in every plot (S.hidden), another shows them again.
 function drawLegend(styles) {
   const items = [];
   for (const [name, s] of styles) {
-    const el = document.createElement('span');
+    const el = document.createElement('button');
     el.className = 'key';
-    el.innerHTML = `<svg width="26" height="10"><line x1="1" y1="5" x2="25" y2="5" stroke="${s.color}" stroke-width="2" stroke-dasharray="${s.dash.join(' ')}"/></svg>`;
+    el.dataset.case = name;
+    el.setAttribute('aria-pressed', String(!S.hidden.has(name)));
+    el.title = `${S.hidden.has(name) ? 'Show' : 'Hide'} ${name} in the plots`;
+    el.innerHTML = `<svg width="26" height="10"><line x1="1" y1="5" x2="25" y2="5" stroke="${s.color}" stroke-width="${s.width}" stroke-dasharray="${s.dash.join(' ')}"/></svg>`;
     el.append(document.createTextNode(name + (s.conventional && name !== 'conventional' ? ' (conventional)' : '')));
+    el.addEventListener('click', () => {
+      if (S.hidden.has(name)) S.hidden.delete(name);
+      else S.hidden.add(name);
+      drawAll();
+    });
     items.push(el);
   }
   if (S.pinned) {
@@ -44,7 +54,7 @@ function drawLegend(styles) {
 // canvases and fonts off the critical path: the worker is busy meanwhile).
 export function drawFrames() {
   prepare(PLOTS.map($));
-  const titles = { 'plot-y': 'output y₀(t)', 'plot-e': 'error e₀ = y₀ − v₀', 'plot-u': 'input u₀(t)', 'plot-dhat': 'disturbance estimate', 'plot-mag': '|L| [dB]', 'plot-phase': 'phase L [deg]' };
+  const titles = { 'plot-y': 'output y₀(t)', 'plot-e': 'error e₀ = y₀ − v₀', 'plot-u': 'input u₀(t)', 'plot-dhat': 'disturbance estimate', 'plot-mag': '|L| [dB]', 'plot-phase': 'phase of L [deg]' };
   for (const id of PLOTS.slice(0, 6))
     linePlot($(id), { series: [{ x: [1, 10], y: [0, 0], color: 'transparent' }], title: titles[id] + ' — computing…', logx: id === 'plot-mag' || id === 'plot-phase' });
   polePlot($('plot-poles'), { sets: [], unitCircle: true, title: 'closed-loop poles' });

@@ -17,15 +17,29 @@ function diffCell(v, p) {
   return `<small class="diff ${rel < 0 ? 'down' : rel > 0 ? 'up' : ''}" title="pinned: ${p}">${d}</small>`;
 }
 
+// Under a persistent disturbance (controls()' "persistent": a sine or noise
+// term) the error never stays in its band: the settling column is left out,
+// and the note below the table says why.
+function shownColumns() {
+  const persistent = S.disturbance && ((S.doc && S.doc.info.persistent) || []).includes(S.disturbance);
+  const all = tableColumns();
+  const out = persistent ? all.filter((k) => k.name !== 'settling_time') : all;
+  const left = all.find((k) => k.name === 'settling_time');
+  $('table-note').textContent = persistent && left
+    ? `${left.head} is left out under "${S.disturbance}": a persistent disturbance (a sine or noise term) keeps |e| moving to the end, so it never stays within its settling band.`
+    : '';
+  return out;
+}
+
 export function drawMetrics(r, styles) {
   const table = $('metrics');
-  const columns = tableColumns();
+  const columns = shownColumns();
   const cases = ((r.metrics && r.metrics.cases) || []).filter((c) => !S.disturbance || c.disturbance === S.disturbance);
   const kind = loopKind(r);
   const analysis = analysisOf(r);
   const pinned = S.pinned ? { cases: (S.pinned.reply.metrics && S.pinned.reply.metrics.cases) || [], analysis: analysisOf(S.pinned.reply) } : null;
   const head = `<th title="metrics of output 0 and input 0">Γ case</th>` +
-    columns.map((k) => `<th title="${esc(k.title)}">${esc(k.head)}</th>`).join('');
+    columns.map((k) => `<th title="${esc(k.title)}" data-column="${esc(k.name)}">${esc(k.head)}<small class="unit">${esc(k.unit || '\u00a0')}</small></th>`).join('');
   let html = `<thead><tr>${head}</tr></thead><tbody>`;
   for (const c of cases) {
     const s = styleOf(styles, c.Gamma);
