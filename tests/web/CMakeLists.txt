@@ -18,6 +18,8 @@ add_test(NAME Web.WasmNative COMMAND ${ADRC_NODE} --test ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(Web.WasmNative PROPERTIES TIMEOUT 300
   ENVIRONMENT "ADRC_WEB_DIR=${ADRC_WEB_SITE};ADRC_WEB_EVAL=$<TARGET_FILE:adrc_web_eval>")
 add_test(NAME Web.Browser COMMAND ${ADRC_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser.test.mjs)
+# The page as a control engineer reads it (issue 28): labels, units, bounds, curves.
+add_test(NAME Web.Reading COMMAND ${ADRC_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/reading.test.mjs)
 # The screenshot is kept in the build folder (CI's artifact).
-set_tests_properties(Web.Browser PROPERTIES TIMEOUT 300 RUN_SERIAL ON
+set_tests_properties(Web.Browser Web.Reading PROPERTIES TIMEOUT 300 RUN_SERIAL ON
   ENVIRONMENT "ADRC_WEB_DIR=${ADRC_WEB_SITE};ADRC_CLI=$<TARGET_FILE:adrc>;ADRC_ARTIFACTS=${PROJECT_BINARY_DIR}/web_artifacts")
