@@ -6,10 +6,14 @@ Offline, with Debian's setuptools (no download of a build backend):
     python3 -m pip install --no-build-isolation .
 CMAKE_ARGS in the environment is passed on to CMake; ADRC_CMAKE_BUILD_DIR
 reuses a build folder (e.g. build/release) instead of build/pip-<python>.
+The version is CMakeLists.txt's (project(adrc VERSION ...)): pyproject.toml
+declares it dynamic, so pip's metadata, adrc.__version__ and `adrc --version`
+agree (tests/release/version_test.py).
 """
 
 import os
 import pathlib
+import re
 import shlex
 import shutil
 import subprocess
@@ -19,6 +23,15 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = pathlib.Path(__file__).resolve().parent
+
+
+def project_version():
+    """The VERSION of CMakeLists.txt's project(adrc VERSION x.y.z ...) line."""
+    cmake = ROOT / "CMakeLists.txt"
+    m = re.search(r"^project\(\s*adrc\s+VERSION\s+([0-9][0-9A-Za-z.]*)", cmake.read_text(), re.MULTILINE)
+    if not m:
+        raise RuntimeError(f"{cmake}: no 'project(adrc VERSION x.y.z' line to take the version from")
+    return m.group(1)
 
 
 class CMakeBuild(build_ext):
@@ -45,6 +58,7 @@ class CMakeBuild(build_ext):
 
 
 setup(
+    version=project_version(),
     packages=["adrc"],
     package_dir={"": "python"},
     ext_modules=[Extension("adrc._adrc", sources=[])],
