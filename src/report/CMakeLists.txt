@@ -12,6 +12,8 @@ target_include_directories(adrc_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(adrc_report PUBLIC adrc::studies adrc::scenario adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(adrc_report PRIVATE ${ADRC_WARNINGS})
+# Every JSON report names the adrc that wrote it ("adrc_version").
+target_compile_definitions(adrc_report PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
 
 # The paper's scenarios are compiled in, so `adrc reproduce` runs from any
 # directory; scenarios/ stays the one source (regenerated when it changes).

@@ -120,6 +120,7 @@ json report_json(const scenario::Scenario& s, const std::vector<design::Design>&
   check_counts(s, designs);
   const bool sampled = s.spec.Ts.has_value();
   json j;
+  j["adrc_version"] = ADRC_VERSION;
   j["scenario"] = s.name;
   j["source"] = s.source;
   j["sampled"] = sampled;

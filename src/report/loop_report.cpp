@@ -120,6 +120,7 @@ std::string analysis_text(const scenario::Scenario& s, const std::vector<studies
 
 json analysis_json(const scenario::Scenario& s, const std::vector<studies::CaseAnalysis>& cases) {
   json j;
+  j["adrc_version"] = ADRC_VERSION;
   j["scenario"] = s.name;
   json arr = json::array();
   for (const studies::CaseAnalysis& c : cases) {

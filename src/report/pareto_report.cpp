@@ -8,6 +8,7 @@ nlohmann::ordered_json pareto_json(const studies::ResultTable& t, const studies:
                                    const std::string& figure) {
   using json = nlohmann::ordered_json;
   json j;
+  j["adrc_version"] = ADRC_VERSION;
   j["source"] = source;
   if (t.meta.contains("scenario")) j["scenario"] = t.meta["scenario"];
   json objectives = json::array();

@@ -56,6 +56,7 @@ Reproduction reproduce(const ReproduceOptions& o) {
   r.iwp = studies::run_scenario(iwp, record, step);
   if (o.progress) o.progress(done, total, "done");
 
+  r.json["adrc_version"] = ADRC_VERSION;
   r.json["table1"] = comparison_json(r.case_study, "iae");
   r.json["table3"] = table3(r.iwp);
 

@@ -69,6 +69,7 @@ std::string most_influential(const studies::RobustSummary& s, const studies::Col
 
 json robust_json(const studies::ResultTable& t, const studies::RobustSummary& s) {
   json j;
+  j["adrc_version"] = ADRC_VERSION;
   const json& m = t.meta;
   for (const char* k : {"scenario", "source"}) j[k] = m.contains(k) ? m[k] : json(nullptr);
   j["samples"] = m.contains("points") ? m["points"] : json(nullptr);

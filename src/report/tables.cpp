@@ -221,6 +221,7 @@ std::string metrics_text(const studies::ScenarioRun& run) {
 
 nlohmann::json metrics_json(const studies::ScenarioRun& run) {
   nlohmann::json j;
+  j["adrc_version"] = ADRC_VERSION;
   j["scenario"] = run.scenario.name;
   j["source"] = run.scenario.source;
   nlohmann::json cases = nlohmann::json::array();

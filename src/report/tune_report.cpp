@@ -19,6 +19,7 @@ const char* tune_local_method(const studies::TuneOptions& o) { return o.constrai
 
 json tune_json(const studies::TuneOptions& o, const studies::TuneResult& r, const std::string& wrote) {
   json j;
+  j["adrc_version"] = ADRC_VERSION;
   j["scenario"] = r.history.meta.value("scenario", "");
   j["objective"] = r.objective_column;
   j["sense"] = o.maximize ? "maximize" : "minimize";

@@ -104,6 +104,7 @@ Layout make_layout(const scenario::Scenario& s, const PointSet& ps, const StudyO
     }
     t.add_column("steps", Kind::number);
   }
+  t.meta["adrc_version"] = ADRC_VERSION;  // the adrc that computed the rows (shards must agree)
   t.meta["scenario"] = s.name;
   t.meta["source"] = s.source;
   l.signature = std::string("adrc ") + ADRC_VERSION + "\nindex " + ps.index + "\ncases";

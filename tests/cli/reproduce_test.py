@@ -18,7 +18,7 @@ def check_reproduce():
     p = run("reproduce", "--json", "--out", out)
     expect_progress(p)
     j = load_json(p)
-    expect(sorted(j) == ["table1", "table3"], f"top-level keys {sorted(j)}")
+    expect(sorted(j) == ["adrc_version", "table1", "table3"], f"top-level keys {sorted(j)}")
     for col, rows in PAPER_T1.items():
         for g, ref in rows.items():
             e = j["table1"][col][g]
