@@ -79,6 +79,7 @@ if(EMSCRIPTEN)
 endif()
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
+include(cmake/arduino.cmake)  # the Arduino library and its zip (target arduino_zip)
 
 if(ADRC_BUILD_BENCH)
   find_package(benchmark QUIET)

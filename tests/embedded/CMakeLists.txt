@@ -21,21 +21,10 @@ add_test(NAME EmbeddedCompile.CortexM4F
     "-DFLAGS=-mcpu=cortex-m4;-mthumb;-mfloat-abi=hard;-mfpu=fpv4-sp-d16;--specs=nosys.specs;${strict};${inc};${src}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_compile.cmake)
 
-# ---- Generated gains (adrc design --emit-header), the firmware's input -------
-set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
-set(iwp_gains ${gen}/iwp_gains.h)
-set(cs_gains ${gen}/case_study_gains.h)
-add_custom_command(OUTPUT ${iwp_gains}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
-  COMMAND adrc design ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml --emit-header ${iwp_gains}
-          --y-min -0.5 --y-max 0.5 --x-min -0.5,-35 --x-max 0.5,35
-  DEPENDS adrc ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml VERBATIM)
-add_custom_command(OUTPUT ${cs_gains}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
-  COMMAND adrc design ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml --emit-header ${cs_gains}
-          --y-min -2 --y-max 2
-  DEPENDS adrc ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml VERBATIM)
-add_custom_target(adrc_embedded_gains DEPENDS ${iwp_gains} ${cs_gains})
+# ---- Generated gains: cmake/arduino.cmake (adrc design --emit-header) -------
+set(gen ${ADRC_FIRMWARE_GEN})
+set(iwp_gains ${ADRC_IWP_GAINS})
+set(cs_gains ${ADRC_CASE_STUDY_GAINS})
 
 # ---- PIL firmware: the core + a generated header, for the ATmega328P ---------
 file(GLOB core_headers ${PROJECT_SOURCE_DIR}/include/adrc/core/*.hpp)
@@ -60,6 +49,7 @@ foreach(plant case_study iwp)
   list(APPEND pil_fw ${elf})
 endforeach()
 add_custom_target(adrc_pil_firmware ALL DEPENDS ${pil_fw})
+add_dependencies(adrc_pil_firmware adrc_embedded_gains)
 
 # ---- PIL harness: simavr runs the firmware, the host simulates the plant -----
 # (Debian's libsimavr-dev; its simavr.pc needs a libelf.pc that no package it
@@ -91,17 +81,19 @@ set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp EmbeddedPil.CaseStudy
 # ---- The same PIL on a Cortex-M4F in qemu-system-arm -------------------------
 add_subdirectory(cortexm)
 
-# ---- Arduino library: assembled from arduino/ and include/adrc/core ---------
-set(arduino_lib ${CMAKE_CURRENT_BINARY_DIR}/arduino/adrc)
-file(GLOB_RECURSE arduino_sources ${PROJECT_SOURCE_DIR}/arduino/adrc/*)
-add_custom_command(OUTPUT ${arduino_lib}/library.properties
-  COMMAND ${CMAKE_COMMAND} -DOUT=${arduino_lib} -DIWP_GAINS=${iwp_gains} -DCASE_STUDY_GAINS=${cs_gains}
-          -P ${PROJECT_SOURCE_DIR}/arduino/assemble_library.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/arduino/assemble_library.cmake ${arduino_sources} ${core_headers}
-          ${iwp_gains} ${cs_gains} VERBATIM)
-add_custom_target(adrc_arduino_library ALL DEPENDS ${arduino_lib}/library.properties)
-
-# The example sketches for the Uno against Debian's Arduino AVR core.
+# ---- Arduino library: the zip (cmake/arduino.cmake), unpacked as a user would -
+# EmbeddedArduino.Zip checks the zip's layout (the Library Manager's: one folder
+# adrc/ with library.properties, keywords.txt, src/, examples/<name>/<name>.ino
+# and each example's generated gains; the core headers as include/adrc/core has
+# them; both manifests at the project's version) and unpacks it; the sketches
+# are then compiled from the unpacked copy.
+set(unzipped ${CMAKE_CURRENT_BINARY_DIR}/arduino_zip)
+add_test(NAME EmbeddedArduino.Zip
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_arduino_zip.py ${ADRC_ARDUINO_ZIP} ${PROJECT_VERSION}
+          ${PROJECT_SOURCE_DIR} ${unzipped})
+set_tests_properties(EmbeddedArduino.Zip PROPERTIES FIXTURES_SETUP ArduinoZip)
+# The example sketches for the Uno against Debian's Arduino AVR core, from the
+# unpacked zip.
 find_program(AVR_GCC avr-gcc REQUIRED)
 find_path(ARDUINO_AVR cores/arduino/Arduino.h PATHS /usr/share/arduino/hardware/arduino/avr REQUIRED
           NO_DEFAULT_PATH)
@@ -114,9 +106,10 @@ foreach(sketch iwp case_study)
   endif()
   add_test(NAME EmbeddedArduino.${sketch}
     COMMAND ${CMAKE_COMMAND} -DAVR_GCC=${AVR_GCC} -DAVR_GXX=${AVR_GXX} -DAVR_SIZE=${AVR_SIZE}
-      -DARDUINO_AVR=${ARDUINO_AVR} -DLIBRARY=${arduino_lib} -DSKETCH=${sketch} "-DLIBS=${libs}" ${limit}
+      -DARDUINO_AVR=${ARDUINO_AVR} -DLIBRARY=${unzipped}/adrc -DSKETCH=${sketch} "-DLIBS=${libs}" ${limit}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sketch_${sketch}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sketch.cmake)
+  set_tests_properties(EmbeddedArduino.${sketch} PROPERTIES FIXTURES_REQUIRED ArduinoZip)
 endforeach()
 
 # ---- Cycles per step on the ATmega328P (bench/avr) --------------------------
