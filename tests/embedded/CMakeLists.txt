@@ -92,6 +92,12 @@ add_test(NAME EmbeddedArduino.Zip
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_arduino_zip.py ${ADRC_ARDUINO_ZIP} ${PROJECT_VERSION}
           ${PROJECT_SOURCE_DIR} ${unzipped})
 set_tests_properties(EmbeddedArduino.Zip PROPERTIES FIXTURES_SETUP ArduinoZip)
+# The zip's library.json against PlatformIO's published manifest schema
+# (schema/README.md: where it is from, and what this check does not show).
+add_test(NAME EmbeddedArduino.PlatformioManifest
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_platformio_manifest.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/schema/platformio-library.json ${ADRC_ARDUINO_ZIP} ${PROJECT_VERSION})
+
 # The example sketches for the Uno against Debian's Arduino AVR core, from the
 # unpacked zip.
 find_program(AVR_GCC avr-gcc REQUIRED)
