@@ -80,6 +80,7 @@ endif()
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 include(cmake/arduino.cmake)  # the Arduino library and its zip (target arduino_zip)
+include(cmake/man_pages.cmake)  # a man page per CLI command (help2man), installed
 
 if(ADRC_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -38,6 +38,7 @@ add_subdirectory(cli)
 add_subdirectory(crosscheck)
 add_subdirectory(fuzz)  # the fuzz targets replayed over their seeds (gcc)
 add_subdirectory(web)  # the web tuner: wasm against native, and the page in chromium
+add_subdirectory(release)  # one version everywhere; a man page per CLI command
 if(TARGET _adrc)
   add_subdirectory(python)  # pytest suite of the Python package
 endif()
