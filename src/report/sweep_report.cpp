@@ -15,7 +15,7 @@ StudyReport sweep_report(const studies::ResultTable& t, const studies::StudyArgs
   StudyReport r;
   r.text = fmt::format("{}: {} points, {} rows: {} ok, {} failed\n", t.meta["scenario"].get<std::string>(), points,
                        t.rows(), t.rows() - failed, failed);
-  r.json = {{"scenario", t.meta["scenario"]}, {"points", points}, {"rows", t.rows()}, {"ok", t.rows() - failed},
+  r.json = {{"adrc_version", ADRC_VERSION}, {"scenario", t.meta["scenario"]}, {"points", points}, {"rows", t.rows()}, {"ok", t.rows() - failed},
             {"failed", failed}, {"failures", nlohmann::ordered_json::array()}};
   for (const auto& f : fails) {
     r.text += fmt::format("  {}: {} rows, e.g. {}\n", f.status, f.rows, f.first_reason);
