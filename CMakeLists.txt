@@ -3,8 +3,14 @@ project(adrc VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ADRC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ADRC_EMBEDDED_CHECKS "Cross-compile the runtime core with avr-gcc and arm-none-eabi-gcc as tests" OFF)
-option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ADRC_BUILD_BENCH "Build the benchmarks (bench/; needs Google Benchmark)" ON)
+# As a subproject (add_subdirectory, FetchContent: docs/install.md) adrc builds
+# its libraries and the CLI: the tests, benchmarks, Python module, -Werror and
+# install rules are then off unless asked for.
+option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(ADRC_BUILD_BENCH "Build the benchmarks (bench/; needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+option(ADRC_BUILD_PYTHON "Build the Python module (src/python/; needs pybind11)" ${PROJECT_IS_TOP_LEVEL})
+option(ADRC_WERROR "Warnings are errors" ${PROJECT_IS_TOP_LEVEL})
+option(ADRC_INSTALL "Install rules and the CMake package (cmake/install.cmake)" ${PROJECT_IS_TOP_LEVEL})
 option(ADRC_FUZZ "Build the libFuzzer targets (fuzz/; clang, with ADRC_SANITIZE)" OFF)
 # OFF: no Fortran, SLICOT or LAPACK (a WebAssembly build, issue 15); the
 # design layer then uses its Eigen-only kernels (include/adrc/design/portable.hpp).
@@ -35,8 +41,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Warnings are errors in everything the project compiles itself.
-set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+# Warnings are errors in everything the project compiles itself (as a
+# subproject, another compiler's new warning must not break its parent).
+set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(ADRC_WERROR)
+  list(APPEND ADRC_WARNINGS -Werror)
+endif()
 
 if(ADRC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -58,12 +68,18 @@ else()
 endif()
 if(ADRC_WITH_SLICOT)
   find_package(LAPACK REQUIRED)
-  find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+  include(cmake/adrc_slicot.cmake)  # adrc::slicot, found the same way by adrcConfig.cmake
+  if(NOT TARGET adrc::slicot)
+    message(FATAL_ERROR "SLICOT not found (Debian: apt-get install libslicot-dev), or configure with -DADRC_WITH_SLICOT=OFF")
+  endif()
 endif()
+include(GNUInstallDirs)
 
-# core: the runtime controller, header-only, no heap, no exceptions, no STL.
+# core: the runtime controller, header-only, C++14, no heap, no exceptions, no STL.
 add_library(adrc_core INTERFACE)
-target_include_directories(adrc_core INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(adrc_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(adrc_core INTERFACE cxx_std_14)
 add_library(adrc::core ALIAS adrc_core)
 
 # The layers, each on the ones before it (docs/architecture.md).
@@ -78,7 +94,12 @@ if(EMSCRIPTEN)
   return()
 endif()
 add_subdirectory(apps/adrc)
-add_subdirectory(src/python)  # the Python module; skips itself without pybind11
+if(ADRC_BUILD_PYTHON)
+  add_subdirectory(src/python)  # the Python module; skips itself without pybind11
+endif()
+if(ADRC_INSTALL)
+  include(cmake/install.cmake)  # cmake --install, find_package(adrc), adrc-core.pc
+endif()
 
 if(ADRC_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -8,7 +8,6 @@ if(EMSCRIPTEN)  # the web tuner runs no robust, tune or Pareto study
 endif()
 add_library(adrc_report STATIC ${ADRC_REPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/paper_scenarios.cpp)
 add_library(adrc::report ALIAS adrc_report)
-target_include_directories(adrc_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(adrc_report PUBLIC adrc::studies adrc::scenario adrc::sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(adrc_report PRIVATE ${ADRC_WARNINGS})

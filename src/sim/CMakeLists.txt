@@ -35,7 +35,7 @@ endif()
 
 add_library(adrc_sim STATIC ${ADRC_SIM_SOURCES} ${ADRC_PLANT_SOURCES})
 add_library(adrc::sim ALIAS adrc_sim)
-target_include_directories(adrc_sim PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(adrc_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(adrc_sim PUBLIC adrc::design Boost::headers fmt::fmt)
 target_compile_definitions(adrc_sim PRIVATE ADRC_SIM_FIXED_MAX_N=${ADRC_SIM_FIXED_MAX_N})
 if(ADRC_WITH_MUPARSER)
