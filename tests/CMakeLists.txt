@@ -38,6 +38,7 @@ add_subdirectory(cli)
 add_subdirectory(crosscheck)
 add_subdirectory(fuzz)  # the fuzz targets replayed over their seeds (gcc)
 add_subdirectory(web)  # the web tuner: wasm against native, and the page in chromium
+add_subdirectory(consumer)  # adrc as a dependency: find_package, add_subdirectory, FetchContent
 if(TARGET _adrc)
   add_subdirectory(python)  # pytest suite of the Python package
 endif()
