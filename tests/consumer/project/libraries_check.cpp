@@ -10,6 +10,7 @@
 #include "adrc/scenario/scenario.hpp"
 #include "adrc/sim/equations.hpp"
 #include "adrc/sim/simulate.hpp"
+#include "adrc/studies/result_table.hpp"  // includes nlohmann/json.hpp, as the report headers do
 
 namespace {
 int failures = 0;
