@@ -10,7 +10,7 @@ option(ADRC_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(ADRC_BUILD_BENCH "Build the benchmarks (bench/; needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(ADRC_BUILD_PYTHON "Build the Python module (src/python/; needs pybind11)" ${PROJECT_IS_TOP_LEVEL})
 option(ADRC_WERROR "Warnings are errors" ${PROJECT_IS_TOP_LEVEL})
-option(ADRC_INSTALL "Install rules and the CMake package (cmake/install.cmake)" ${PROJECT_IS_TOP_LEVEL})
+option(ADRC_INSTALL "Install rules, the CMake package and the .deb (cmake/install.cmake)" ${PROJECT_IS_TOP_LEVEL})
 option(ADRC_FUZZ "Build the libFuzzer targets (fuzz/; clang, with ADRC_SANITIZE)" OFF)
 # OFF: no Fortran, SLICOT or LAPACK (a WebAssembly build, issue 15); the
 # design layer then uses its Eigen-only kernels (include/adrc/design/portable.hpp).
@@ -98,7 +98,7 @@ if(ADRC_BUILD_PYTHON)
   add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 endif()
 if(ADRC_INSTALL)
-  include(cmake/install.cmake)  # cmake --install, find_package(adrc), adrc-core.pc
+  include(cmake/install.cmake)  # cmake --install, find_package(adrc), adrc-core.pc, cpack -G DEB
 endif()
 
 if(ADRC_BUILD_BENCH)

@@ -1,6 +1,7 @@
 # cmake --install: the headers, the static libraries, the CLI, the docs and
 # scenarios, the CMake package (find_package(adrc CONFIG): adrc::core,
 # adrc::design, ...) with its version file, and adrc-core.pc for the core.
+# Then cpack builds a .deb of the same tree (cmake/package.cmake).
 # docs/install.md describes what a consumer gets.
 include(CMakePackageConfigHelpers)
 
@@ -49,3 +50,5 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR
         FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+
+include(${PROJECT_SOURCE_DIR}/cmake/package.cmake)  # cpack: the .deb of this tree
