@@ -31,7 +31,9 @@ set(CPACK_STRIP_FILES ON)  # bin/adrc (cmake --install --strip leaves static lib
 set(_adrc_deb_depends "gnuplot-nox | gnuplot" fonts-dejavu-core
     libeigen3-dev libboost-dev nlohmann-json3-dev libfmt-dev libtomlplusplus-dev libnlopt-dev)
 if(ADRC_WITH_SLICOT)
-  list(APPEND _adrc_deb_depends libslicot-dev liblapack-dev libblas-dev)
+  # Any LAPACK and BLAS that Debian's alternatives offer (reference, ATLAS, OpenBLAS):
+  # FindLAPACK takes the one installed.
+  list(APPEND _adrc_deb_depends libslicot-dev "liblapack-dev | liblapack.so" "libblas-dev | libblas.so")
 endif()
 if(ADRC_WITH_MUPARSER)
   list(APPEND _adrc_deb_depends libmuparser-dev pkg-config)

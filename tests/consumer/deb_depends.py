@@ -9,7 +9,8 @@ commands) and the CMake packages, libraries and programs its configure found
 (CMakeCache.txt). dpkg -S names each file's package (following a symbolic link
 whose own path no package owns, as the alternatives' liblapack.so). Every such
 package must be declared in the .deb's Depends, or be a direct dependency of a
-declared one (libboost-dev -> libboost1.74-dev), or be the compiler's own
+declared one (libboost-dev -> libboost1.74-dev), or provide a declared name (libatlas-base-dev
+provides liblapack.so of "liblapack-dev | liblapack.so"), or be the compiler's own
 (libc6-dev, libstdc++-12-dev, ...). Exits 1 naming each package that is not,
 and the files it owns."""
 import os
@@ -87,6 +88,12 @@ def owners(files):
     return found
 
 
+def field(pkg, name):
+    """A field of an installed package ("" if it is not installed)."""
+    res = subprocess.run(["dpkg-query", "-W", "-f=${" + name + "}", pkg], capture_output=True, text=True)
+    return res.stdout if res.returncode == 0 else ""
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -94,10 +101,7 @@ def main():
     declared = names(run("dpkg-deb", "-f", deb, "Depends"))
     covered = set(declared)
     for pkg in declared:
-        status = subprocess.run(["dpkg-query", "-W", "-f=${Depends}, ${Pre-Depends}", pkg], capture_output=True,
-                                text=True)
-        if status.returncode == 0:
-            covered |= names(status.stdout)
+        covered |= names(field(pkg, "Depends") + "," + field(pkg, "Pre-Depends"))
     by_package = {}
     for f, pkg in owners(used_files(build)).items():
         by_package.setdefault(pkg, []).append(f)
@@ -105,7 +109,14 @@ def main():
     for pkg in sorted(by_package, key=str):
         if pkg == "adrc" or (pkg and TOOLCHAIN.match(pkg)):
             continue
-        how = "declared" if pkg in declared else "through a declared package" if pkg in covered else "NOT DECLARED"
+        if pkg in declared:
+            how = "declared"
+        elif pkg in covered:
+            how = "through a declared package"
+        elif pkg and names(field(pkg, "Provides")) & declared:
+            how = "provides " + ", ".join(sorted(names(field(pkg, "Provides")) & declared))
+        else:
+            how = "NOT DECLARED"
         print(f"deb_depends: {pkg or '(no package)'}: {len(by_package[pkg])} files read; {how}")
         if how == "NOT DECLARED":
             missing.append(pkg or "(no package)")
