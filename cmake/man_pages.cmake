@@ -24,4 +24,6 @@ add_custom_command(OUTPUT ${ADRC_MAN_DIR}/adrc.1
   DEPENDS adrc ${PROJECT_SOURCE_DIR}/cmake/man_pages.sh
   COMMENT "Man pages of adrc and its commands (help2man)" VERBATIM)
 add_custom_target(man_pages ALL DEPENDS ${ADRC_MAN_DIR}/adrc.1)
-install(DIRECTORY ${ADRC_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+if(ADRC_INSTALL)  # also into the .deb (cmake/install.cmake)
+  install(DIRECTORY ${ADRC_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+endif()
