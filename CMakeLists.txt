@@ -77,6 +77,7 @@ add_subdirectory(src/web)  # the web tuner's facade: the wasm module, or its nat
 if(EMSCRIPTEN)
   return()
 endif()
+add_subdirectory(src/ident)  # identification from measured data (Ceres Solver); not in the wasm build
 add_subdirectory(apps/adrc)
 add_subdirectory(src/python)  # the Python module; skips itself without pybind11
 

@@ -24,6 +24,7 @@ target_compile_definitions(test_codegen PRIVATE ADRC_CXX_COMPILER="${CMAKE_CXX_C
 adrc_test_binary(test_sim sim adrc::sim)
 adrc_test_binary(test_report report adrc::report)
 adrc_test_binary(test_studies studies adrc::studies adrc::report)
+adrc_test_binary(test_ident ident adrc::ident)
 
 # The include graph keeps the layers, and no source file is over 600 lines (docs/architecture.md).
 add_test(NAME Architecture.Layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py

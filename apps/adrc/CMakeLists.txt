@@ -5,3 +5,4 @@ target_link_libraries(adrc PRIVATE adrc::codegen adrc::studies adrc::report CLI1
 target_compile_options(adrc PRIVATE ${ADRC_WARNINGS})
 set_target_properties(adrc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(adrc PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(adrc PRIVATE adrc::ident)  # adrc identify

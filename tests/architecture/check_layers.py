@@ -3,9 +3,10 @@
 includes only its own layer and the layers below it. Each layer is a folder
 under include/adrc/ and src/. Exits 1 listing every include that points up.
 
-    core < design < sim < scenario < codegen, studies < report < (apps, python, web)
+    core < design < sim < scenario, ident < codegen, studies < report < (apps, python, web)
 
-codegen and studies stand side by side: neither includes the other."""
+codegen and studies stand side by side: neither includes the other; so do
+scenario and ident (identification from measured data)."""
 import pathlib
 import re
 import sys
@@ -17,9 +18,10 @@ BELOW = {
     "design": {"core"},
     "sim": {"core", "design"},
     "scenario": {"core", "design", "sim"},
+    "ident": {"core", "design", "sim"},
     "codegen": {"core", "design", "sim", "scenario"},
-    "studies": {"core", "design", "sim", "scenario"},
-    "report": {"core", "design", "sim", "scenario", "studies"},
+    "studies": {"core", "design", "sim", "scenario", "ident"},
+    "report": {"core", "design", "sim", "scenario", "studies", "ident"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"adrc/(\w+)/', re.M)
 
