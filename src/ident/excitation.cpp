@@ -1,12 +1,14 @@
 // The checks that data can identify a model: enough samples for the
 // parameters, an input that is not constant, and one that is persistently
-// exciting of the model's order: the Toeplitz matrix of the mean-removed
-// input with as many lags as the model has parameters must have full rank
-// (a step has it for every order; one sine has rank 2 and cannot pin down
-// the three parameters of a first-order model with dead time).
+// exciting of the model's order: the Toeplitz matrix of the input with as
+// many lags as the model has parameters, and a column of ones, must have
+// full rank (a step has it for every order; one sine, with any offset, has
+// rank 3 of 4 and cannot pin down the three parameters of a first-order
+// model with dead time).
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -41,8 +43,8 @@ void check_excitation(const std::vector<Experiment>& data, const std::vector<std
                     " parameters of " + model_name(m) + " (" + std::to_string(ntheta) + " of the model, " +
                     std::to_string(neta) + " per experiment); expected more samples than parameters");
 
-  // The pooled Gram matrix of the mean-removed input's Toeplitz rows.
-  const Eigen::Index width = static_cast<Eigen::Index>(ntheta);
+  // The pooled Gram matrix of the Toeplitz rows [1, u_k - mean, ..., u_{k-lags+1} - mean].
+  const Eigen::Index lags = static_cast<Eigen::Index>(ntheta), width = lags + 1;
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(width, width);
   const Experiment* first = nullptr;
   bool varies = false;
@@ -54,9 +56,13 @@ void check_excitation(const std::vector<Experiment>& data, const std::vector<std
     for (const double u : e.u) mean += u;
     mean /= static_cast<double>(e.u.size());
     for (const double u : e.u) varies = varies || u != e.u.front();
+    double spread = 0;
+    for (const double u : e.u) spread = std::max(spread, std::abs(u - mean));
+    if (spread == 0) spread = 1;
     Eigen::VectorXd row(width);
-    for (std::size_t k = static_cast<std::size_t>(width) - 1; k < e.u.size(); ++k) {
-      for (Eigen::Index j = 0; j < width; ++j) row(j) = e.u[k - static_cast<std::size_t>(j)] - mean;
+    row(0) = 1;
+    for (std::size_t k = static_cast<std::size_t>(lags) - 1; k < e.u.size(); ++k) {
+      for (Eigen::Index j = 0; j < lags; ++j) row(j + 1) = (e.u[k - static_cast<std::size_t>(j)] - mean) / spread;
       G.noalias() += row * row.transpose();
     }
   }
@@ -71,10 +77,10 @@ void check_excitation(const std::vector<Experiment>& data, const std::vector<std
   const long rank = (ev.array() > 1e-10 * top).count();
   if (rank < width)
     throw DataError(column + ": the input is rank-deficient for " + model_name(m) + ": its Toeplitz matrix of " +
-                    std::to_string(width) + " lags (one per model parameter) has rank " + std::to_string(rank) +
-                    " < " + std::to_string(width) +
+                    std::to_string(lags) + " lags (one per model parameter) and a constant has rank " +
+                    std::to_string(rank) + " < " + std::to_string(width) +
                     " (singular values below 1e-5 of the largest): it does not excite the model's " +
-                    std::to_string(width) + " parameters; apply a step, a PRBS or a multisine");
+                    std::to_string(lags) + " parameters; apply a step, a PRBS or a multisine");
 }
 
 }  // namespace adrc::ident::detail

@@ -222,10 +222,10 @@ IdentifyResult identify(const std::vector<Experiment>& data, const IdentifyOptio
     v.eta[i] = detail::initial_eta(data[i], m);
     auto vp = make_problem(s, v, {i}, all, true);
     solve(s, *vp, v);
-    best.eta[i] = v.eta[i];
     const double s2 = 2 * v.cost / std::max<double>(1, static_cast<double>(data[i].t.size() - einfo.size()));
     bool sing = false;
-    const Eigen::MatrixXd c = covariance(*vp, {best.eta[i].data()}, s2, sing);
+    const Eigen::MatrixXd c = covariance(*vp, {v.eta[i].data()}, s2, sing);
+    best.eta[i] = v.eta[i];
     for (Eigen::Index j = 0; j < c.rows(); ++j) eta_se[i].push_back(std::sqrt(std::max(0.0, c(j, j))));
   }
   Eigen::Index offset = static_cast<Eigen::Index>(info.size());

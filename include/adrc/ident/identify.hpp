@@ -53,7 +53,7 @@ struct ExperimentFit {
   std::vector<double> t, u, y, yhat;
   std::vector<bool> estimation;  // the samples fitted
   bool validation = false;       // a validation experiment (its initial values fitted alone)
-  std::vector<Estimate> initial; // y0, or x0 and f0
+  std::vector<Estimate> initial; // y0, or x0 and f0 (of a validation experiment: fitted and its SE taken with theta fixed)
   double fit_percent = 0;        // compare's fit on this experiment's validation samples (or all, without)
 };
 
