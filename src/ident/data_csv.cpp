@@ -90,6 +90,8 @@ std::vector<Experiment> read_data_csv(std::string_view text, const std::string& 
   const int it = require(columns.time, "--time");
   const int ie = index_of(columns.experiment);
   std::string input = columns.input, output = columns.output;
+  if (!input.empty()) require(input, "--input");
+  if (!output.empty()) require(output, "--output");
   if (input.empty() || output.empty()) {
     std::vector<std::string> rest;
     for (const auto& n : names)
