@@ -47,6 +47,7 @@ from ._sweep import sweep
 from ._pareto import ParetoResult, pareto
 from ._tune import TuneResult, tune
 from ._robust import RobustResult, robust, worst_case
+from ._identify import IdentifyResult, identify, DataError
 
 __all__ = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
@@ -61,6 +62,7 @@ __all__ = [
     "study", "StudyResult", "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
     "pareto", "ParetoResult", "tune", "TuneResult",
     "robust", "RobustResult", "worst_case",
+    "identify", "IdentifyResult", "DataError",
 ]
 
 

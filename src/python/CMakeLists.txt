@@ -50,3 +50,8 @@ foreach(src ${ADRC_PY_SOURCES})
   list(APPEND _copies ${ADRC_PYTHON_PACKAGE_DIR}/${_name})
 endforeach()
 add_custom_target(adrc_python ALL DEPENDS ${_copies} _adrc)
+
+# adrc.identify (bind_ident.cpp): the ident layer.
+target_sources(_adrc PRIVATE bind_ident.cpp)
+target_link_libraries(_adrc PRIVATE adrc::ident)
+set_target_properties(adrc_ident PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -28,6 +28,7 @@ void bind_plants(py::module_& m);  // before bind_sim: Scenario.true_plant retur
 void bind_analysis(py::module_& m);  // adrc.StateSpace, margins, analyze (bind_analysis.cpp)
 void bind_studies(py::module_& m);   // adrc.sweep, the result table (bind_studies.cpp)
 void bind_robust(py::module_& m);    // adrc.robust, the worst case (bind_robust.cpp)
+void bind_ident(py::module_& m);     // adrc.identify, adrc.DataError (bind_ident.cpp)
 
 // Runs a study with o's progress checking Python's signals (on the calling
 // thread, with the GIL), so that Ctrl-C stops it: the KeyboardInterrupt is

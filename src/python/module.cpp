@@ -132,4 +132,5 @@ PYBIND11_MODULE(_adrc, m) {
   adrc::python::bind_analysis(m);
   adrc::python::bind_studies(m);
   adrc::python::bind_robust(m);
+  adrc::python::bind_ident(m);
 }

@@ -30,7 +30,8 @@ PUBLIC = [
     "hinfnorm", "iwp_model", "load_scenario", "lqr", "margins", "obsv", "pareto", "parse_scenario", "place",
     "place_result", "plant_model", "plants", "poles", "read_table", "reproduce", "robust", "run_scenario",
     "simulate", "sweep", "tune", "worst_case",
-] + ["StudyResult", "study"]  # added since: any study kind of the registry (_study.py)
+] + ["StudyResult", "study"] + [  # added since: any study kind of the registry (_study.py)
+    "DataError", "IdentifyResult", "identify"]  # identification (_identify.py)
 
 ALL = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
@@ -45,6 +46,7 @@ ALL = [
     "study", "StudyResult", "sweep", "SweepResult", "read_table", "TableError", "IncompleteRun",
     "pareto", "ParetoResult", "tune", "TuneResult",
     "robust", "RobustResult", "worst_case",
+    "identify", "IdentifyResult", "DataError",
 ]
 
 # The signatures of the Python functions before the split.
@@ -96,6 +98,8 @@ SIGNATURES = {
                   "analysis=True, simulation=True, global_evaluations=0, local_evaluations=0, monte_carlo=None, "
                   "source=None)",
     "pareto": "(results, minimize, subject_to=None, where=None)",
+    "identify": "(data, model='fopdt', *, input=None, output=None, time='t', validate_by=None, initial=None, "
+                "multi_start=True, lags=25, omega_c=0.0, omega_o=0.0)",
     "tune": "(scenario, vary, minimize=None, maximize=None, subject_to=None, case=None, disturbance=None, "
             "global_evals=0, local_evals=0, *, source=None)",
 }
