@@ -7,7 +7,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Each target links adrc::codegen (and the scenario layer), or ADRC_FUZZ_SOURCES_<name> and ADRC_FUZZ_LIBS_<name>.
-set(ADRC_FUZZ_TARGETS scenario equations sweep_spec constraints uncertainty_spec emit_header)
+set(ADRC_FUZZ_TARGETS scenario equations sweep_spec constraints uncertainty_spec emit_header data_csv)
+# data_csv: the reader's one source, not the ident library (Ceres)
+set(ADRC_FUZZ_SOURCES_data_csv ${PROJECT_SOURCE_DIR}/src/ident/data_csv.cpp)
+set(ADRC_FUZZ_LIBS_data_csv Eigen3::Eigen)
 # constraints: the two studies sources it needs, not the whole studies library (NLopt, threads)
 set(ADRC_FUZZ_SOURCES_constraints ${PROJECT_SOURCE_DIR}/src/studies/constraints.cpp ${PROJECT_SOURCE_DIR}/src/studies/result_table.cpp)
 set(ADRC_FUZZ_LIBS_constraints nlohmann_json::nlohmann_json fmt::fmt)

@@ -27,7 +27,7 @@ literals() {  # literals FILE FUNCTION...
   grep -oE "\\b($names)\\(\"([^\"\\\\]|\\\\.)*\"" "$f" | sed -E 's/^[a-z_]+\("//; s/"$//'
 }
 
-for target in scenario emit_header sweep_spec uncertainty_spec equations constraints; do mkdir -p "$out/$target"; done
+for target in scenario emit_header sweep_spec uncertainty_spec equations constraints data_csv; do mkdir -p "$out/$target"; done
 for f in "$root"/scenarios/*.toml "$root"/scenarios/examples/*.toml; do
   for target in scenario emit_header sweep_spec uncertainty_spec; do add "$target" "$f"; done
 done

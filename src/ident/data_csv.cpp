@@ -62,7 +62,8 @@ std::vector<Experiment> read_data_csv(std::string_view text, const std::string& 
   }
   if (lines.empty()) throw DataError(source + ": no header: expected a first line naming the columns (t, u, y)");
 
-  const auto [header_line, header_text] = lines.front();
+  const int header_line = lines.front().first;  // not a structured binding: lambdas capture it
+  const std::string_view header_text = lines.front().second;
   std::vector<std::string> names;
   for (std::string_view f : split_fields(header_text)) {
     if (f.size() >= 2 && f.front() == '"' && f.back() == '"') f = f.substr(1, f.size() - 2);

@@ -3,7 +3,8 @@
 # seeds are checked by gcc in the release and the ASan + UBSan builds, where
 # scripts/fuzz's clang build (docs/reliability.md) would cost CI a second
 # sanitized build of the libraries.
-set(ADRC_FUZZ_TARGETS scenario equations sweep_spec constraints uncertainty_spec emit_header)
+set(ADRC_FUZZ_TARGETS scenario equations sweep_spec constraints uncertainty_spec emit_header data_csv)
+set(ADRC_FUZZ_LIB_data_csv adrc::ident)
 set(ADRC_FUZZ_LIB_constraints adrc::studies)
 set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 add_test(NAME Fuzz.SeedCorpus COMMAND ${PROJECT_SOURCE_DIR}/fuzz/seed_corpus.sh ${corpus})
