@@ -31,3 +31,8 @@ add_executable(bench_robust bench_robust.cpp)
 target_link_libraries(bench_robust PRIVATE adrc::studies benchmark::benchmark)
 target_compile_options(bench_robust PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(bench_robust PRIVATE ADRC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `adrc identify`: a FOPDT fit of 10,000 samples (bench/ident_scipy.py runs it against scipy).
+add_executable(bench_ident bench_ident.cpp)
+target_link_libraries(bench_ident PRIVATE adrc::ident benchmark::benchmark)
+target_compile_options(bench_ident PRIVATE ${ADRC_WARNINGS})

@@ -20,26 +20,76 @@
 namespace adrc::ident {
 namespace {
 
-constexpr int kStride = 8;
+constexpr int kStride = 4;  // Jets of 4: a first-order model with its y0 in one pass
 
-// The residuals y - yhat of one experiment's fitted samples.
-struct ExperimentCost {
-  const ModelSpec* model;
-  const Experiment* data;
-  const std::vector<bool>* mask;
-  template <class T>
-  bool operator()(T const* const* p, T* r) const {
-    std::vector<T> yhat(data->t.size());
-    detail::simulate(*model, p[0], p[1], data->t, data->u, yhat.data());
+// The residuals y - yhat of one experiment's fitted samples, and their
+// Jacobian by forward-mode automatic differentiation (Ceres' Jets, in passes
+// of kStride parameters), into buffers kept between evaluations (the
+// problem is evaluated on one thread).
+class ExperimentCost : public ceres::CostFunction {
+ public:
+  using Jet = ceres::Jet<double, kStride>;
+  ExperimentCost(const ModelSpec& m, const Experiment& e, const std::vector<bool>& mask, int ntheta, int neta)
+      : model_(m), data_(e), mask_(mask), ntheta_(ntheta), neta_(neta) {
+    set_num_residuals(static_cast<int>(std::count(mask.begin(), mask.end(), true)));
+    mutable_parameter_block_sizes()->push_back(ntheta);
+    mutable_parameter_block_sizes()->push_back(neta);
+  }
+
+  bool Evaluate(double const* const* p, double* r, double** J) const override {
+    const std::size_t N = data_.t.size();
+    if (J == nullptr) {
+      y_.resize(N);
+      detail::simulate(model_, p[0], p[1], data_.t, data_.u, y_.data());
+      return write(r, [&](std::size_t k) { return y_[k]; });
+    }
+    const int total = ntheta_ + neta_;
+    jets_.resize(N);
+    std::vector<Jet> theta(static_cast<std::size_t>(ntheta_)), eta(static_cast<std::size_t>(neta_));
+    for (int first = 0; first < total; first += kStride) {
+      for (int i = 0; i < total; ++i) {
+        Jet& v = i < ntheta_ ? theta[static_cast<std::size_t>(i)] : eta[static_cast<std::size_t>(i - ntheta_)];
+        v = Jet(i < ntheta_ ? p[0][i] : p[1][i - ntheta_]);
+        if (i >= first && i < first + kStride) v.v[i - first] = 1;
+      }
+      detail::simulate(model_, theta.data(), eta.data(), data_.t, data_.u, jets_.data());
+      if (first == 0 && !write(r, [&](std::size_t k) { return jets_[k].a; })) return false;
+      std::size_t row = 0;
+      for (std::size_t k = 0; k < N; ++k) {
+        if (!mask_[k]) continue;
+        for (int i = first; i < std::min(total, first + kStride); ++i) {
+          const double d = -jets_[k].v[i - first];
+          if (i < ntheta_) {
+            if (J[0]) J[0][row * static_cast<std::size_t>(ntheta_) + static_cast<std::size_t>(i)] = d;
+          } else if (J[1]) {
+            J[1][row * static_cast<std::size_t>(neta_) + static_cast<std::size_t>(i - ntheta_)] = d;
+          }
+        }
+        ++row;
+      }
+    }
+    return true;
+  }
+
+ private:
+  template <class F>
+  bool write(double* r, const F& yhat) const {
     std::size_t j = 0;
-    for (std::size_t k = 0; k < yhat.size(); ++k)
-      if ((*mask)[k]) {
-        r[j] = T(data->y[k]) - yhat[k];
-        if (!std::isfinite(detail::scalar(r[j]))) return false;
+    for (std::size_t k = 0; k < data_.t.size(); ++k)
+      if (mask_[k]) {
+        r[j] = data_.y[k] - yhat(k);
+        if (!std::isfinite(r[j])) return false;
         ++j;
       }
     return true;
   }
+
+  const ModelSpec& model_;
+  const Experiment& data_;
+  const std::vector<bool>& mask_;
+  int ntheta_, neta_;
+  mutable std::vector<double> y_;
+  mutable std::vector<Jet> jets_;
 };
 
 struct Fit {
@@ -65,11 +115,7 @@ std::unique_ptr<ceres::Problem> make_problem(const Setup& s, Fit& fit, const std
   auto problem = std::make_unique<ceres::Problem>(po);
   const int ntheta = static_cast<int>(fit.theta.size());
   for (const std::size_t i : which) {
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<ExperimentCost, kStride>(
-        new ExperimentCost{&s.model, &(*s.data)[i], &masks[i]});
-    cost->AddParameterBlock(ntheta);
-    cost->AddParameterBlock(static_cast<int>(fit.eta[i].size()));
-    cost->SetNumResiduals(static_cast<int>(std::count(masks[i].begin(), masks[i].end(), true)));
+    auto* cost = new ExperimentCost(s.model, (*s.data)[i], masks[i], ntheta, static_cast<int>(fit.eta[i].size()));
     problem->AddResidualBlock(cost, nullptr, fit.theta.data(), fit.eta[i].data());
   }
   if (theta_constant) {

@@ -139,58 +139,83 @@ void simulate(const ModelSpec& m, const T* theta, const T* eta, const std::vecto
   const int n = static_cast<int>(s.A.rows());
   const std::size_t N = t.size();
   const bool chain = m.kind == ModelSpec::Kind::chain;
-  std::vector<T> w(N);
+  const auto w = [&](std::size_t k) { return chain ? theta[0] * u[k] + eta[n] : T(u[k] - u[0]); };
   Vec<T> x = Vec<T>::Zero(n);
   T offset = T(0);
   if (chain) {
-    for (std::size_t k = 0; k < N; ++k) w[k] = theta[0] * u[k] + eta[n];
     for (int i = 0; i < n; ++i) x(i) = eta[i];
   } else {
-    for (std::size_t k = 0; k < N; ++k) w[k] = T(u[k] - u[0]);
     offset = eta[0];
   }
   Mat<T> M = Mat<T>::Zero(n + 1, n + 1);
   const double tol = N > 1 ? 1e-10 * (t[N - 1] - t[0]) / static_cast<double>(N - 1) : 0.0;
+  // The propagation on plain arrays: Eigen's fixed-capacity temporaries of
+  // Jets would zero 81 of them per operation.
   struct Step {
     T tau;
-    Mat<T> Phi, Gamma;
+    std::vector<T> Phi, Gamma;  // n x n row-major, n
   };
   std::vector<Step> cache;  // the last few lengths
   std::size_t next = 0;
+  std::vector<T> xs(static_cast<std::size_t>(n)), tmp(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) xs[static_cast<std::size_t>(i)] = x(i);
   const auto advance = [&](const T& tau, const T& v) {
     const Step* hit = nullptr;
     for (const Step& c : cache)
-      if (same(c.tau, tau, tol)) hit = &c;
+      if (same(c.tau, tau, tol)) {
+        hit = &c;
+        break;
+      }
     if (hit == nullptr) {
       M.topLeftCorner(n, n) = s.A * tau;
       M.topRightCorner(n, 1) = s.B * tau;
       const Mat<T> E = expm(M);
-      Step st{tau, E.topLeftCorner(n, n), E.topRightCorner(n, 1)};
+      Step st{tau, {}, {}};
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) st.Phi.push_back(E(i, j));
+        st.Gamma.push_back(E(i, n));
+      }
       if (cache.size() < 4) {
-        cache.push_back(st);
+        cache.push_back(std::move(st));
         hit = &cache.back();
       } else {
-        cache[next] = st;
+        cache[next] = std::move(st);
         hit = &cache[next];
         next = (next + 1) % 4;
       }
     }
-    x = (hit->Phi * x + hit->Gamma * v).eval();
+    const std::size_t nn = static_cast<std::size_t>(n);
+    if (nn == 1) {
+      xs[0] = hit->Phi[0] * xs[0] + hit->Gamma[0] * v;
+      return;
+    }
+    for (std::size_t i = 0; i < nn; ++i) {
+      T acc = hit->Gamma[i] * v;
+      for (std::size_t j = 0; j < nn; ++j) acc += hit->Phi[i * nn + j] * xs[j];
+      tmp[i] = acc;
+    }
+    xs.swap(tmp);
   };
-  const auto output = [&]() { return (s.C * x)(0, 0) + offset; };
+  std::vector<T> c(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) c[static_cast<std::size_t>(i)] = s.C(0, i);
+  const auto output = [&]() {
+    T acc = offset;
+    for (std::size_t i = 0; i < c.size(); ++i) acc += c[i] * xs[i];
+    return acc;
+  };
 
   yhat[0] = output();
   const T L = s.delay;
   T now = T(t[0]);
-  T v = w[0];
+  T v = w(0);
   std::size_t j = 1;  // the next switch of the held input, at t[j] + L
-  while (j < N && scalar(L) + t[j] <= t[0]) v = w[j++];
+  while (j < N && scalar(L) + t[j] <= t[0]) v = w(j++);
   for (std::size_t k = 1; k < N; ++k) {
     while (j < N && scalar(L) + t[j] < t[k]) {
       const T sw = T(t[j]) + L;
       advance(sw - now, v);
       now = sw;
-      v = w[j++];
+      v = w(j++);
     }
     advance(T(t[k]) - now, v);
     now = T(t[k]);
