@@ -5,7 +5,7 @@
 // never leaves a partial report (or partial JSON) on stdout, and it reports
 // every failure by throwing: main.cpp is the one error and exit-code path.
 //
-// Exit codes: 0 success; 2 bad input (a scenario, design, table or output
+// Exit codes: 0 success; 2 bad input (a scenario, design, table, data or output
 // error, a missing file, a usage error); 3 it ran and nothing is feasible or
 // every row failed; 130 interrupted (SIGINT or SIGTERM during a study); 1
 // anything unexpected.

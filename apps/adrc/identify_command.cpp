@@ -41,32 +41,28 @@ class IdentifyCommand : public cli::Command {
   }
 
   void run() override {
-    try {
-      std::vector<adrc::ident::Experiment> data;
-      for (const std::string& f : files_)
-        for (auto& e : adrc::ident::load_data_csv(f, columns_)) data.push_back(std::move(e));
-      adrc::ident::IdentifyOptions o;
-      o.model = adrc::ident::parse_model(model_);
-      if (!validate_.empty()) o.validation = adrc::ident::parse_validation(validate_);
-      const adrc::ident::IdentifyResult r = adrc::ident::identify(data, o);
-      if (!out_.empty()) {
-        adrc::ident::ScenarioChoices c;
-        c.name = "identified_" + adrc::ident::model_name(o.model);
-        for (char& ch : c.name)
-          if (ch == ':') ch = '_';
-        c.data = files_;
-        c.omega_c = omega_c_;
-        c.omega_o = omega_o_;
-        const std::string text = adrc::ident::scenario_text(r, c);
-        (void)adrc::scenario::parse_scenario(text, out_);  // the reader accepts what we write
-        adrc::scenario::write_text_file(out_, text);
-      }
-      std::string out = json_ ? adrc::ident::identify_json(r).dump(2) + "\n" : adrc::ident::identify_text(r);
-      if (!out_.empty() && !json_) out += "scenario written to " + out_ + "\n";
-      cli::print(out);
-    } catch (const adrc::ident::DataError& e) {
-      throw cli::Failure(e.what(), cli::kBadInput);
+    std::vector<adrc::ident::Experiment> data;
+    for (const std::string& f : files_)
+      for (auto& e : adrc::ident::load_data_csv(f, columns_)) data.push_back(std::move(e));
+    adrc::ident::IdentifyOptions o;
+    o.model = adrc::ident::parse_model(model_);
+    if (!validate_.empty()) o.validation = adrc::ident::parse_validation(validate_);
+    const adrc::ident::IdentifyResult r = adrc::ident::identify(data, o);
+    if (!out_.empty()) {
+      adrc::ident::ScenarioChoices c;
+      c.name = "identified_" + adrc::ident::model_name(o.model);
+      for (char& ch : c.name)
+        if (ch == ':') ch = '_';
+      c.data = files_;
+      c.omega_c = omega_c_;
+      c.omega_o = omega_o_;
+      const std::string text = adrc::ident::scenario_text(r, c);
+      (void)adrc::scenario::parse_scenario(text, out_);  // the reader accepts what we write
+      adrc::scenario::write_text_file(out_, text);
     }
+    std::string out = json_ ? adrc::ident::identify_json(r).dump(2) + "\n" : adrc::ident::identify_text(r);
+    if (!out_.empty() && !json_) out += "scenario written to " + out_ + "\n";
+    cli::print(out);
   }
 
  private:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "adrc/design/error.hpp"
+#include "adrc/ident/error.hpp"
 #include "adrc/report/staged_dir.hpp"
 #include "adrc/scenario/scenario.hpp"
 #include "adrc/studies/result_table.hpp"
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   } catch (const adrc::report::OutputError& e) {
     return cli::error(e.what(), cli::kBadInput);
   } catch (const adrc::studies::TableError& e) {
+    return cli::error(e.what(), cli::kBadInput);
+  } catch (const adrc::ident::DataError& e) {
     return cli::error(e.what(), cli::kBadInput);
   } catch (const std::exception& e) {
     return cli::error(std::string("unexpected: ") + e.what(), cli::kUnexpected);
