@@ -115,7 +115,10 @@ if(MODE STREQUAL "package" OR MODE STREQUAL "installed")
     message(STATUS "consumer ${MODE}: pkg-config not found: adrc-core.pc not checked")
   endif()
 elseif(MODE STREQUAL "subdirectory")
-  list(APPEND args -DADRC_CONSUMER_SOURCE=${SOURCE_DIR})
+  # The parent build's flags (-Werror is off by default in a subproject; the
+  # parent builds position-independent code for the Python module), so
+  # that ccache serves the objects the parent compiled from the same sources.
+  list(APPEND args -DADRC_CONSUMER_SOURCE=${SOURCE_DIR} -DADRC_WERROR=ON -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
 elseif(MODE STREQUAL "fetchcontent")
   # The files of the checkout as git lists them (tracked and new, the ignored
   # ones left out, as they are on disk), in one archive that FetchContent
@@ -150,9 +153,15 @@ endif()
 
 step("configure" ${CMAKE_COMMAND} -S ${project} -B ${WORK}/build ${args})
 # Only the consumer's targets (and what they link); FetchContent's adrc is in ALL.
+# FetchContent checks the mechanism (the archive, its hash, the targets it
+# declares) with the header-only core: its compiled libraries are the
+# checkout's, which add_subdirectory builds already (a third cold build of
+# adrc::design would add minutes to CI for nothing new).
 set(_targets core_step lqr_gain)
 if(MODE STREQUAL "package" OR MODE STREQUAL "installed")
   list(APPEND _targets libraries_check)
+elseif(MODE STREQUAL "fetchcontent")
+  set(_targets core_step)
 endif()
 include(ProcessorCount)
 ProcessorCount(_jobs)
