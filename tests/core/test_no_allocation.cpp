@@ -38,6 +38,15 @@ TEST(CoreNoAllocation, StepAllocatesNothing) {
     c.step(y, u);
     const double nan[1] = {std::numeric_limits<double>::quiet_NaN()};
     c.step(nan, u);  // the fault path too
+    const double um[1] = {0.5};
+    if (k % 100 == 0) {  // the runtime features of issue 27
+      const double du[1] = {0.1};
+      c.set_rate_limit(du);
+      c.disengage();
+      c.track(y, um);
+      c.engage(y, um, u);
+      c.switch_gains(g, y, u);
+    }
   }
   EXPECT_EQ(adrc_test::allocations().load(), before);
 }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "adrc/core/eso_step.hpp"
+#include "adrc/core/runtime_api.hpp"
 #include "adrc/core/gains.hpp"
 #include "adrc/core/status.hpp"
 
@@ -18,7 +19,8 @@ namespace adrc {
 namespace core {
 
 template <typename GainsT, const GainsT& G>
-class StaticController : public detail::EsoState<typename GainsT::Scalar, GainsT::kNE, GainsT::kNU> {
+class StaticController : public detail::RuntimeApi<StaticController<GainsT, G>, typename GainsT::Scalar, GainsT::kNX,
+                                                   GainsT::kNE, GainsT::kNU, GainsT::kNY> {
  public:
   typedef GainsT GainsType;
   typedef typename GainsT::Scalar T;
@@ -28,14 +30,13 @@ class StaticController : public detail::EsoState<typename GainsT::Scalar, GainsT
   explicit StaticController(const GainsT&) {}
   StaticController() {}
 
-  Status step(const T (&y)[NY], T (&u)[NU]) {
-    return detail::eso_step<true>(G, this->xhat_, this->u_hold_, y, static_cast<const T*>(nullptr), u);
-  }
-  Status step(const T (&y)[NY], const T (&x)[NX], T (&u)[NU]) {
-    return detail::eso_step<true>(G, this->xhat_, this->u_hold_, y, x, u);
-  }
-
   const GainsT& gains() const { return G; }
+
+ private:
+  friend class detail::RuntimeApi<StaticController, T, NX, NE, NU, NY>;
+  Status run(const T (&y)[NY], const T* x, T (&u)[NU], const T* du, const T* target, const T* u_track) {
+    return detail::eso_step<true>(G, this->xhat_, this->u_hold_, y, x, u, du, target, u_track);
+  }
 };
 
 }  // namespace core
