@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -281,6 +282,9 @@ sim::SimOptions simulation_options(const Scenario& s, std::size_t disturbance) {
   if (!s.simulation) throw ScenarioError(s.source + ": no [simulation] table: nothing to run (see docs/scenarios.md)");
   sim::SimOptions o = s.simulation->options;
   o.disturbance = s.simulation->disturbances.at(disturbance).d;
+  for (const GammaCase& c : s.cases)  // the gain set of a switch (issue 27)
+    if (!s.simulation->switch_case.empty() && c.name == s.simulation->switch_case)
+      o.transfer.switch_to = std::make_shared<const design::Design>(design_case(s, c));
   return o;
 }
 

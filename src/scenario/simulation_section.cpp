@@ -185,6 +185,57 @@ std::vector<sim::Fault> parse_faults(const Context& c, const toml::node& node, c
   return out;
 }
 
+// [simulation] rate_limit and [simulation.transfer] (issue 27): the runtime
+// core's rate limit, manual-to-auto transfer and gain switch (sim/options.hpp).
+void parse_runtime(const Context& c, const toml::table& t, sim::SimOptions& o, std::string& switch_case,
+                   unsigned nu) {
+  const Reader& in = c.in;
+  const std::string path = "[simulation]";
+  const bool sampled = c.s.spec.Ts && o.mode != sim::ControllerMode::continuous;
+  const std::string needs = "needs the sampled controller ([sampling] Ts, controller \"auto\" or \"sampled\")";
+  if (const toml::node* v = t.get("rate_limit")) {
+    if (!sampled) in.fail(path + " rate_limit", v, needs);
+    o.rate_limit = sized_vector(in, t, "rate_limit", path, nu, "max |du/dt| per input in u's units per s, > 0");
+    for (double r : o.rate_limit)
+      if (!(r > 0)) in.fail(path + " rate_limit", v, "expected rates > 0 (u's units per s), got " + render(*v));
+  }
+  const toml::node* tn = t.get("transfer");
+  if (!tn) return;
+  const std::string tp = "[simulation.transfer]";
+  const toml::table& tt = in.table(*tn, tp);
+  in.check_keys(tt, tp, {"engage_at", "manual_u", "switch_at", "switch_to"});
+  if (!sampled) in.fail(tp, tn, needs);
+  sim::Transfer& tf = o.transfer;
+  const auto time = [&](const char* key) {
+    const toml::node* v = tt.get(key);
+    const double x = in.number(*v, tp + " " + key);
+    if (!(x >= 0 && x < o.T))
+      in.fail(tp + " " + key, v, "expected a time in s in [0, T = " + number_text(o.T) + "), got " + number_text(x));
+    return x;
+  };
+  if (tt.get("engage_at")) {
+    tf.engage_at = time("engage_at");
+    tf.manual_u = sized_vector(in, tt, "manual_u", tp, nu, "the manual u per input, applied before engage_at");
+    if (tf.manual_u.empty()) in.fail(tp + " manual_u", tn, "engage_at needs manual_u, the u applied before it");
+  } else if (const toml::node* v = tt.get("manual_u")) {
+    in.fail(tp + " manual_u", v, "manual_u needs engage_at, the time ADRC takes over");
+  }
+  const toml::node* sw = tt.get("switch_to");
+  if (tt.get("switch_at") && !sw) in.fail(tp + " switch_at", tt.get("switch_at"), "switch_at needs switch_to, a Gamma case");
+  if (sw && !tt.get("switch_at")) in.fail(tp + " switch_to", sw, "switch_to needs switch_at, the time of the switch");
+  if (!sw) return;
+  tf.switch_at = time("switch_at");
+  if (tf.engage_at >= 0 && !(tf.switch_at > tf.engage_at))
+    in.fail(tp + " switch_at", tt.get("switch_at"),
+            "expected a switch after engage_at = " + number_text(tf.engage_at) + ", got " + number_text(tf.switch_at));
+  switch_case = in.string(*sw, tp + " switch_to");
+  if (std::none_of(c.s.cases.begin(), c.s.cases.end(), [&](const GammaCase& g) { return g.name == switch_case; })) {
+    std::string known;
+    for (const auto& g : c.s.cases) known += (known.empty() ? "\"" : ", \"") + g.name + "\"";
+    in.fail(tp + " switch_to", sw, "unknown Gamma case \"" + switch_case + "\"; [[compensator.Gamma]] names: " + known);
+  }
+}
+
 }  // namespace
 
 void parse_simulation(Context& c, const toml::node& node) {
@@ -194,7 +245,7 @@ void parse_simulation(Context& c, const toml::node& node) {
   in.check_keys(t, path,
                 {"T", "h", "integrator", "rtol", "atol", "controller", "one_sample_delay", "input_delay", "x0", "xhat0",
                  "record_every", "settle_relative", "settle_absolute", "divergence_bound", "max_steps", "plant", "disturbance",
-                 "output_noise", "state_noise", "reference", "fault"});
+                 "output_noise", "state_noise", "reference", "fault", "rate_limit", "transfer"});
   SimulationSpec sp;
   sim::SimOptions& o = sp.options;
   o.T = in.positive(in.required(t, "T", path, "the end time in s, > 0"), path + " T");
@@ -300,6 +351,7 @@ void parse_simulation(Context& c, const toml::node& node) {
   if (const toml::node* v = t.get("reference")) o.reference = parse_tracking(c, *v);
   if (const toml::node* v = t.get("fault"))
     o.faults = parse_faults(c, *v, o, sp.plant.plant().r(), nm, sp.plant.plant().m());
+  parse_runtime(c, t, o, sp.switch_case, static_cast<unsigned>(c.dims.m));
   c.s.simulation = std::move(sp);
 }
 

@@ -50,6 +50,7 @@ struct SimulationSpec {
   sim::PlantSpec plant;
   sim::SimOptions options;
   std::vector<DisturbanceCase> disturbances;  // at least one
+  std::string switch_case;  // [simulation.transfer] switch_to: the Gamma case switched to, or empty
 };
 
 // [reference]: published values to compare against, keyed

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "adrc/sim/fault.hpp"
@@ -14,7 +15,22 @@
 #include "adrc/sim/signal.hpp"
 #include "adrc/sim/trace.hpp"
 
+namespace adrc::design {
+struct Design;
+}
+
 namespace adrc::sim {
+
+// The runtime core's transfers in a run (issue 27; sampled controller only):
+// manual u until engage_at (the ESO tracking it, core track()), then ADRC
+// engaged bumplessly (core engage()); from switch_at, the gain set of
+// switch_to (core switch_gains()). A negative time: no such event.
+struct Transfer {
+  double engage_at = -1;          // [s]
+  std::vector<double> manual_u;   // per input, applied before engage_at
+  double switch_at = -1;          // [s]
+  std::shared_ptr<const design::Design> switch_to;  // same dimensions, with Ts
+};
 
 enum class Integrator {
   rk4,     // boost::numeric::odeint::runge_kutta4, fixed step h (default)
@@ -70,6 +86,10 @@ struct SimOptions {
   double max_steps = 1e8;
   // Sensor and actuator faults in time windows (fault.hpp; sampled controller only).
   std::vector<Fault> faults;
+  // The rate limit per input, max |du/dt| in u's units per s (the core's
+  // limit is rate Ts per sample); empty: none. Sampled controller only.
+  std::vector<double> rate_limit;
+  Transfer transfer;
 };
 
 struct Result {

@@ -23,6 +23,10 @@
 // statuses are then counted (input_fault_time, state_fault_time) instead of
 // ending the run, which they do without injected faults.
 //
+// Runtime features (SimOptions::rate_limit, ::transfer; sampled only): the
+// core's rate limit, manual u with the ESO tracking it until the engage
+// sample, a gain switch at the first sample at or after switch_at.
+//
 // The grid (grid.hpp) lands on every breakpoint of the signals; the metric
 // table's entries (metrics.hpp, metric_block.hpp) are integrated with the same
 // RK stages or taken at the grid points. With dopri5 the integrals are extra ODE states (they enter
@@ -109,6 +113,22 @@ class Simulator {
       bad("the design feeds back a measured state of size n = " + std::to_string(NX) +
           ", the plant measures " + std::to_string(NM) + " states");
 
+    const Transfer& tf = o.transfer;
+    if ((!o.rate_limit.empty() || tf.engage_at >= 0 || tf.switch_at >= 0) && !sampled_)
+      bad("rate_limit and [simulation.transfer] need the sampled controller (a design with Ts)");
+    if (!o.rate_limit.empty() && o.rate_limit.size() != NU)
+      bad("rate_limit has " + std::to_string(o.rate_limit.size()) + " entries, the plant has " + std::to_string(NU) +
+          " inputs");
+    for (double r : o.rate_limit)
+      if (!(r > 0)) bad("rate_limit entries must be > 0 (u per s), got " + text::precise(r));
+    if (tf.engage_at >= 0 && tf.manual_u.size() != NU)
+      bad("transfer manual_u has " + std::to_string(tf.manual_u.size()) + " entries, the plant has " +
+          std::to_string(NU) + " inputs");
+    if (tf.switch_at >= 0) {
+      if (!tf.switch_to || !tf.switch_to->eso) bad("transfer switch_at needs a sampled design to switch to");
+      if (std::abs(tf.switch_to->eso->Ts - Ts_) > 1e-12 * Ts_) bad("the design switched to has another Ts");
+      sg2_ = design::to_gains<CtlScalar, NX, NQ, NU, NY>(*tf.switch_to);
+    }
     if (o.input_delay > 0 && !sampled_)
       bad("input_delay = " + text::precise(o.input_delay) +
           " s needs the sampled controller (a design with Ts); the continuous ESO has no delay line");
@@ -381,6 +401,17 @@ class Simulator {
       for (unsigned i = 0; i < NE; ++i) e0[i] = static_cast<CtlScalar>(in_.xhat0[i]);
       ctl.reset(e0, u0);
     }
+    const Transfer& tf = opt_.transfer;
+    if (!opt_.rate_limit.empty()) {
+      CtlScalar du[NU];
+      for (unsigned j = 0; j < NU; ++j) du[j] = static_cast<CtlScalar>(opt_.rate_limit[j] * Ts_);
+      ctl.set_rate_limit(du);
+    }
+    CtlScalar um[NU] = {};
+    for (unsigned j = 0; j < NU && tf.engage_at >= 0; ++j) um[j] = static_cast<CtlScalar>(tf.manual_u[j]);
+    if (tf.engage_at >= 0) ctl.disengage();
+    bool switched = false;
+    const double snap = 1e-9 * opt_.h;  // a sample "at" an event time, as the grid computes it
     Accum acc;
     acc.metrics.faults = !opt_.faults.empty();
     acc.metrics.t_clear = t_clear_;
@@ -405,18 +436,21 @@ class Simulator {
       if (!faults.empty()) faults.sense(t, y, measured_ ? xm : nullptr);
       CtlScalar yc[NY];  // the measured output error y - C r of eq. (4)
       for (unsigned i = 0; i < NY; ++i) yc[i] = static_cast<CtlScalar>(y[i] - v[i]);
-      CtlScalar uc[NU];
+      CtlScalar uc[NU], xc[NX] = {};
+      const bool use_x = NM == NX && measured_;  // measured_ needs NM == NX (checked in the constructor)
+      if constexpr (NM == NX)
+        for (unsigned i = 0; i < NM && use_x; ++i) xc[i] = static_cast<CtlScalar>(xm[i] - xr[i]);
       core::Status st;
-      if constexpr (NM == NX) {
-        if (measured_) {
-          CtlScalar xc[NM];
-          for (unsigned i = 0; i < NM; ++i) xc[i] = static_cast<CtlScalar>(xm[i] - xr[i]);
-          st = ctl.step(yc, xc, uc);
-        } else {
-          st = ctl.step(yc, uc);
-        }
+      if (!ctl.is_engaged() && t + snap < tf.engage_at) {  // manual: the ESO tracks the applied u
+        st = use_x ? ctl.track(yc, xc, um) : ctl.track(yc, um);
+        for (unsigned j = 0; j < NU; ++j) uc[j] = um[j];
+      } else if (!ctl.is_engaged()) {
+        st = use_x ? ctl.engage(yc, xc, um, uc) : ctl.engage(yc, um, uc);
+      } else if (tf.switch_at >= 0 && !switched && t + snap >= tf.switch_at) {
+        switched = true;
+        st = use_x ? ctl.switch_gains(sg2_, yc, xc, uc) : ctl.switch_gains(sg2_, yc, uc);
       } else {
-        st = ctl.step(yc, uc);  // measured_ needs NM == NX (checked in the constructor)
+        st = use_x ? ctl.step(yc, xc, uc) : ctl.step(yc, uc);
       }
       st_last = st;
       if (core::is_fault(st) && faults.empty())
@@ -498,6 +532,7 @@ class Simulator {
   std::uint64_t ks_ = 1;
   ContGains cg_{};
   SampGains sg_{};
+  SampGains sg2_{};  // the gain set switched to (SimOptions::transfer)
   Inputs in_;
   Track track_;
 };
