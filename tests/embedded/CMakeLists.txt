@@ -75,8 +75,12 @@ add_test(NAME EmbeddedPil.CaseStudyFaults
 add_test(NAME EmbeddedPil.IwpFaults
   COMMAND pil_harness iwp ${CMAKE_CURRENT_BINARY_DIR}/pil_iwp.elf
           ${PROJECT_SOURCE_DIR}/scenarios/embedded_iwp.toml "[1,20]" 3 faults)
+# Manual, track, engage and a rate limit (issue 27; pil_harness.cpp: "transfer").
+add_test(NAME EmbeddedPil.CaseStudyTransfer
+  COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_case_study.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 3 transfer)
 set_tests_properties(EmbeddedPil.CaseStudy EmbeddedPil.Iwp EmbeddedPil.CaseStudyFaults EmbeddedPil.IwpFaults
-  PROPERTIES TIMEOUT 300)
+  EmbeddedPil.CaseStudyTransfer PROPERTIES TIMEOUT 300)
 
 # ---- The same PIL on a Cortex-M4F in qemu-system-arm -------------------------
 add_subdirectory(cortexm)

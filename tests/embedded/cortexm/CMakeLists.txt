@@ -41,5 +41,9 @@ add_test(NAME EmbeddedPilCortexM.Iwp
 add_test(NAME EmbeddedPilCortexM.CaseStudyFaults
   COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_m4f_case_study.elf
           ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 3 faults)
-set_tests_properties(EmbeddedPilCortexM.CaseStudy EmbeddedPilCortexM.Iwp EmbeddedPilCortexM.CaseStudyFaults PROPERTIES
+add_test(NAME EmbeddedPilCortexM.CaseStudyTransfer
+  COMMAND pil_harness case_study ${CMAKE_CURRENT_BINARY_DIR}/pil_m4f_case_study.elf
+          ${PROJECT_SOURCE_DIR}/scenarios/embedded_case_study.toml "diag(1,10)" 3 transfer)
+set_tests_properties(EmbeddedPilCortexM.CaseStudy EmbeddedPilCortexM.Iwp EmbeddedPilCortexM.CaseStudyFaults
+  EmbeddedPilCortexM.CaseStudyTransfer PROPERTIES
   TIMEOUT 50 ENVIRONMENT ADRC_PIL_QEMU=${QEMU_SYSTEM_ARM})

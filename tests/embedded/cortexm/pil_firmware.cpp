@@ -8,7 +8,9 @@
 // the chip's byte order (little-endian, as the host's):
 //   chip -> host once: 'P', NY, the number of measured-state values per
 //     frame (NX for a G-term design, else 0), NU, sizeof(Scalar);
-//   host -> chip each sample: y[NY] (and x[NX] for a G-term design);
+//   host -> chip each sample: a command byte (0 step, 1 track(ua), 2
+//     engage(ua), 3 set_rate_limit(ua)), y[NY] (and x[NX] for a G-term
+//     design), ua[NU];
 //   chip -> host each sample: u[NU], then the step's status byte.
 // End of input at a frame boundary ends the run with exit status 0; a
 // truncated frame or a console error with a non-zero status (semihosting
@@ -50,11 +52,24 @@ int main() {
   const uint8_t hello[5] = {'P', g::NY, static_cast<uint8_t>(measured ? g::NX : 0), g::NU, sizeof(g::Scalar)};
   if (!sh::write(out, hello, sizeof hello)) return kConsoleError;
   for (;;) {
-    g::Scalar y[g::NY], x[g::NX], u[g::NU];
+    g::Scalar y[g::NY], x[g::NX], u[g::NU], ua[g::NU];
+    uint8_t cmd = 0;
     uint32_t got = 0;
-    if (!read_all(in, y, sizeof y, got)) return got == 0 ? 0 : kTruncatedFrame;
+    if (!read_all(in, &cmd, 1, got)) return got == 0 ? 0 : kTruncatedFrame;
+    if (!read_all(in, y, sizeof y, got)) return kTruncatedFrame;
     if (measured && !read_all(in, x, sizeof x, got)) return kTruncatedFrame;
-    const adrc::core::Status st = measured ? ctl.step(y, x, u) : ctl.step(y, u);
+    if (!read_all(in, ua, sizeof ua, got)) return kTruncatedFrame;
+    adrc::core::Status st = 0;
+    if (cmd == 0)
+      st = measured ? ctl.step(y, x, u) : ctl.step(y, u);
+    else if (cmd == 1)
+      st = measured ? ctl.track(y, x, ua) : ctl.track(y, ua);
+    else if (cmd == 2)
+      st = measured ? ctl.engage(y, x, ua, u) : ctl.engage(y, ua, u);
+    else
+      ctl.set_rate_limit(ua);
+    if (cmd == 1 || cmd == 3)
+      for (unsigned i = 0; i < g::NU; ++i) u[i] = ctl.held_output()[i];
     uint8_t reply[sizeof u + 1];
     __builtin_memcpy(reply, u, sizeof u);
     reply[sizeof u] = st;

@@ -28,7 +28,10 @@ class AvrLink : public ChipLink {
     chip_.marks().clear();
   }
 
-  core::Status step(const float* y, const float* x, float* u) override {
+  core::Status command(Command cmd, const float* y, const float* x, const float* ua, float* u) override {
+    const std::uint16_t c = at(ny_ + nx_ + nu_);  // cmd, then ua[NU], after u
+    chip_.write(c, static_cast<std::uint8_t>(cmd));
+    for (unsigned i = 0; i < nu_; ++i) chip_.write(static_cast<std::uint16_t>(c + 1 + 4 * i), ua ? ua[i] : 0.0f);
     for (unsigned i = 0; i < ny_; ++i) chip_.write(at(i), y[i]);
     for (unsigned i = 0; i < nx_; ++i) chip_.write(at(ny_ + i), x ? x[i] : 0.0f);
     seq_ = static_cast<std::uint8_t>(seq_ + 1);
@@ -61,7 +64,8 @@ class AvrLink : public ChipLink {
   std::uint64_t marker_overhead() const { return overhead_; }
 
  private:
-  // The mailbox: seq_in, seq_out, status, ready, then y[NY], x[NX], u[NU].
+  // The mailbox: seq_in, seq_out, status, ready, then y[NY], x[NX], u[NU],
+  // cmd, ua[NU].
   std::uint16_t at(unsigned float_index) const { return static_cast<std::uint16_t>(mb_ + 4 + 4 * float_index); }
 
   AvrChip chip_;

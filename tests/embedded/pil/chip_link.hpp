@@ -17,9 +17,17 @@ class ChipLink {
  public:
   virtual ~ChipLink() = default;
 
+  // The firmware's commands (issue 27's runtime calls): step(), track(ua),
+  // engage(ua), set_rate_limit(ua as du; u = the held output, status 0).
+  enum Command : std::uint8_t { kStep = 0, kTrack = 1, kEngage = 2, kRateLimit = 3 };
+
   // One sample: y[NY], and x[NX] when the design feeds back the measured
   // state (nullptr otherwise); fills u[NU] and returns the step's status.
-  virtual core::Status step(const float* y, const float* x, float* u) = 0;
+  core::Status step(const float* y, const float* x, float* u) { return command(kStep, y, x, nullptr, u); }
+
+  // One call of the firmware's controller; ua[NU] (the applied manual u or
+  // the rate limit) for the commands that take it, else nullptr.
+  virtual core::Status command(Command cmd, const float* y, const float* x, const float* ua, float* u) = 0;
 
   // Ends the run and checks that the firmware stopped cleanly; throws if not.
   virtual void finish() {}

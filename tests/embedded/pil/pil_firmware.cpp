@@ -2,7 +2,8 @@
 // generated gains header (adrc design --emit-header), stepped once per sample
 // by the host (pil_harness.cpp, running this image in simavr).
 //
-// Exchange: only the sampled signals, through a mailbox in SRAM that the host
+// Exchange: a command (step, track, engage, set_rate_limit: issue 27's
+// runtime calls) and only the sampled signals, through a mailbox in SRAM that the host
 // reads and writes between instructions (the role a UART frame would play on
 // a bench). The host writes y (and the measured state x for a G-term design),
 // then increments seq_in; the firmware steps the controller, writes u and the
@@ -29,6 +30,8 @@ struct AdrcPilMailbox {
   float y[g::NY];
   float x[g::NX];
   float u[g::NU];
+  uint8_t cmd;  // host -> chip: 0 step, 1 track(ua), 2 engage(ua), 3 set_rate_limit(ua)
+  float ua[g::NU];
 };
 volatile AdrcPilMailbox adrc_pil_mailbox;
 }
@@ -43,11 +46,24 @@ int main() {
     while (adrc_pil_mailbox.seq_in == last) {
     }
     last = adrc_pil_mailbox.seq_in;
-    float y[g::NY], x[g::NX], u[g::NU];
+    float y[g::NY], x[g::NX], u[g::NU], ua[g::NU];
     for (unsigned i = 0; i < g::NY; ++i) y[i] = adrc_pil_mailbox.y[i];
     for (unsigned i = 0; i < g::NX; ++i) x[i] = adrc_pil_mailbox.x[i];
+    for (unsigned i = 0; i < g::NU; ++i) ua[i] = adrc_pil_mailbox.ua[i];
+    const bool m = g::gains.use_measured_state;
+    const uint8_t cmd = adrc_pil_mailbox.cmd;
     GPIOR0 = 1;
-    const adrc::core::Status st = g::gains.use_measured_state ? ctl.step(y, x, u) : ctl.step(y, u);
+    adrc::core::Status st = 0;
+    if (cmd == 0)
+      st = m ? ctl.step(y, x, u) : ctl.step(y, u);
+    else if (cmd == 1)
+      st = m ? ctl.track(y, x, ua) : ctl.track(y, ua);
+    else if (cmd == 2)
+      st = m ? ctl.engage(y, x, ua, u) : ctl.engage(y, ua, u);
+    else
+      ctl.set_rate_limit(ua);
+    if (cmd == 1 || cmd == 3)
+      for (unsigned i = 0; i < g::NU; ++i) u[i] = ctl.held_output()[i];
     GPIOR0 = 2;
     for (unsigned i = 0; i < g::NU; ++i) adrc_pil_mailbox.u[i] = u[i];
     adrc_pil_mailbox.status = st;

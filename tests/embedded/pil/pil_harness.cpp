@@ -48,10 +48,17 @@
 // sample by sample, and its u and IAE must agree with the host simulation of
 // the same faults as above.
 //
+// With the argument "transfer" (issue 27's runtime calls), the closed loop
+// starts in manual with the ESO tracking (track), engages (engage) and runs
+// under a rate limit (set_rate_limit), as the simulator's
+// SimOptions::transfer and rate_limit do: the twin gets the same calls, and
+// the engage sample's u must equal the manual u within core/bumpless.hpp's
+// bound, every |du| stay within the rate limit.
+//
 // Also reported where the simulator counts them (simavr): the cycles of every
 // step, their maximum against the budget Ts * f_CPU.
 //
-// usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T [faults]
+// usage: pil_harness PLANT FIRMWARE.elf SCENARIO.toml CASE T [faults|transfer]
 //   PLANT: case_study | iwp
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
@@ -95,6 +102,7 @@ struct Figures {
   std::size_t twin_differs = 0;                 // samples where the two are not bit-identical
   double iae_pil = 0, iae_host = 0;
   std::size_t chip_faults = 0;  // samples the chip flagged kInputFault or kStateFault
+  double max_rate = 0;          // max |u(k) - u(k-1)| on the chip, with a rate limit
   std::uint64_t max_cycles = 0, sum_cycles = 0;
   double budget = 0;
   int failures = 0;
@@ -142,6 +150,17 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
   core::Controller<float, NX, 1, NU, NY> twin(twin_gains);
   State z{};
   double u_applied[NU] = {}, u_plant[NU] = {};
+  const sim::Transfer& tf = o.transfer;
+  bool engaged = tf.engage_at < 0;
+  float ua[NU] = {}, du_max[NU] = {}, u_prev[NU] = {};
+  for (unsigned j = 0; j < NU && !engaged; ++j) ua[j] = static_cast<float>(tf.manual_u[j]);
+  if (!o.rate_limit.empty()) {
+    for (unsigned j = 0; j < NU; ++j) du_max[j] = static_cast<float>(o.rate_limit[j] * Ts);  // as the simulator
+    const float y0[NY] = {}, x0[NX] = {};
+    float u0[NU];
+    ctl.command(ChipLink::kRateLimit, y0, measured ? x0 : nullptr, du_max, u0);
+    twin.set_rate_limit(du_max);
+  }
   const auto sample = [&](double t) {
     double x[N], y[NY], xm[Plant::NM] = {};
     for (unsigned i = 0; i < N; ++i) x[i] = z[i];
@@ -152,7 +171,9 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     for (unsigned i = 0; i < NY; ++i) yc[i] = static_cast<float>(y[i]);
     if (measured)
       for (unsigned i = 0; i < NX; ++i) xc[i] = static_cast<float>(xm[i]);
-    const core::Status st = ctl.step(yc, measured ? xc : nullptr, uc);
+    ChipLink::Command cmd = ChipLink::kStep;
+    if (!engaged) cmd = t + 1e-9 * o.h < tf.engage_at ? ChipLink::kTrack : ChipLink::kEngage;
+    const core::Status st = ctl.command(cmd, yc, measured ? xc : nullptr, engaged ? nullptr : ua, uc);
     if (core::is_fault(st)) {
       if (faults.empty()) throw std::runtime_error("the chip reported a fault at t = " + std::to_string(t));
       ++f.chip_faults;
@@ -160,7 +181,31 @@ void run_pil(const Plant& plant, const design::Design& d, const sim::SimOptions&
     f.max_cycles = std::max(f.max_cycles, ctl.last_cycles());
     f.sum_cycles += ctl.last_cycles();
     float ut[NU];
-    const core::Status st_twin = measured ? twin.step(yc, xc, ut) : twin.step(yc, ut);
+    core::Status st_twin;
+    if (cmd == ChipLink::kTrack) {
+      st_twin = measured ? twin.track(yc, xc, ua) : twin.track(yc, ua);
+      for (unsigned j = 0; j < NU; ++j) ut[j] = twin.held_output()[j];
+    } else if (cmd == ChipLink::kEngage) {
+      // the engage bound (bumpless.hpp) on the chip's u, n = NE + NX, eps = 2^-24
+      double a0 = 0;
+      for (unsigned j = 0; j < NX + 1; ++j) a0 += std::abs(double(twin_gains.F[0][j]) * twin.state()[j]);
+      const double bound = (2.0 * (2 * NX + 1) + 6) * std::ldexp(1.0, -24) * (3 * a0 + 2 * std::abs(double(ua[0])));
+      st_twin = measured ? twin.engage(yc, xc, ua, ut) : twin.engage(yc, ua, ut);
+      std::printf("  engage at t = %.4f s: |u - u_manual| = %.3g (bound %.3g)\n", t, std::abs(double(uc[0]) - ua[0]),
+                  bound);
+      if (!(std::abs(double(uc[0]) - ua[0]) <= bound)) fail(f, "the engage moved u by more than the bound");
+      engaged = !core::is_fault(st);
+    } else {
+      st_twin = measured ? twin.step(yc, xc, ut) : twin.step(yc, ut);
+    }
+    if (!o.rate_limit.empty() && cmd != ChipLink::kTrack)  // the limit is on ADRC's u, not the operator's
+      for (unsigned j = 0; j < NU; ++j) {
+        const double d_u = std::abs(double(uc[j]) - u_prev[j]);
+        f.max_rate = std::max(f.max_rate, d_u);
+        if (d_u > double(du_max[j]) + std::ldexp(1.0, -23) * (std::abs(double(u_prev[j])) + du_max[j]))
+          fail(f, "at t = " + std::to_string(t) + " |du| = " + std::to_string(d_u) + " beyond the rate limit");
+      }
+    for (unsigned j = 0; j < NU; ++j) u_prev[j] = uc[j];
     if (st_twin != st)
       fail(f, "at t = " + std::to_string(t) + " the chip's status is " + std::to_string(st) + ", its twin's " +
                   std::to_string(st_twin));
@@ -299,6 +344,9 @@ int run(const Plant& plant, const scenario::Scenario& s, const scenario::GammaCa
   std::printf("  chip vs host core on the same inputs: max |du| = %.3g, %zu of %zu samples not bit-identical, "
               "tolerance %.3g (%s)\n",
               f.max_du_twin, f.twin_differs, f.samples, f.tol_twin, link->u_tolerance_reason().c_str());
+  if (!o.rate_limit.empty())
+    std::printf("  rate limit %.6g per sample: max |u(k) - u(k-1)| on the chip = %.6g\n", o.rate_limit[0] * d.eso->Ts,
+                f.max_rate);
   std::printf("  IAE PIL = %.9g, host = %.9g, relative difference %.3g (tolerance %.3g)\n", f.iae_pil, f.iae_host,
               iae_rel, kIaeTolerance);
   if (link->counts_cycles())
@@ -339,8 +387,9 @@ std::vector<sim::Fault> pil_faults(bool iwp) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 6 && !(argc == 7 && std::string(argv[6]) == "faults")) {
-    std::fprintf(stderr, "usage: %s case_study|iwp FIRMWARE.elf SCENARIO.toml CASE T [faults]\n", argv[0]);
+  const std::string mode = argc == 7 ? argv[6] : "";
+  if (argc != 6 && !(argc == 7 && (mode == "faults" || mode == "transfer"))) {
+    std::fprintf(stderr, "usage: %s case_study|iwp FIRMWARE.elf SCENARIO.toml CASE T [faults|transfer]\n", argv[0]);
     return 2;
   }
   try {
@@ -353,7 +402,12 @@ int main(int argc, char** argv) {
     const double u_abs_max = std::max(std::abs(s.spec.u_min(0)), std::abs(s.spec.u_max(0)));
     std::printf("PIL %s: %s, Gamma case \"%s\", firmware %s\n", plant.c_str(), s.name.c_str(), c.name.c_str(),
                 elf.substr(elf.find_last_of('/') + 1).c_str());
-    if (argc == 7) o.faults = pil_faults(plant == "iwp");
+    if (mode == "faults") o.faults = pil_faults(plant == "iwp");
+    if (mode == "transfer") {  // manual u = 0.05 (the ESO tracking) until 0.3 s, in the pulse; 20 per s (0.01 per sample)
+      o.transfer.engage_at = 0.3;
+      o.transfer.manual_u = {0.05};
+      o.rate_limit = {20.0};
+    }
     if (plant == "case_study") {
       o.disturbance = {sim::Signal::pulse(0.1, 0.5, 1.0) + sim::Signal::sine(2, 1)};
       return run<sim::plants::CaseStudy, 2>(sim::plants::CaseStudy{}, s, c, o, elf, u_abs_max);

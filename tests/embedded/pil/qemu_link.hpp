@@ -4,7 +4,8 @@
 // firmware reads and writes them through semihosting (target=native: the
 // console is QEMU's own stdin/stdout): a 5-byte hello ('P', NY, the measured
 // state values per frame, NU, sizeof(Scalar)), then per sample the host
-// sends y[NY] (and x[NX]) as little-endian floats and reads u[NU] and the
+// sends a command byte (ChipLink::Command), y[NY] (and x[NX]) and ua[NU] as
+// little-endian floats and reads u[NU] and the
 // status byte. finish() closes the chip's input; the firmware then exits
 // through semihosting with status 0, which QEMU returns as its own.
 //
@@ -82,10 +83,12 @@ class QemuLink : public ChipLink {
     }
   }
 
-  core::Status step(const float* y, const float* x, float* u) override {
-    std::vector<std::uint8_t> frame(4 * (ny_ + nx_));
-    std::memcpy(frame.data(), y, 4 * ny_);  // x86-64 and the Cortex-M are both little-endian IEEE 754
-    if (nx_) std::memcpy(frame.data() + 4 * ny_, x, 4 * nx_);
+  core::Status command(Command cmd, const float* y, const float* x, const float* ua, float* u) override {
+    std::vector<std::uint8_t> frame(1 + 4 * (ny_ + nx_ + nu_));  // cmd, y, x, ua
+    frame[0] = cmd;
+    std::memcpy(frame.data() + 1, y, 4 * ny_);  // x86-64 and the Cortex-M are both little-endian IEEE 754
+    if (nx_) std::memcpy(frame.data() + 1 + 4 * ny_, x, 4 * nx_);
+    if (ua) std::memcpy(frame.data() + 1 + 4 * (ny_ + nx_), ua, 4 * nu_);
     write_exact(frame.data(), frame.size());
     std::vector<std::uint8_t> reply(4 * nu_ + 1);
     read_exact(reply.data(), reply.size(), "reading u");
