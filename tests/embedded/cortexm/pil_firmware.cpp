@@ -22,6 +22,7 @@
 
 #include "semihosting.hpp"
 #include ADRC_PIL_GAINS
+#include "../pil/pil_command.hpp"
 
 namespace g = ADRC_PIL_NS;
 namespace sh = adrc::cortexm;
@@ -59,17 +60,7 @@ int main() {
     if (!read_all(in, y, sizeof y, got)) return kTruncatedFrame;
     if (measured && !read_all(in, x, sizeof x, got)) return kTruncatedFrame;
     if (!read_all(in, ua, sizeof ua, got)) return kTruncatedFrame;
-    adrc::core::Status st = 0;
-    if (cmd == 0)
-      st = measured ? ctl.step(y, x, u) : ctl.step(y, u);
-    else if (cmd == 1)
-      st = measured ? ctl.track(y, x, ua) : ctl.track(y, ua);
-    else if (cmd == 2)
-      st = measured ? ctl.engage(y, x, ua, u) : ctl.engage(y, ua, u);
-    else
-      ctl.set_rate_limit(ua);
-    if (cmd == 1 || cmd == 3)
-      for (unsigned i = 0; i < g::NU; ++i) u[i] = ctl.held_output()[i];
+    const adrc::core::Status st = adrc_pil::run_command(ctl, cmd, measured, y, x, ua, u);
     uint8_t reply[sizeof u + 1];
     __builtin_memcpy(reply, u, sizeof u);
     reply[sizeof u] = st;

@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include ADRC_PIL_GAINS
+#include "pil_command.hpp"
 
 namespace g = ADRC_PIL_NS;
 
@@ -50,20 +51,9 @@ int main() {
     for (unsigned i = 0; i < g::NY; ++i) y[i] = adrc_pil_mailbox.y[i];
     for (unsigned i = 0; i < g::NX; ++i) x[i] = adrc_pil_mailbox.x[i];
     for (unsigned i = 0; i < g::NU; ++i) ua[i] = adrc_pil_mailbox.ua[i];
-    const bool m = g::gains.use_measured_state;
     const uint8_t cmd = adrc_pil_mailbox.cmd;
     GPIOR0 = 1;
-    adrc::core::Status st = 0;
-    if (cmd == 0)
-      st = m ? ctl.step(y, x, u) : ctl.step(y, u);
-    else if (cmd == 1)
-      st = m ? ctl.track(y, x, ua) : ctl.track(y, ua);
-    else if (cmd == 2)
-      st = m ? ctl.engage(y, x, ua, u) : ctl.engage(y, ua, u);
-    else
-      ctl.set_rate_limit(ua);
-    if (cmd == 1 || cmd == 3)
-      for (unsigned i = 0; i < g::NU; ++i) u[i] = ctl.held_output()[i];
+    const adrc::core::Status st = adrc_pil::run_command(ctl, cmd, g::gains.use_measured_state, y, x, ua, u);
     GPIOR0 = 2;
     for (unsigned i = 0; i < g::NU; ++i) adrc_pil_mailbox.u[i] = u[i];
     adrc_pil_mailbox.status = st;
