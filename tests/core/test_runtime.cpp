@@ -304,3 +304,32 @@ TEST(CoreRuntime, StaticControllerMatchesController) {
 }
 
 }  // namespace
+
+namespace {
+
+// A zero-padded instantiation (Python's MIMO path: design::to_padded_gains):
+// the padded input's F row is zero, so the extended state cannot move it;
+// engage leaves it out when its target is 0 (its u is then exactly 0) and
+// refuses a non-zero target there (kStateFault, still disengaged).
+TEST(CoreEngage, PaddedInputIsLeftOut) {
+  using D = Design<double, 2, 1, 2, 1>;
+  std::mt19937 rng(21);
+  D::G g = D::random(rng, false, false);
+  for (unsigned j = 0; j < 3; ++j) g.F[1][j] = 0.0;
+  for (unsigned i = 0; i < 3; ++i) g.Gam[i][1] = 0.0;
+  core::Controller<double, 2, 1, 2, 1> c(g);
+  c.disengage();
+  const double y[1] = {0.1}, bad[2] = {0.3, 0.2}, ok[2] = {0.3, 0.0};
+  double u[2];
+  EXPECT_EQ(c.engage(y, bad, u), core::kStateFault);
+  EXPECT_FALSE(c.is_engaged());
+  LD ec[3];
+  D::law_estimate(g, c.state(), y, ec);
+  ASSERT_FALSE(core::is_fault(c.engage(y, ok, u)));
+  EXPECT_TRUE(c.is_engaged());
+  const LD bound = (2 * 5 + 6) * (std::numeric_limits<double>::epsilon() / 2) * (3 * D::abs_sum(g, ec, nullptr, 0) + 2 * 0.3);
+  EXPECT_LE(std::fabs(LD(u[0]) - 0.3), bound);
+  EXPECT_EQ(u[1], 0.0);
+}
+
+}  // namespace

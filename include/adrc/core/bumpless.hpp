@@ -22,7 +22,8 @@
 // sum (Higham, Accuracy and Stability, eq. 3.5, to first order), the residual,
 // the division and the update of q add one rounding each, and after the
 // correction the absolute sum is at most A0 + |F_q dq| <= 2 A0 + |u*|.
-// Requires F_q F_q' nonsingular (F_q of full row rank); else no correction.
+// Requires F_q F_q' nonsingular (F_q of full row rank) over the inputs it
+// reaches; else no correction.
 #pragma once
 
 #include "adrc/core/scalar.hpp"
@@ -92,6 +93,13 @@ inline bool absorb(const T (&F)[NU][NX + NQ], const T (&G)[NU][NX], T (&ec)[NX +
       W[i][k] = w;
     }
   }
+  // An input the extended state does not reach (a zero row of F_q, e.g. the
+  // zero padding of a larger instantiation) must already match; it is left out.
+  for (unsigned i = 0; i < NU; ++i)
+    if (is_zero(W[i][i])) {
+      if (!is_zero(r[i])) return false;
+      W[i][i] = T(1);
+    }
   if (!solve_small<T, NU>(W, r)) return false;
   T q[NQ];
   for (unsigned j = 0; j < NQ; ++j) {
