@@ -29,7 +29,8 @@ is called.
 # src/python/bind_options.cpp and filled from the tables of _keywords.py.
 from ._adrc import (__version__, Error, DesignError, ScenarioError, SimError, OutputError, EquationError,
                     TableError, PlantModel, Design, Controller, Signal, Reference, PlantSpec, SimOptions, Fault,
-                    Scenario, STATUS_SATURATED, STATUS_INPUT_FAULT, STATUS_STATE_FAULT)
+                    Scenario, STATUS_SATURATED, STATUS_INPUT_FAULT, STATUS_STATE_FAULT, STATUS_RATE_LIMITED,
+                    STATUS_DISENGAGED)
 from ._riccati import care, dare, lqr, dlqr
 from ._place import place, place_result, acker, bandwidth_poles
 from ._lti import ctrb, obsv, c2d

@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -31,6 +32,11 @@ struct AnyController {
   virtual void reset_to(const double* xhat0, const double* u0) = 0;
   virtual std::vector<double> state() const = 0;
   virtual std::vector<double> held() const = 0;
+  // issue 27: track (cmd 1) or engage (cmd 2) with the applied u ua; the rate limit per sample (nullptr: none).
+  virtual core::Status transfer(int cmd, const double* y, const double* x, const double* ua, double* u) = 0;
+  virtual bool set_rate_limit(const double* du) = 0;
+  virtual void disengage() = 0;
+  virtual bool engaged() const = 0;
   unsigned n = 0, q = 0, m = 0, r = 0;
   bool measured = false;
   double Ts = 0;
@@ -67,6 +73,30 @@ struct ControllerImpl final : AnyController {
     for (unsigned j = 0; j < m; ++j) u[j] = uu[j];
     return s;
   }
+  core::Status transfer(int cmd, const double* y, const double* x, const double* ua, double* u) override {
+    double yy[NY] = {}, xx[NX] = {}, a[NU] = {}, uu[NU] = {};
+    for (unsigned i = 0; i < r; ++i) yy[i] = y[i];
+    for (unsigned i = 0; x && i < n; ++i) xx[i] = x[i];
+    for (unsigned j = 0; j < m; ++j) a[j] = ua[j];
+    core::Status s;
+    if (cmd == 1)
+      s = x ? c.track(yy, xx, a) : c.track(yy, a);
+    else
+      s = x ? c.engage(yy, xx, a, uu) : c.engage(yy, a, uu);
+    for (unsigned j = 0; j < m; ++j) u[j] = cmd == 1 ? c.held_output()[j] : uu[j];
+    return s;
+  }
+  bool set_rate_limit(const double* du) override {
+    if (!du) {
+      c.clear_rate_limit();
+      return true;
+    }
+    double d[NU];
+    for (unsigned j = 0; j < NU; ++j) d[j] = j < m ? du[j] : std::numeric_limits<double>::infinity();
+    return c.set_rate_limit(d);
+  }
+  void disengage() override { c.disengage(); }
+  bool engaged() const override { return c.is_engaged(); }
   void reset() override { c.reset(); }
   void reset_to(const double* xhat0, const double* u0) override {
     double e[NE] = {}, uu[NU] = {};
@@ -178,6 +208,37 @@ struct PyController {
     status = impl->step(e.data(), xe.data(), u.data());
     return as_output(std::move(u));
   }
+  // track (cmd 1) or engage (cmd 2); x: None for an output-feedback design.
+  py::object transfer(int cmd, const py::object& y, const py::object& ua, const py::object& r, const py::object& x,
+                      const py::object& x_ref) {
+    const char* name = cmd == 1 ? "track" : "engage";
+    if (impl->measured && x.is_none()) need_x();
+    const std::vector<double> e = error(y, r);
+    const std::vector<double> a = values(ua, impl->m, std::string(name) + ": u_applied", "input");
+    std::vector<double> xe;
+    if (!x.is_none()) {
+      xe = values(x, impl->n, std::string(name) + ": x", "state");
+      if (!x_ref.is_none()) {
+        const std::vector<double> xr = values(x_ref, impl->n, std::string(name) + ": x_ref", "state");
+        for (unsigned i = 0; i < impl->n; ++i) xe[i] -= xr[i];
+      }
+    }
+    std::vector<double> u(impl->m);
+    status = impl->transfer(cmd, e.data(), impl->measured ? xe.data() : nullptr, a.data(), u.data());
+    return as_output(std::move(u));
+  }
+  void set_rate_limit(const py::object& rate) {
+    if (rate.is_none()) {
+      impl->set_rate_limit(nullptr);
+      return;
+    }
+    std::vector<double> du = values(rate, impl->m, "set_rate_limit: rate", "input", true);
+    for (double& v : du) {
+      if (!(v > 0)) throw py::value_error("Controller.set_rate_limit: rate must be > 0 (u per s), got " + std::to_string(v));
+      v *= impl->Ts;
+    }
+    impl->set_rate_limit(du.data());
+  }
   void reset(const py::object& xhat0, const py::object& u0) {
     status = core::kOk;
     const std::vector<double> u = values(u0, impl->m, "reset: u0", "input", true);
@@ -223,6 +284,14 @@ measured state error ``x - x_ref``. After each step, :attr:`status` holds
 the core's status bits (``STATUS_SATURATED``, ``STATUS_INPUT_FAULT``,
 ``STATUS_STATE_FAULT``), :attr:`saturated` and :attr:`fault` the flags.
 ``reset(xhat0=None, u0=0.0)`` sets the estimate and the held output.
+
+Bumpless transfer (docs/embedded.md section 7): ``disengage()`` hands back to
+manual (``step`` then holds u, ``STATUS_DISENGAGED``); ``track(y, u_applied,
+r=0.0, x=None, x_ref=None)`` feeds the ESO the applied manual u;
+``engage(y, u_applied, r=0.0, x=None, x_ref=None)`` switches to ADRC and
+returns the first u, the manual u within the bound of core/bumpless.hpp;
+:attr:`engaged` says which. ``set_rate_limit(rate)`` limits |du/dt| per input
+(u per s; rate Ts per sample; ``None`` clears it; ``STATUS_RATE_LIMITED``).
 :attr:`state` is the ESO estimate (n + q,); :attr:`n`, :attr:`q`,
 :attr:`m`, :attr:`r` are the design's sizes.
 
@@ -253,6 +322,19 @@ void bind_controller(py::module_& m) {
       .def("step", &PyController::step, py::arg("y"), py::arg("r") = 0.0)
       .def("step", &PyController::step_x, py::arg("y"), py::arg("r"), py::arg("x"), py::arg("x_ref") = py::none())
       .def("reset", &PyController::reset, py::arg("xhat0") = py::none(), py::arg("u0") = 0.0)
+      .def("track",
+           [](PyController& c, const py::object& y, const py::object& ua, const py::object& r, const py::object& x,
+              const py::object& x_ref) { return c.transfer(1, y, ua, r, x, x_ref); },
+           py::arg("y"), py::arg("u_applied"), py::arg("r") = 0.0, py::arg("x") = py::none(),
+           py::arg("x_ref") = py::none())
+      .def("engage",
+           [](PyController& c, const py::object& y, const py::object& ua, const py::object& r, const py::object& x,
+              const py::object& x_ref) { return c.transfer(2, y, ua, r, x, x_ref); },
+           py::arg("y"), py::arg("u_applied"), py::arg("r") = 0.0, py::arg("x") = py::none(),
+           py::arg("x_ref") = py::none())
+      .def("disengage", [](PyController& c) { c.impl->disengage(); })
+      .def("set_rate_limit", &PyController::set_rate_limit, py::arg("rate"))
+      .def_property_readonly("engaged", [](const PyController& c) { return c.impl->engaged(); })
       .def_property_readonly("state", [](const PyController& c) {
         std::vector<double> s = c.impl->state();
         const auto n = static_cast<py::ssize_t>(s.size());
@@ -271,6 +353,8 @@ void bind_controller(py::module_& m) {
   m.attr("STATUS_SATURATED") = static_cast<int>(core::kSaturated);
   m.attr("STATUS_INPUT_FAULT") = static_cast<int>(core::kInputFault);
   m.attr("STATUS_STATE_FAULT") = static_cast<int>(core::kStateFault);
+  m.attr("STATUS_RATE_LIMITED") = static_cast<int>(core::kRateLimited);
+  m.attr("STATUS_DISENGAGED") = static_cast<int>(core::kDisengaged);
 }
 
 }  // namespace adrc::python

@@ -118,3 +118,47 @@ def test_measured_state_design_needs_x():
     assert u1 == pytest.approx(u2, rel=1e-15, abs=1e-15)
     with pytest.raises(ValueError, match="shape"):
         c.step(0.1, 0.0, [1.0, 2.0, 3.0])
+
+
+def _case_study_controller():
+    d = adrc.design("case_study", Q, R, observer=[-400] * 3, Ts=TS, u_min=[-10], u_max=[10])
+    return adrc.Controller(d)
+
+
+def test_engage_is_bumpless_and_hands_back():
+    """Manual u with the ESO tracking, then engage: the first u is the manual
+    u within the bound of core/bumpless.hpp, (2n + 6) eps (3 A0 + 2|u*|)
+    with n = NE + NX = 5, A0 = sum |F_j e_j| on the estimate before engage
+    (F = [K, Pi B_f] with Gamma = 0, as euler_eso_reference); then the
+    hand-back holds the last u."""
+    d = adrc.design("case_study", Q, R, observer=[-400] * 3, Ts=TS, u_min=[-10], u_max=[10])
+    c = adrc.Controller(d)
+    c.disengage()
+    assert not c.engaged
+    assert c.step(0.01) == 0.0 and c.status == adrc.STATUS_DISENGAGED
+    for k in range(100):
+        assert c.track(0.01 * math.sin(0.01 * k), 0.7) == 0.7
+    F = np.concatenate([d.K[0], [0.1]])
+    a0 = float(np.sum(np.abs(F * c.state)))
+    u = c.engage(0.01, 0.7)
+    assert c.engaged and not c.fault
+    assert abs(u - 0.7) <= (2 * 5 + 6) * np.finfo(float).eps / 2 * (3 * a0 + 2 * 0.7)
+    u2 = c.step(0.01)
+    c.disengage()
+    assert c.step(0.5) == u2 and c.held_output == u2
+
+
+def test_rate_limit_holds_and_is_reported():
+    """|u(k) - u(k-1)| <= rate Ts (one rounding of u(k-1) +- rate Ts)."""
+    c = _case_study_controller()
+    c.set_rate_limit(50.0)  # 0.05 per sample
+    prev, limited = 0.0, False
+    for k in range(300):
+        u = c.step(0.2 * (-1) ** (k // 50))
+        assert abs(u - prev) <= 0.05 + np.finfo(float).eps * (abs(prev) + 0.05)
+        limited = limited or bool(c.status & adrc.STATUS_RATE_LIMITED)
+        prev = u
+    assert limited
+    with pytest.raises(ValueError, match="rate must be > 0"):
+        c.set_rate_limit(-1.0)
+    c.set_rate_limit(None)

@@ -30,7 +30,8 @@ PUBLIC = [
     "hinfnorm", "iwp_model", "load_scenario", "lqr", "margins", "obsv", "pareto", "parse_scenario", "place",
     "place_result", "plant_model", "plants", "poles", "read_table", "reproduce", "robust", "run_scenario",
     "simulate", "sweep", "tune", "worst_case",
-] + ["StudyResult", "study"]  # added since: any study kind of the registry (_study.py)
+] + ["StudyResult", "study"] + [  # added since: any study kind of the registry (_study.py)
+    "STATUS_DISENGAGED", "STATUS_RATE_LIMITED"]  # the runtime core's transfer and rate limit (issue 27)
 
 ALL = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
