@@ -254,6 +254,13 @@ std::string emit_header(const scenario::Scenario& s, const scenario::GammaCase& 
   h += "constexpr GainsType Holder<I>::gains;\n\n";
   h += "static constexpr const GainsType& gains = Holder<>::gains;\n";
   h += "typedef adrc::core::StaticController<GainsType, Holder<>::gains> ControllerType;\n\n";
+  if (s.simulation && !s.simulation->options.rate_limit.empty()) {  // [simulation] rate_limit (issue 27)
+    std::string v;
+    for (std::size_t i = 0; i < s.simulation->options.rate_limit.size(); ++i)
+      v += (i ? ", " : "") + literal(to_scalar(s.simulation->options.rate_limit[i] * e.Ts, o.scalar), o.scalar);
+    h += "// The rate limit per sample, [simulation] rate_limit times Ts: ctl.set_rate_limit(kRateLimit).\n";
+    h += "constexpr Scalar kRateLimit[NU] = {" + v + "};\n\n";
+  }
   h += "}  // namespace " + name + "\n\n";
   h += "#endif  // " + guard + "\n";
   return h;

@@ -31,6 +31,7 @@ using scenario::test::shipped;
 using scenario::test::Toml;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // The input sequence both controllers are stepped with: a decaying,
 // sign-changing measurement that drives u into and out of saturation.
@@ -234,6 +235,17 @@ TEST(EmitHeader, CaseStudyFloatDefaultRangesAreTheLargestFloat) {
   const std::string h = emit_header(s, s.cases[0], d);
   EXPECT_THAT(h, AllOf(HasSubstr("{-3.40282347e+38f},  // y_min"), HasSubstr("false,  // use_measured_state"),
                        HasSubstr("{-10.0f},  // u_min")));
+}
+
+// [simulation] rate_limit = [200] at Ts = 1 ms: 0.2 per sample, as the float
+// nearest 0.2 (%.9g: 0.200000003); none without the key.
+TEST(EmitHeader, RateLimitPerSampleFromTheScenario) {
+  const scenario::Scenario s = scenario::load_scenario(shipped("examples/case_study_transfer.toml"));
+  const std::string h = emit_header(s, s.cases[0], scenario::design_case(s, s.cases[0]));
+  EXPECT_THAT(h, HasSubstr("constexpr Scalar kRateLimit[NU] = {0.200000003f};"));
+  const scenario::Scenario plain = scenario::load_scenario(shipped("embedded_case_study.toml"));
+  EXPECT_THAT(emit_header(plain, plain.cases[0], scenario::design_case(plain, plain.cases[0])),
+              Not(HasSubstr("kRateLimit")));
 }
 
 std::string emit_error(const scenario::Scenario& s, const design::Design& d, const HeaderOptions& o = {}) {
