@@ -31,7 +31,8 @@ PUBLIC = [
     "place_result", "plant_model", "plants", "poles", "read_table", "reproduce", "robust", "run_scenario",
     "simulate", "sweep", "tune", "worst_case",
 ] + ["StudyResult", "study"] + [  # added since: any study kind of the registry (_study.py)
-    "DataError", "IdentifyResult", "identify"]  # identification (_identify.py)
+    "DataError", "IdentifyResult", "identify",  # identification (_identify.py)
+    "STATUS_DISENGAGED", "STATUS_RATE_LIMITED"]  # the runtime core's transfer and rate limit (issue 27)
 
 ALL = [
     "Error", "DesignError", "ScenarioError", "SimError", "OutputError", "EquationError",
