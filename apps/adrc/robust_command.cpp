@@ -69,7 +69,7 @@ class RobustCommand : public cli::StudyCommand {
       t = st::read_table(adrc::scenario::read_text_file(from_, "result table"), from_);
       st::check_robust_table(t, spec, from_);
     } else {
-      t = run_table(text);
+      t = run_table(text, a);
     }
     std::optional<st::WorstCaseResult> worst;  // before any output is written
     if (!worst_.empty()) worst = st::worst_case(text, file_, spec, wo, &t);

@@ -89,8 +89,7 @@ adrc::studies::StudyArgs StudyCommand::args() const {
   return out;
 }
 
-adrc::studies::ResultTable StudyCommand::run_table(const std::string& text) {
-  const adrc::studies::StudyArgs a = args();
+adrc::studies::ResultTable StudyCommand::run_table(const std::string& text, const adrc::studies::StudyArgs& a) {
   const StudyRun how{kind_.kernel, shard_, !no_analysis_, !no_simulation_, quiet_};
   return run_study(how, kind_.kernel.points(text, file_, a), opt_,
                    [&](const adrc::studies::StudyOptions& o) { return kind_.kernel.run(text, file_, a, o); });
@@ -109,9 +108,10 @@ void StudyCommand::finish(std::string out, const std::string& report, bool table
 
 void StudyCommand::run() {
   const std::string text = adrc::scenario::read_text_file(file_);
-  const adrc::studies::ResultTable t = run_table(text);
+  const adrc::studies::StudyArgs a = args();
+  const adrc::studies::ResultTable t = run_table(text, a);
   const std::string out = write_table(t, csv_, json_);
-  std::string report = kind_.report(t, args()).text;
+  std::string report = kind_.report(t, a).text;
   for (const std::string* p : {&csv_, &json_})
     if (!p->empty() && *p != "-") report += "wrote " + *p + "\n";
   finish(out, report, csv_ == "-" || json_ == "-", t);

@@ -30,8 +30,9 @@ class StudyCommand : public Command {
   void add_study(CLI::App& sub, const std::string& file_help);
   // The parameters given on the command line (checked against the kernel).
   adrc::studies::StudyArgs args() const;
-  // The table of the scenario text's study: a shard, progress, stopped by a signal.
-  adrc::studies::ResultTable run_table(const std::string& text);
+  // The table of the scenario text's study with the parameters a (args()):
+  // a shard, progress, stopped by a signal.
+  adrc::studies::ResultTable run_table(const std::string& text, const adrc::studies::StudyArgs& a);
   // Prints out, or the report on stderr when the table is on stdout, then
   // throws the exit-3 Failure if every row failed.
   void finish(std::string out, const std::string& report, bool table_on_stdout,

@@ -30,3 +30,13 @@ def cli():
     if not path or not os.path.exists(path):
         pytest.skip("ADRC_CLI not set (CTest sets it to the built adrc)")
     return path
+
+
+def short_robust_case_study(scenarios, T, samples):
+    """scenarios/examples/robust_case_study.toml with T and samples replaced (each exactly once)."""
+    import re
+    t = (scenarios / "examples" / "robust_case_study.toml").read_text()
+    for a, b in (("T = 10.0", f"T = {T}"), ("samples = 1000", f"samples = {samples}")):
+        t, n = re.subn(rf"^{re.escape(a)}(?=\s|$)", lambda m: b, t, flags=re.M)
+        assert n == 1, a
+    return t

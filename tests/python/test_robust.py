@@ -10,13 +10,13 @@ import concurrent.futures as cf
 import json
 import math
 import os
-import re
 import subprocess
 
 import numpy as np
 import pytest
 
 import adrc
+from conftest import short_robust_case_study
 
 OPTIONS = {"case": "diag(1,10)", "disturbance": "sin"}
 
@@ -26,10 +26,7 @@ pytestmark = pytest.mark.filterwarnings("ignore:make_current is deprecated:Depre
 @pytest.fixture(scope="module")
 def text(scenarios):
     """The robust case study, shorter: T = 2 s, 24 samples."""
-    t = (scenarios / "examples" / "robust_case_study.toml").read_text()
-    for a, b in (("T = 10.0", "T = 2.0"), ("samples = 1000", "samples = 24")):
-        t, n = re.subn(rf"^{re.escape(a)}(?=\s|$)", lambda m: b, t, flags=re.M)
-        assert n == 1, a
+    t = short_robust_case_study(scenarios, 2.0, 24)
     return t
 
 

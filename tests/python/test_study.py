@@ -8,22 +8,19 @@ against the in-process run; the parameters' checks against the registry's
 types.
 """
 import concurrent.futures as cf
-import re
 import subprocess
 
 import pytest
 
 import adrc
+from conftest import short_robust_case_study
 from adrc import _adrc, _executor
 
 
 @pytest.fixture(scope="module")
 def text(scenarios):
     """The robust case study, short (T = 1 s, 6 samples), with a [sweep] table of two points."""
-    t = (scenarios / "examples" / "robust_case_study.toml").read_text()
-    for a, b in (("T = 10.0", "T = 1.0"), ("samples = 1000", "samples = 6")):
-        t, n = re.subn(rf"^{re.escape(a)}(?=\s|$)", lambda m: b, t, flags=re.M)
-        assert n == 1, a
+    t = short_robust_case_study(scenarios, 1.0, 6)
     return t + '\n[sweep]\n[[sweep.vary]]\nkey = "observer.poles[0]"\nvalues = [-300.0, -400.0]\n'
 
 
